@@ -1,0 +1,33 @@
+package org.smas.protocol;
+
+import java.util.List;
+
+/**
+ * Vision system → everyone, every tick: {@code CH 1;TAG t;SCR w e;[GM s;][TK tick sentMicros;]{ID id flag x y h;}}.
+ *
+ * @param tick       simulator tick of this frame, or −1 when the sender did not say (extension piece {@code TK})
+ * @param sentMicros sender's wall clock at send time in µs since the epoch, or −1 (extension piece {@code TK})
+ * @param state      game state, or {@code null} when the sender did not say (extension piece {@code GM})
+ */
+public record VisionFrame(long tag, int scoreWest, int scoreEast, List<SeenObject> objects,
+                          long tick, long sentMicros, GameState state) implements Message {
+
+    public VisionFrame {
+        objects = List.copyOf(objects);
+    }
+
+    @Override
+    public int channel() {
+        return Channel.VISION;
+    }
+
+    /** The object with this id, or {@code null}. */
+    public SeenObject object(int id) {
+        for (SeenObject o : objects) {
+            if (o.id() == id) {
+                return o;
+            }
+        }
+        return null;
+    }
+}
