@@ -34,6 +34,7 @@
     <hdrhistogram.version>2.2.2</hdrhistogram.version>
     <jmh.version>1.37</jmh.version>
     <jfreechart.version>1.5.6</jfreechart.version>
+    <jackson.version>2.21.4</jackson.version>
     <!-- system tests skip with -DskipSystemTests -->
     <skipSystemTests>false</skipSystemTests>
   </properties>
@@ -128,6 +129,11 @@
         <groupId>org.openjdk.jmh</groupId>
         <artifactId>jmh-generator-annprocess</artifactId>
         <version>${jmh.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.fasterxml.jackson.core</groupId>
+        <artifactId>jackson-databind</artifactId>
+        <version>${jackson.version}</version>
       </dependency>
       <dependency>
         <groupId>org.jfree</groupId>

@@ -3,14 +3,17 @@ package org.smas.protocol;
 import java.util.List;
 
 /**
- * Vision system → everyone, every tick: {@code CH 1;TAG t;SCR w e;[GM s;][TK tick sentMicros;]{ID id flag x y h;}}.
+ * Vision system → everyone, every tick:
+ * {@code CH 1;TAG t;SCR w e;[GM s;][TK tick sentMicros clock;]{ID id flag x y h;}}.
  *
  * @param tick       simulator tick of this frame, or −1 when the sender did not say (extension piece {@code TK})
  * @param sentMicros sender's wall clock at send time in µs since the epoch, or −1 (extension piece {@code TK})
  * @param state      game state, or {@code null} when the sender did not say (extension piece {@code GM})
+ * @param lockstep   true when the simulator runs the lockstep clock (third field of {@code TK}: 1 lockstep,
+ *                   0 real time): the coach then answers every frame and robots wait for that answer
  */
 public record VisionFrame(long tag, int scoreWest, int scoreEast, List<SeenObject> objects,
-                          long tick, long sentMicros, GameState state) implements Message {
+                          long tick, long sentMicros, GameState state, boolean lockstep) implements Message {
 
     public VisionFrame {
         objects = List.copyOf(objects);
