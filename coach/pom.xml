@@ -13,12 +13,33 @@
   <description>The coaching system: permits, goalie swap, pass planning.</description>
   <properties>
     <app.mainClass>org.smas.coach.CoachMain</app.mainClass>
+    <tests.excludedGroups>none</tests.excludedGroups>
   </properties>
+
+  <profiles>
+    <profile>
+      <!-- -DskipSystemTests leaves out the tests tagged "system" (they start a coach process) -->
+      <id>skip-system-tests</id>
+      <activation>
+        <property>
+          <name>skipSystemTests</name>
+          <value>true</value>
+        </property>
+      </activation>
+      <properties>
+        <tests.excludedGroups>system</tests.excludedGroups>
+      </properties>
+    </profile>
+  </profiles>
 
   <dependencies>
     <dependency>
       <groupId>org.smas</groupId>
       <artifactId>netcommon</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.smas</groupId>
+      <artifactId>vision</artifactId>
     </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
@@ -43,6 +64,16 @@
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <excludedGroups>${tests.excludedGroups}</excludedGroups>
+          <systemPropertyValues>
+            <smas.logs>${project.build.directory}/system-logs</smas.logs>
+          </systemPropertyValues>
+        </configuration>
       </plugin>
     </plugins>
   </build>

@@ -25,6 +25,10 @@
       <artifactId>fcl</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.smas</groupId>
+      <artifactId>vision</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

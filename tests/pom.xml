@@ -13,7 +13,24 @@
   <description>Cross-process system tests, regression matches and the match launcher.</description>
   <properties>
     <app.mainClass>org.smas.tests.MatchMain</app.mainClass>
+    <tests.excludedGroups>none</tests.excludedGroups>
+    <smas.rerecord>false</smas.rerecord>
   </properties>
+
+  <profiles>
+    <profile>
+      <id>skip-system-tests</id>
+      <activation>
+        <property>
+          <name>skipSystemTests</name>
+          <value>true</value>
+        </property>
+      </activation>
+      <properties>
+        <tests.excludedGroups>system</tests.excludedGroups>
+      </properties>
+    </profile>
+  </profiles>
 
   <dependencies>
     <dependency>
@@ -41,12 +58,35 @@
       <artifactId>slf4j-simple</artifactId>
       <scope>runtime</scope>
     </dependency>
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+    </dependency>
   </dependencies>
   <build>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
+      </plugin>
+      <plugin>
+        <!-- System tests (JUnit tag "system") start real processes from the other modules' jars; the
+             reactor packages those modules before this one tests. -DskipSystemTests leaves them out. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <excludedGroups>${tests.excludedGroups}</excludedGroups>
+          <!-- a hung process never hangs CI: each test has its own @Timeout, this is the last resort -->
+          <forkedProcessTimeoutInSeconds>900</forkedProcessTimeoutInSeconds>
+          <systemPropertyValues>
+            <smas.rerecord>${smas.rerecord}</smas.rerecord>
+            <smas.logs>${project.build.directory}/system-logs</smas.logs>
+          </systemPropertyValues>
+        </configuration>
       </plugin>
     </plugins>
   </build>

@@ -1,0 +1,63 @@
+package org.smas.bench;
+
+import java.util.Collection;
+
+import org.openjdk.jmh.results.RunResult;
+import org.openjdk.jmh.runner.Runner;
+import org.openjdk.jmh.runner.RunnerException;
+import org.openjdk.jmh.runner.options.Options;
+import org.openjdk.jmh.runner.options.OptionsBuilder;
+import org.openjdk.jmh.runner.options.TimeValue;
+import org.smas.bench.fcl.FuzzyEvaluationBenchmark;
+
+/**
+ * {@code smas bench fcl [--quick]}: JMH ns per fuzzy evaluation of both bundled rule files, exact and
+ * jFuzzyLogic-compatible COG (target: at most 500 ns per exact evaluation; jFuzzyLogic itself
+ * measured 60–85 µs per evaluation on these machines).
+ */
+public final class FclBench {
+    private static final double TARGET_NS = 500;
+    private static final double JFUZZYLOGIC_NS = 60_000;
+
+    private FclBench() {
+    }
+
+    public static void main(String[] args) throws RunnerException {
+        boolean quick = false;
+        for (String a : args) {
+            if (a.equals("--help") || a.equals("-h")) {
+                System.out.println("Usage: smas bench fcl [--quick]");
+                System.out.println("JMH: ns per evaluation of AngleControl and avoidCollision, exact and jfl COG "
+                        + "(1 fork, 3x1 s warm-up, 5x1 s; --quick: 1 + 2 iterations).");
+                return;
+            } else if (a.equals("--quick")) {
+                quick = true;
+            } else {
+                System.err.println("smas bench fcl: unknown option " + a);
+                System.exit(2);
+            }
+        }
+        Options opts = new OptionsBuilder()
+                .include(FuzzyEvaluationBenchmark.class.getName() + "\\.")
+                .forks(1)
+                .warmupIterations(quick ? 1 : 3)
+                .warmupTime(TimeValue.seconds(1))
+                .measurementIterations(quick ? 2 : 5)
+                .measurementTime(TimeValue.seconds(1))
+                .shouldFailOnError(true)
+                .build();
+        Collection<RunResult> results = new Runner(opts).run();
+        System.out.println();
+        System.out.println("Fuzzy evaluation (2 inputs set, evaluate, all outputs read):");
+        for (RunResult r : results) {
+            String system = r.getParams().getParam("system");
+            String mode = r.getParams().getParam("mode");
+            double score = r.getPrimaryResult().getScore();
+            double err = r.getPrimaryResult().getScoreError();
+            String verdict = mode.equals("EXACT")
+                    ? (score <= TARGET_NS ? "within" : "OVER") + " the 500 ns target" : "bit-compatible sampling";
+            System.out.printf("  %-15s %-5s %9.1f ns/eval (±%.1f)  %s, %.0fx faster than jFuzzyLogic's ~60 µs%n",
+                    system, mode, score, err, verdict, JFUZZYLOGIC_NS / score);
+        }
+    }
+}

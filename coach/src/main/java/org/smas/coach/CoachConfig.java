@@ -1,0 +1,174 @@
+package org.smas.coach;
+
+import java.util.Objects;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Endpoint;
+import org.smas.protocol.Side;
+
+/**
+ * Everything a {@link Coach} needs to start. Build with {@link #builder()}; every value has a default
+ * matching the simulator's defaults, so {@code CoachConfig.builder().build()} plays with a simulator on the
+ * same machine.
+ *
+ * @param bindHost           address the permit server listens on
+ * @param port               permit server TCP port (0 = any free port)
+ * @param vision             where the vision system listens for subscriptions; passed on in permits
+ * @param sim                where robots send their actions; passed on in permits
+ * @param advertiseHost      when not {@code null}, replaces a loopback or wildcard host of {@code vision} and
+ *                           {@code sim} in permits, so robots on other machines get an address they can reach
+ * @param side               the team the coach coaches
+ * @param mode               coordination scheme (SPEC §1)
+ * @param hysteresisRadii    goalie-swap margin in robot radii (0 = the design)
+ * @param graceMillis        how long a dropped robot's id stays reserved for its reconnect
+ * @param secret             team secret robots must present, or {@code null} for none
+ * @param passTimeoutFrames  frames after which a planned pass is given up
+ * @param passCooldownFrames frames after a pass ends before another is planned
+ */
+public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint sim, String advertiseHost,
+                          Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
+                          String secret, int passTimeoutFrames, int passCooldownFrames) {
+
+    public static final int DEFAULT_PORT = 40000;
+    public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
+    public static final Endpoint DEFAULT_SIM = new Endpoint("127.0.0.1", 40002);
+    public static final long DEFAULT_GRACE_MILLIS = 3000;
+    /** 4 s at 40 frames/s: time to line up behind the ball and roll it 0.5 m/s across half the field. */
+    public static final int DEFAULT_PASS_TIMEOUT_FRAMES = 160;
+    public static final int DEFAULT_PASS_COOLDOWN_FRAMES = 20;
+
+    public CoachConfig {
+        Objects.requireNonNull(bindHost, "bindHost");
+        Objects.requireNonNull(vision, "vision");
+        Objects.requireNonNull(sim, "sim");
+        Objects.requireNonNull(side, "side");
+        Objects.requireNonNull(mode, "mode");
+        if (port < 0 || port > 65535) {
+            throw new IllegalArgumentException("port must be 0..65535, got " + port);
+        }
+        if (!(hysteresisRadii >= 0) || Double.isInfinite(hysteresisRadii)) {
+            throw new IllegalArgumentException("hysteresis must be a finite number ≥ 0, got " + hysteresisRadii);
+        }
+        if (graceMillis < 0) {
+            throw new IllegalArgumentException("grace period must be ≥ 0 ms, got " + graceMillis);
+        }
+        if (passTimeoutFrames < 1 || passCooldownFrames < 0) {
+            throw new IllegalArgumentException("pass timeout must be ≥ 1 frame and cool-down ≥ 0 frames");
+        }
+        if (advertiseHost != null && advertiseHost.isBlank()) {
+            advertiseHost = null;
+        }
+        if (secret != null && secret.isEmpty()) {
+            secret = null;
+        }
+    }
+
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** The vision endpoint as robots are told it. */
+    public Endpoint advertisedVision() {
+        return advertised(vision);
+    }
+
+    /** The simulator endpoint as robots are told it. */
+    public Endpoint advertisedSim() {
+        return advertised(sim);
+    }
+
+    private Endpoint advertised(Endpoint e) {
+        if (advertiseHost == null || !isLocalOnly(e.host())) {
+            return e;
+        }
+        return new Endpoint(advertiseHost, e.port());
+    }
+
+    private static boolean isLocalOnly(String host) {
+        return host.equals("localhost") || host.startsWith("127.") || host.equals("0.0.0.0")
+                || host.equals("::1") || host.equals("::");
+    }
+
+    /** Fluent builder with the defaults above. */
+    public static final class Builder {
+        private String bindHost = "127.0.0.1";
+        private int port = DEFAULT_PORT;
+        private Endpoint vision = DEFAULT_VISION;
+        private Endpoint sim = DEFAULT_SIM;
+        private String advertiseHost;
+        private Side side = Side.WEST;
+        private CoordinationMode mode = CoordinationMode.SYNCHRONIZED;
+        private double hysteresisRadii = GoalieSwap.DEFAULT_MARGIN_RADII;
+        private long graceMillis = DEFAULT_GRACE_MILLIS;
+        private String secret;
+        private int passTimeoutFrames = DEFAULT_PASS_TIMEOUT_FRAMES;
+        private int passCooldownFrames = DEFAULT_PASS_COOLDOWN_FRAMES;
+
+        private Builder() {
+        }
+
+        public Builder bindHost(String v) {
+            bindHost = v;
+            return this;
+        }
+
+        public Builder port(int v) {
+            port = v;
+            return this;
+        }
+
+        public Builder vision(Endpoint v) {
+            vision = v;
+            return this;
+        }
+
+        public Builder sim(Endpoint v) {
+            sim = v;
+            return this;
+        }
+
+        public Builder advertiseHost(String v) {
+            advertiseHost = v;
+            return this;
+        }
+
+        public Builder side(Side v) {
+            side = v;
+            return this;
+        }
+
+        public Builder mode(CoordinationMode v) {
+            mode = v;
+            return this;
+        }
+
+        public Builder hysteresisRadii(double v) {
+            hysteresisRadii = v;
+            return this;
+        }
+
+        public Builder graceMillis(long v) {
+            graceMillis = v;
+            return this;
+        }
+
+        public Builder secret(String v) {
+            secret = v;
+            return this;
+        }
+
+        public Builder passTimeoutFrames(int v) {
+            passTimeoutFrames = v;
+            return this;
+        }
+
+        public Builder passCooldownFrames(int v) {
+            passCooldownFrames = v;
+            return this;
+        }
+
+        public CoachConfig build() {
+            return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
+                    graceMillis, secret, passTimeoutFrames, passCooldownFrames);
+        }
+    }
+}

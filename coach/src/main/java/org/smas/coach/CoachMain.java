@@ -1,0 +1,165 @@
+package org.smas.coach;
+
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Endpoint;
+import org.smas.protocol.Side;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code smas coach}: runs the coaching system until interrupted, then prints its statistics.
+ * Bad options fail before anything starts, with exit code 2.
+ */
+@Command(name = "smas coach", mixinStandardHelpOptions = true, version = "smas coach 0.1.0",
+        description = {"The coaching system: gives control permits to the robot control systems,",
+                "follows the vision frames and instructs the team (goalie swap, passes,",
+                "role refresh). Prints its statistics on exit (Ctrl-C or SIGTERM).",
+                "Robots on other machines need reachable endpoints: give the LAN address",
+                "in --vision/--sim, or --advertise-host."},
+        sortOptions = false)
+public final class CoachMain implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--port", paramLabel = "PORT", description = "permit server TCP port (default ${DEFAULT-VALUE}; 0 = any free)")
+    int port = CoachConfig.DEFAULT_PORT;
+
+    @Option(names = "--bind", paramLabel = "HOST", description = "address the permit server listens on (default ${DEFAULT-VALUE})")
+    String bind = "127.0.0.1";
+
+    @Option(names = "--vision", paramLabel = "HOST:PORT", converter = EndpointConverter.class,
+            description = "the vision system (default ${DEFAULT-VALUE}); passed on in permits")
+    Endpoint vision = CoachConfig.DEFAULT_VISION;
+
+    @Option(names = "--sim", paramLabel = "HOST:PORT", converter = EndpointConverter.class,
+            description = "where robots send their actions (default ${DEFAULT-VALUE}); passed on in permits")
+    Endpoint sim = CoachConfig.DEFAULT_SIM;
+
+    @Option(names = "--advertise-host", paramLabel = "HOST",
+            description = "address given to robots instead of a loopback host in --vision/--sim")
+    String advertiseHost;
+
+    @Option(names = "--team", paramLabel = "west|east", converter = SideConverter.class,
+            description = "team to coach (default west; east owns ids 11–15)")
+    Side team = Side.WEST;
+
+    @Option(names = "--mode", paramLabel = "synchronized|sequential", converter = ModeConverter.class,
+            description = "coordination scheme (default synchronized)")
+    CoordinationMode mode = CoordinationMode.SYNCHRONIZED;
+
+    @Option(names = "--hysteresis", paramLabel = "RADII",
+            description = "goalie-swap margin in robot radii (default ${DEFAULT-VALUE}; 0 = the design)")
+    double hysteresis = GoalieSwap.DEFAULT_MARGIN_RADII;
+
+    @Option(names = "--grace-ms", paramLabel = "MS",
+            description = "how long a dropped robot's id is kept for its reconnect (default ${DEFAULT-VALUE})")
+    long graceMs = CoachConfig.DEFAULT_GRACE_MILLIS;
+
+    @Option(names = "--secret", paramLabel = "TEXT", description = "team secret robots must present")
+    String secret;
+
+    @Option(names = "--pass-timeout-frames", paramLabel = "N",
+            description = "frames after which a planned pass is given up (default ${DEFAULT-VALUE})")
+    int passTimeoutFrames = CoachConfig.DEFAULT_PASS_TIMEOUT_FRAMES;
+
+    @Option(names = "--pass-cooldown-frames", paramLabel = "N",
+            description = "frames after a pass before the next is planned (default ${DEFAULT-VALUE})")
+    int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
+
+    public static void main(String[] args) {
+        System.exit(commandLine().execute(args));
+    }
+
+    static CommandLine commandLine() {
+        CommandLine cl = new CommandLine(new CoachMain());
+        cl.setParameterExceptionHandler((e, args) -> {
+            e.getCommandLine().getErr().println("smas coach: " + e.getMessage());
+            e.getCommandLine().getErr().println("Try 'smas coach --help' for the options.");
+            return CommandLine.ExitCode.USAGE;
+        });
+        return cl;
+    }
+
+    /** The configuration the options describe; a bad combination is a usage error. */
+    CoachConfig config() {
+        try {
+            return CoachConfig.builder().port(port).bindHost(bind).vision(vision).sim(sim)
+                    .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
+                    .graceMillis(graceMs).secret(secret).passTimeoutFrames(passTimeoutFrames)
+                    .passCooldownFrames(passCooldownFrames).build();
+        } catch (IllegalArgumentException e) {
+            throw new ParameterException(spec.commandLine(), e.getMessage());
+        }
+    }
+
+    @Override
+    public Integer call() {
+        CoachConfig config = config();
+        Coach coach;
+        try {
+            coach = Coach.start(config);
+        } catch (RuntimeException e) {
+            System.err.println("smas coach: cannot start: " + e.getMessage());
+            return 1;
+        }
+        CountDownLatch stopped = new CountDownLatch(1);
+        Runtime.getRuntime().addShutdownHook(new Thread(() -> {
+            coach.close();
+            System.out.println(coach.stats().summary());
+            System.out.flush();
+            stopped.countDown();
+        }, "coach-shutdown"));
+        System.out.println("coach listening on " + config.bindHost() + ":" + coach.port() + " for the "
+                + config.side().name().toLowerCase(Locale.ROOT) + " team, " + config.mode().name()
+                .toLowerCase(Locale.ROOT) + " mode; vision " + config.vision() + ", simulator " + config.sim());
+        System.out.flush();
+        try {
+            stopped.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        return 0;
+    }
+
+    static final class EndpointConverter implements CommandLine.ITypeConverter<Endpoint> {
+        @Override
+        public Endpoint convert(String value) {
+            try {
+                return Endpoint.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    static final class SideConverter implements CommandLine.ITypeConverter<Side> {
+        @Override
+        public Side convert(String value) {
+            return switch (value.toLowerCase(Locale.ROOT)) {
+                case "west" -> Side.WEST;
+                case "east" -> Side.EAST;
+                default -> throw new CommandLine.TypeConversionException("expected west or east, got '" + value + "'");
+            };
+        }
+    }
+
+    static final class ModeConverter implements CommandLine.ITypeConverter<CoordinationMode> {
+        @Override
+        public CoordinationMode convert(String value) {
+            return switch (value.toLowerCase(Locale.ROOT)) {
+                case "synchronized", "sync" -> CoordinationMode.SYNCHRONIZED;
+                case "sequential", "seq" -> CoordinationMode.SEQUENTIAL;
+                default -> throw new CommandLine.TypeConversionException(
+                        "expected synchronized or sequential, got '" + value + "'");
+            };
+        }
+    }
+}

@@ -1,0 +1,39 @@
+package org.smas.coach;
+
+import java.util.List;
+import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.TeamStrategy;
+
+/**
+ * What the coach decided on one frame: instructions for some players (at most one each, in id order) and
+ * perhaps a team strategy, plus what caused them (for counting).
+ *
+ * @param players  player instructions, empty when none
+ * @param team     team strategy to announce, or {@code null}
+ * @param swap     the goalie swap made this frame, or {@code null}
+ * @param pass     the pass planned this frame, or {@code null}
+ */
+public record Decision(List<PlayerInstruction> players, TeamStrategy team, GoalieSwap.Swap swap,
+                       PassPlanner.PassPlan pass) {
+
+    /** Nothing to say. */
+    public static final Decision NONE = new Decision(List.of(), null, null, null);
+
+    public Decision {
+        players = List.copyOf(players);
+    }
+
+    public boolean isEmpty() {
+        return players.isEmpty() && team == null;
+    }
+
+    /** The instruction for this robot, or {@code null}. */
+    public PlayerInstruction forRobot(int robotId) {
+        for (PlayerInstruction p : players) {
+            if (p.robotId() == robotId) {
+                return p;
+            }
+        }
+        return null;
+    }
+}

@@ -1,0 +1,209 @@
+package org.smas.coach;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.IntPredicate;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.GameState;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.Strategy;
+import org.smas.protocol.TeamStrategy;
+import org.smas.protocol.VisionFrame;
+
+/**
+ * What the coach does with one vision frame (SPEC §4), free of sockets: update the world model, run the
+ * goalie swap and the pass pattern matching while the game runs, close finished passes, refresh stale
+ * players, and collect the resulting instructions. Runs on the coach's decision thread only, apart from
+ * {@link #welcome(int)} and the read-only {@link #currentStrategy(int)}.
+ *
+ * <p>Synchronized mode instructs a player only when a decision concerns it (plus the periodic refresh);
+ * sequential mode instructs every permitted player on every frame. An instruction always carries the
+ * player's <em>current</em> instruction: pass/catch while a pass is on, else its standing role.
+ */
+public final class DecisionCycle {
+
+    private final WorldModel world;
+    private final RoleBook roles;
+    private final GoalieSwap goalieSwap;
+    private final PassPlanner planner = new PassPlanner();
+    private final RoleRefresh refresh;
+    private final ActivePass pass;
+    private final CoordinationMode mode;
+    private final AtomicInteger newcomers = new AtomicInteger();
+    private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
+    private volatile long frame;
+    private volatile long swaps;
+    private volatile long passesPlanned;
+    private volatile long passesEnded;
+
+    public DecisionCycle(CoachConfig config) {
+        this.world = new WorldModel(config.side());
+        this.roles = new RoleBook(config.side());
+        this.goalieSwap = new GoalieSwap(config.hysteresisRadii());
+        this.refresh = new RoleRefresh(config.side());
+        this.pass = new ActivePass(config.passTimeoutFrames(), config.passCooldownFrames());
+        this.mode = config.mode();
+    }
+
+    public WorldModel world() {
+        return world;
+    }
+
+    public RoleBook roles() {
+        return roles;
+    }
+
+    /** A robot just got a permit: it hears its current instruction on the next frame. Any thread. */
+    public void welcome(int robotId) {
+        int bit = 1 << world.ourSlot(robotId);
+        newcomers.getAndUpdate(m -> m | bit);
+    }
+
+    /** Takes in a frame and decides. */
+    public Decision onFrame(VisionFrame frame, IntPredicate permitted) {
+        world.update(frame);
+        return decide(permitted);
+    }
+
+    /** Decides on the world model as it stands (one call per frame). */
+    public Decision decide(IntPredicate permitted) {
+        long n = frame++;
+        java.util.Arrays.fill(chosen, false);
+        TeamStrategy team = null;
+        GameState state = world.state();
+        boolean running = state == null || state == GameState.RUNNING;
+
+        GoalieSwap.Swap swap = null;
+        if (running) {
+            swap = goalieSwap.decide(world, roles, permitted);
+            if (swap != null) {
+                swaps++;
+                if (pass.involves(swap.newGoalie()) || pass.involves(swap.oldGoalie())) {
+                    team = endPass(n);
+                }
+                choose(swap.newGoalie());
+                choose(swap.oldGoalie());
+            }
+        }
+        if (pass.isActive() && (!running || pass.isOver(world, n, permitted))) {
+            team = endPass(n);
+        }
+        PassPlanner.PassPlan planned = null;
+        if (running && pass.mayPlan(n)) {
+            planned = planner.plan(world, permitted);
+            if (planned != null) {
+                passesPlanned++;
+                pass.start(planned, n);
+                choose(planned.passer());
+                choose(planned.receiver());
+                team = teamStrategy();
+            }
+        }
+        int welcomed = newcomers.getAndSet(0);
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            if ((welcomed & (1 << s)) != 0) {
+                chosen[s] = true;
+            }
+        }
+        if (mode == CoordinationMode.SEQUENTIAL) {
+            for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+                chosen[s] |= permitted.test(world.ourId(s));
+            }
+            team = teamStrategy();
+        } else if (refresh.isRefreshFrame(n)) {
+            for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+                int id = world.ourId(s);
+                if (!chosen[s] && permitted.test(id) && refresh.isStale(id, n)) {
+                    chosen[s] = true;
+                    team = teamStrategy();
+                }
+            }
+        }
+        if (welcomed != 0 && team == null) {
+            team = teamStrategy();
+        }
+        return collect(n, permitted, team, swap, planned);
+    }
+
+    /** Only robots with a live permit get an entry: nobody else would hear it. */
+    private Decision collect(long n, IntPredicate permitted, TeamStrategy team, GoalieSwap.Swap swap,
+                             PassPlanner.PassPlan planned) {
+        List<PlayerInstruction> players = null;
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int id = world.ourId(s);
+            if (chosen[s] && permitted.test(id)) {
+                if (players == null) {
+                    players = new ArrayList<>(ObjectIds.TEAM_SIZE);
+                }
+                players.add(new PlayerInstruction(id, currentStrategy(id), currentObject(id)));
+                refresh.noteInstructed(id, n);
+            }
+        }
+        if (players == null && team == null && swap == null && planned == null) {
+            return Decision.NONE;
+        }
+        return new Decision(players == null ? List.of() : players, team, swap, planned);
+    }
+
+    private TeamStrategy endPass(long n) {
+        choose(pass.passer());
+        choose(pass.receiver());
+        pass.end(n);
+        passesEnded++;
+        return new TeamStrategy(Strategy.TEAM_NONE, 0);
+    }
+
+    private void choose(int robotId) {
+        chosen[world.ourSlot(robotId)] = true;
+    }
+
+    private TeamStrategy teamStrategy() {
+        return pass.isActive()
+                ? new TeamStrategy(Strategy.TEAM_ASSIST, pass.receiver())
+                : new TeamStrategy(Strategy.TEAM_NONE, 0);
+    }
+
+    /** The strategy a player is currently told: pass/catch during a pass, else its standing role. */
+    public int currentStrategy(int robotId) {
+        if (pass.isActive()) {
+            if (robotId == pass.passer()) {
+                return Strategy.PASS;
+            }
+            if (robotId == pass.receiver()) {
+                return Strategy.CATCH_PASS;
+            }
+        }
+        return roles.role(robotId);
+    }
+
+    private int currentObject(int robotId) {
+        if (pass.isActive()) {
+            if (robotId == pass.passer()) {
+                return pass.receiver();
+            }
+            if (robotId == pass.receiver()) {
+                return pass.passer();
+            }
+        }
+        return roles.object(robotId);
+    }
+
+    /** Frames decided so far. */
+    public long frames() {
+        return frame;
+    }
+
+    public long swaps() {
+        return swaps;
+    }
+
+    public long passesPlanned() {
+        return passesPlanned;
+    }
+
+    public long passesEnded() {
+        return passesEnded;
+    }
+}

@@ -1,0 +1,78 @@
+package org.smas.coach;
+
+import java.util.function.IntPredicate;
+import org.smas.geom.Field;
+import org.smas.protocol.ObjectIds;
+
+/**
+ * Passive goalie assignment (SPEC §4 step 2): the teammate nearest the centre of our goal should be the
+ * goalie. When it is not, it swaps standing roles with the current goalie: the new goalie becomes goalie
+ * of area 0, the old goalie takes the role the new one had.
+ *
+ * <p>The design swaps as soon as the goalie's distance D<sub>g</sub> exceeds the nearest teammate's
+ * D<sub>n</sub>. Two robots at nearly equal distance would then swap back and forth, so a hysteresis
+ * margin is added: swap only when D<sub>g</sub> &gt; D<sub>n</sub> + margin. A margin of 0 is exactly the
+ * design. A goalie that is not eligible (no live permit) or not seen counts as infinitely far.
+ */
+public final class GoalieSwap {
+
+    /** Default margin: half a robot radius. */
+    public static final double DEFAULT_MARGIN_RADII = 0.5;
+
+    /** One swap: {@code newGoalie} is now goalie, {@code oldGoalie} took {@code oldGoalieRole}/{@code oldGoalieObject}. */
+    public record Swap(int newGoalie, int oldGoalie, int oldGoalieRole, int oldGoalieObject) {
+    }
+
+    private final double margin;
+
+    /** @param marginRadii hysteresis margin in robot radii, ≥ 0 */
+    public GoalieSwap(double marginRadii) {
+        if (!(marginRadii >= 0) || Double.isInfinite(marginRadii)) {
+            throw new IllegalArgumentException("hysteresis margin must be a finite number ≥ 0, got " + marginRadii);
+        }
+        this.margin = marginRadii * Field.ROBOT_RADIUS;
+    }
+
+    /** Margin in field units. */
+    public double margin() {
+        return margin;
+    }
+
+    /**
+     * Checks this frame and, when a swap is due, makes it in {@code roles}.
+     *
+     * @param eligible which of our robot ids may be goalie (e.g. those with a live permit)
+     * @return the swap made, or {@code null}
+     */
+    public Swap decide(WorldModel world, RoleBook roles, IntPredicate eligible) {
+        int goalie = roles.goalie();
+        if (goalie < 0) {
+            return null;
+        }
+        int nearest = -1;
+        double nearestD = Double.POSITIVE_INFINITY;
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int id = world.ourId(s);
+            if (world.ourKnown(s) && eligible.test(id)) {
+                double d = world.ourDistanceToOwnGoal(s);
+                if (d < nearestD) {
+                    nearestD = d;
+                    nearest = id;
+                }
+            }
+        }
+        if (nearest < 0 || nearest == goalie) {
+            return null;
+        }
+        int gs = world.ourSlot(goalie);
+        double goalieD = world.ourKnown(gs) && eligible.test(goalie)
+                ? world.ourDistanceToOwnGoal(gs) : Double.POSITIVE_INFINITY;
+        if (!(goalieD > nearestD + margin)) {
+            return null;
+        }
+        int takenRole = roles.role(nearest);
+        int takenObject = roles.object(nearest);
+        roles.swap(nearest, goalie);
+        return new Swap(nearest, goalie, takenRole, takenObject);
+    }
+}

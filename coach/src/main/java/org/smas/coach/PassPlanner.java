@@ -1,0 +1,85 @@
+package org.smas.coach;
+
+import java.util.function.IntPredicate;
+import org.smas.geom.Field;
+import org.smas.protocol.ObjectIds;
+
+/**
+ * Pass pattern matching (SPEC §4 step 3), in team-relative coordinates (we attack +x):
+ * <ol>
+ *   <li>only when we control the ball; the carrier is our robot nearest the ball;</li>
+ *   <li>candidates are the other teammates ahead of the ball (x &gt; ball.x), taken in id order;</li>
+ *   <li>the first candidate with a <em>good position</em> — no opponent in the triangle (candidate, their
+ *       upper post, their lower post) — and a <em>clear passing area</em> — no opponent in the triangle
+ *       (ball, candidate, P) — is the receiver.</li>
+ * </ol>
+ * P is a post of their goal: when the candidate is outside the triangle (ball, upper post, lower post), P is
+ * the upper post if the candidate is above the ball (y &gt; ball.y), else the lower post; when inside, the
+ * other way round. Triangles use {@link PointInTriangle} (closed; degenerate ones hold nothing).
+ */
+public final class PassPlanner {
+
+    /** A planned pass from {@code passer} to {@code receiver} (wire ids). */
+    public record PassPlan(int passer, int receiver) {
+    }
+
+    private static final double GOAL_X = Field.HALF_LENGTH;
+    private static final double UPPER_Y = Field.GOAL_HALF_WIDTH;
+    private static final double LOWER_Y = -Field.GOAL_HALF_WIDTH;
+
+    /**
+     * @param eligible which of our robot ids may take part (e.g. those with a live permit)
+     * @return the pass to make, or {@code null}
+     */
+    public PassPlan plan(WorldModel world, IntPredicate eligible) {
+        if (!world.weControlBall()) {
+            return null;
+        }
+        int carrierSlot = world.ourNearestToBall();
+        int carrier = world.ourId(carrierSlot);
+        if (!eligible.test(carrier)) {
+            return null;
+        }
+        double bx = world.ballX(), by = world.ballY();
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int id = world.ourId(s);
+            if (s == carrierSlot || !world.ourKnown(s) || !eligible.test(id)) {
+                continue;
+            }
+            double cx = world.ourX(s), cy = world.ourY(s);
+            if (cx > bx && goodPosition(world, cx, cy) && clearPassingArea(world, bx, by, cx, cy)) {
+                return new PassPlan(carrier, id);
+            }
+        }
+        return null;
+    }
+
+    /** No opponent inside the triangle (candidate, their upper post, their lower post). */
+    static boolean goodPosition(WorldModel world, double cx, double cy) {
+        return !anyOpponentIn(world, cx, cy, GOAL_X, UPPER_Y, GOAL_X, LOWER_Y);
+    }
+
+    /** No opponent inside the triangle (ball, candidate, P), P chosen by the design's rule. */
+    static boolean clearPassingArea(WorldModel world, double bx, double by, double cx, double cy) {
+        double py = passPostY(bx, by, cx, cy);
+        return !anyOpponentIn(world, bx, by, cx, cy, GOAL_X, py);
+    }
+
+    /** The y of post P (at x = their goal line) for a pass from the ball to a candidate. */
+    static double passPostY(double bx, double by, double cx, double cy) {
+        boolean inside = PointInTriangle.contains(bx, by, GOAL_X, UPPER_Y, GOAL_X, LOWER_Y, cx, cy);
+        boolean above = cy > by;
+        return above != inside ? UPPER_Y : LOWER_Y;
+    }
+
+    private static boolean anyOpponentIn(WorldModel world, double ax, double ay, double bx, double by,
+                                         double cx, double cy) {
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            if (world.theirKnown(s)
+                    && PointInTriangle.contains(ax, ay, bx, by, cx, cy, world.theirX(s), world.theirY(s))) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

@@ -1,0 +1,82 @@
+package org.smas.coach;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Endpoint;
+import org.smas.protocol.Side;
+import picocli.CommandLine;
+
+class CoachMainTest {
+
+    private final StringWriter err = new StringWriter();
+    private final StringWriter out = new StringWriter();
+
+    private int run(String... args) {
+        CommandLine cl = CoachMain.commandLine();
+        cl.setErr(new PrintWriter(err, true));
+        cl.setOut(new PrintWriter(out, true));
+        return cl.execute(args);
+    }
+
+    @ParameterizedTest
+    @CsvSource(delimiter = '|', value = {
+            "--team|north|expected west or east",
+            "--mode|chaotic|expected synchronized or sequential",
+            "--vision|localhost|expected HOST:PORT",
+            "--sim|host:99999|port out of range",
+            "--port|70000|port must be 0..65535",
+            "--port|x|'x' is not an int",
+            "--hysteresis|-1|hysteresis must be a finite number",
+            "--grace-ms|-5|grace period must be",
+            "--pass-timeout-frames|0|pass timeout must be"})
+    void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
+        assertThat(run(option, value)).isEqualTo(2);
+        assertThat(err.toString()).contains(message);
+    }
+
+    @Test
+    void unknownOptionIsAUsageError() {
+        assertThat(run("--frobnicate")).isEqualTo(2);
+        assertThat(err.toString()).contains("Unknown option");
+    }
+
+    @Test
+    void helpListsTheOptions() {
+        assertThat(run("--help")).isZero();
+        assertThat(out.toString()).contains("--port", "--bind", "--vision", "--sim", "--team", "--mode",
+                "--hysteresis", "--grace-ms", "--secret", "--advertise-host");
+    }
+
+    @Test
+    void optionsBecomeTheConfiguration() {
+        CoachMain main = new CoachMain();
+        new CommandLine(main).parseArgs("--port", "0", "--bind", "0.0.0.0", "--vision", "10.0.0.5:41001",
+                "--sim", "10.0.0.5:41002", "--team", "EAST", "--mode", "sequential", "--hysteresis", "0",
+                "--grace-ms", "500", "--secret", "s", "--advertise-host", "10.0.0.9");
+        CoachConfig c = main.config();
+        assertThat(c.port()).isZero();
+        assertThat(c.bindHost()).isEqualTo("0.0.0.0");
+        assertThat(c.vision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
+        assertThat(c.side()).isEqualTo(Side.EAST);
+        assertThat(c.mode()).isEqualTo(CoordinationMode.SEQUENTIAL);
+        assertThat(c.hysteresisRadii()).isZero();
+        assertThat(c.graceMillis()).isEqualTo(500);
+        assertThat(c.secret()).isEqualTo("s");
+        // not a loopback host: passed on as given
+        assertThat(c.advertisedVision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
+    }
+
+    @Test
+    void advertiseHostReplacesLoopbackEndpoints() {
+        CoachConfig c = CoachConfig.builder().advertiseHost("192.168.0.7").build();
+        assertThat(c.advertisedVision()).isEqualTo(new Endpoint("192.168.0.7", 40001));
+        assertThat(c.advertisedSim()).isEqualTo(new Endpoint("192.168.0.7", 40002));
+        assertThat(CoachConfig.builder().build().advertisedVision()).isEqualTo(CoachConfig.DEFAULT_VISION);
+    }
+}

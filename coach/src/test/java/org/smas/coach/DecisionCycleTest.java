@@ -1,0 +1,152 @@
+package org.smas.coach;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.IntPredicate;
+import org.junit.jupiter.api.Test;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.GameState;
+import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.Strategy;
+import org.smas.protocol.TeamStrategy;
+import org.smas.protocol.VisionFrame;
+
+class DecisionCycleTest {
+
+    private static final IntPredicate ALL = id -> true;
+
+    /** Carrier 6 on the ball, 7 free ahead, goalie 10 at home, an opponent far behind. */
+    private static Frames passSituation() {
+        return Frames.frame().ball(0, 0).robot(6, -0.05, 0).robot(7, 0.6, 0.3).robot(10, -1.3, 0)
+                .robot(11, -1.0, 0.6);
+    }
+
+    @Test
+    void plannedPassInstructsPasserReceiverAndTeam() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        Decision d = cycle.onFrame(passSituation().tag(1), ALL);
+        assertThat(d.pass()).isEqualTo(new PassPlanner.PassPlan(6, 7));
+        assertThat(d.players()).containsExactly(
+                new PlayerInstruction(6, Strategy.PASS, 7),
+                new PlayerInstruction(7, Strategy.CATCH_PASS, 6));
+        assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_ASSIST, 7));
+        assertThat(cycle.passesPlanned()).isEqualTo(1);
+    }
+
+    @Test
+    void noSecondPassWhileOneIsOnAndRolesReturnWhenReceived() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        cycle.onFrame(passSituation().tag(1), ALL);
+        for (int t = 2; t <= 30; t++) {
+            Decision d = cycle.onFrame(passSituation().tag(t), ALL);
+            assertThat(d.pass()).isNull();
+        }
+        assertThat(cycle.passesPlanned()).isEqualTo(1);
+        // the ball reaches the receiver
+        Decision done = cycle.onFrame(Frames.frame().ball(0.58, 0.3).robot(6, -0.05, 0).robot(7, 0.6, 0.3)
+                .robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(31), ALL);
+        assertThat(done.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+        assertThat(done.forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.OFFSIDE, 0));
+        assertThat(done.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
+        assertThat(cycle.passesEnded()).isEqualTo(1);
+    }
+
+    @Test
+    void passIsGivenUpAfterTheTimeoutAndTheCoolDownKeepsThePlannerQuiet() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().passTimeoutFrames(10)
+                .passCooldownFrames(5).build());
+        List<Integer> planned = new ArrayList<>();
+        List<Integer> ended = new ArrayList<>();
+        long endedBefore = 0;
+        for (int n = 0; n < 40; n++) {
+            Decision d = cycle.onFrame(passSituation().tag(n + 1), ALL);
+            if (d.pass() != null) {
+                planned.add(n);
+            }
+            if (cycle.passesEnded() > endedBefore) {
+                ended.add(n);
+                endedBefore = cycle.passesEnded();
+                assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+            }
+        }
+        // planned on 0, ended on 10, quiet until 15, planned again on 15, ended 25, planned 30, ended ...
+        assertThat(planned).containsExactly(0, 15, 30);
+        assertThat(ended).containsExactly(10, 25);
+    }
+
+    @Test
+    void refreshResendsRolesOnFrame2AndEvery9FramesToPlayersWithoutFreshInstructions() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        List<Integer> refreshed = new ArrayList<>();
+        for (int n = 0; n < 30; n++) {
+            Decision d = cycle.onFrame(Frames.frame().tag(n + 1), id -> id == 8);
+            if (!d.isEmpty()) {
+                assertThat(d.players()).containsExactly(new PlayerInstruction(8, Strategy.DRIVE_BALL, 0));
+                refreshed.add(n);
+            }
+        }
+        assertThat(refreshed).containsExactly(2, 11, 20, 29);
+    }
+
+    @Test
+    void freshlyInstructedPlayersAreNotRefreshed() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        Decision first = cycle.onFrame(passSituation().tag(1), ALL);  // 6 and 7 instructed on frame 0
+        assertThat(first.pass()).isNotNull();
+        cycle.onFrame(passSituation().tag(2), ALL);
+        Decision refresh = cycle.onFrame(passSituation().tag(3), ALL); // frame 2
+        assertThat(refresh.players()).extracting(PlayerInstruction::robotId).containsExactly(8, 9, 10);
+        // a refresh re-sends the current instruction, the team strategy of the pass included
+        assertThat(refresh.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_ASSIST, 7));
+    }
+
+    @Test
+    void sequentialModeInstructsEveryPermittedPlayerOnEveryFrame() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().mode(CoordinationMode.SEQUENTIAL).build());
+        IntPredicate permitted = id -> id != 9;
+        for (int n = 0; n < 12; n++) {
+            Decision d = cycle.onFrame(passSituation().tag(n + 1), permitted);
+            assertThat(d.players()).extracting(PlayerInstruction::robotId).containsExactly(6, 7, 8, 10);
+            assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.PASS, 7));
+            assertThat(d.forRobot(8)).isEqualTo(new PlayerInstruction(8, Strategy.DRIVE_BALL, 0));
+            assertThat(d.forRobot(10)).isEqualTo(new PlayerInstruction(10, Strategy.GOALIE, 0));
+            assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_ASSIST, 7));
+        }
+    }
+
+    @Test
+    void noPatternsWhileTheGameIsNotRunning() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().hysteresisRadii(0).build());
+        VisionFrame waiting = passSituation().robot(8, -1.35, 0).state(GameState.WAITING).tag(1);
+        Decision d = cycle.onFrame(waiting, ALL);
+        assertThat(d.pass()).isNull();
+        assertThat(d.swap()).isNull();
+        assertThat(d.isEmpty()).isTrue();
+        // once running, robot 8 nearer the goal than goalie 10 takes over and the pass is planned
+        Decision running = cycle.onFrame(passSituation().robot(8, -1.35, 0).tag(2), ALL);
+        assertThat(running.swap()).isEqualTo(new GoalieSwap.Swap(8, 10, Strategy.DRIVE_BALL, 0));
+        assertThat(running.pass()).isEqualTo(new PassPlanner.PassPlan(6, 7));
+    }
+
+    @Test
+    void welcomedRobotHearsItsRoleOnTheNextFrame() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        assertThat(cycle.onFrame(Frames.frame().tag(1), ALL).isEmpty()).isTrue();
+        cycle.welcome(9);
+        Decision d = cycle.onFrame(Frames.frame().tag(2), ALL);
+        assertThat(d.players()).containsExactly(new PlayerInstruction(9, Strategy.CENTER, 0));
+        assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
+    }
+
+    @Test
+    void passEndsWhenAParticipantLosesItsPermit() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        cycle.onFrame(passSituation().tag(1), ALL);
+        Decision d = cycle.onFrame(passSituation().tag(2), id -> id != 7);
+        assertThat(cycle.passesEnded()).isEqualTo(1);
+        assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+        assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
+    }
+}

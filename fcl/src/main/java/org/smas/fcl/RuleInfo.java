@@ -1,0 +1,13 @@
+package org.smas.fcl;
+
+/**
+ * A rule as written: its rule block, its label ({@code RULE 3}), its source text
+ * (normalised), its weight and its line in the file.
+ */
+public record RuleInfo(String block, String label, String text, double weight, int line) {
+
+    /** e.g. {@code No1_3}, the naming of jFuzzyLogic's degree-of-support dumps. */
+    public String qualifiedName() {
+        return block + "_" + label;
+    }
+}

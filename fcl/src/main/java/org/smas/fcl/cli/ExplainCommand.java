@@ -1,0 +1,81 @@
+package org.smas.fcl.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+
+import org.smas.fcl.CogMode;
+import org.smas.fcl.FclException;
+import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.FuzzyEvaluator;
+import org.smas.fcl.FuzzySystem;
+import org.smas.fcl.InputVariable;
+import org.smas.fcl.RuleInfo;
+import org.smas.fcl.Term;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** Prints every term's membership, every rule's degree of support and the outputs. */
+@Command(name = "explain", mixinStandardHelpOptions = true,
+        description = "Evaluate once and print each input term's membership, each rule's degree of support and "
+                + "the outputs.")
+final class ExplainCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    CommandLine.Model.CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "the FCL file")
+    Path file;
+
+    @Parameters(index = "1..*", paramLabel = "name=value", description = "input values")
+    List<String> assignments = new ArrayList<>();
+
+    @Option(names = "--block", paramLabel = "NAME", description = "function block (default: the first)")
+    String block;
+
+    @Option(names = "--mode", paramLabel = "MODE", description = "COG mode: exact (default) or jfl")
+    CogMode mode = CogMode.EXACT;
+
+    @Override
+    public Integer call() {
+        CommandLine cmd = spec.commandLine();
+        FunctionBlock fb;
+        try {
+            FuzzySystem system = LoadedBlock.system(cmd, file);
+            fb = LoadedBlock.block(cmd, system, block);
+        } catch (FclException e) {
+            cmd.getErr().println("error: " + e.getMessage());
+            cmd.getErr().flush();
+            return 1;
+        }
+        InputAssignments inputs = InputAssignments.parse(cmd, fb, assignments);
+        FuzzyEvaluator e = fb.newEvaluator(mode);
+        inputs.applyTo(e);
+        e.evaluate();
+        PrintWriter out = cmd.getOut();
+        out.println("FUNCTION_BLOCK " + fb.name());
+        for (int i = 0; i < fb.inputs().size(); i++) {
+            InputVariable v = fb.inputs().get(i);
+            StringBuilder sb = new StringBuilder("  " + v.name() + " = " + e.input(i) + ":");
+            for (Term t : v.terms()) {
+                sb.append(' ').append(t.name()).append('=').append(t.membership().degree(e.input(i)));
+            }
+            out.println(sb);
+        }
+        List<RuleInfo> rules = fb.rules();
+        for (int r = 0; r < rules.size(); r++) {
+            RuleInfo info = rules.get(r);
+            double d = e.ruleDegree(r);
+            out.println((d > 0 ? "* " : "  ") + info.block() + " RULE " + info.label() + " : " + d + "   " + info.text());
+        }
+        for (int o = 0; o < fb.outputs().size(); o++) {
+            out.println(fb.outputs().get(o).name() + "=" + e.output(o));
+        }
+        out.flush();
+        return 0;
+    }
+}

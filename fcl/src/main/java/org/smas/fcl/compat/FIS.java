@@ -1,0 +1,93 @@
+package org.smas.fcl.compat;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+import org.smas.fcl.CogMode;
+import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.FuzzySystem;
+
+/**
+ * A facade shaped like jFuzzyLogic's {@code FIS}, for code written against it:
+ * <pre>
+ * FIS fis = FIS.load("fcl/ballPassing.fcl");
+ * fis.setVariable("distance", 4.0);
+ * fis.setVariable("angle", 30.0);
+ * fis.evaluate();
+ * double turn = fis.getVariable("turn").getValue();
+ * </pre>
+ * A FIS holds evaluation state: use one per thread. Unlike jFuzzyLogic, a bad file throws an
+ * {@link org.smas.fcl.FclException} instead of returning null. The shared, immutable model is
+ * {@link #system()}.
+ */
+public final class FIS {
+    private final FuzzySystem system;
+    private final CogMode mode;
+    private final Map<String, FisBlock> blocks = new LinkedHashMap<>();
+
+    private FIS(FuzzySystem system, CogMode mode) {
+        this.system = system;
+        this.mode = mode;
+    }
+
+    /** Wraps an already loaded system (share the system, not the FIS, between threads). */
+    public static FIS of(FuzzySystem system, CogMode mode) {
+        return new FIS(system, mode);
+    }
+
+    /** Loads a file; when there is no such file, the classpath resource of that name. Exact COG. */
+    public static FIS load(String fileName) {
+        return load(fileName, CogMode.EXACT);
+    }
+
+    /** jFuzzyLogic's signature; {@code verbose} is ignored (errors always throw). */
+    public static FIS load(String fileName, boolean verbose) {
+        return load(fileName);
+    }
+
+    public static FIS load(String fileName, CogMode mode) {
+        Path p = Path.of(fileName);
+        FuzzySystem s = java.nio.file.Files.exists(p) ? FuzzySystem.load(p) : FuzzySystem.fromResource(fileName);
+        return new FIS(s, mode);
+    }
+
+    public static FIS load(Path path, CogMode mode) {
+        return new FIS(FuzzySystem.load(path), mode);
+    }
+
+    /** Parses FCL text, as jFuzzyLogic's {@code createFromString}. */
+    public static FIS createFromString(String fcl, boolean verbose) {
+        return new FIS(FuzzySystem.parse(fcl, "<string>"), CogMode.EXACT);
+    }
+
+    public FuzzySystem system() {
+        return system;
+    }
+
+    /** The named block; null or an empty name gives the first block (as in jFuzzyLogic). */
+    public FisBlock getFunctionBlock(String name) {
+        FunctionBlock b = name == null || name.isEmpty() ? system.firstBlock() : system.block(name);
+        return blocks.computeIfAbsent(b.name(), k -> new FisBlock(b.newEvaluator(mode)));
+    }
+
+    /** Sets an input of the first block. */
+    public void setVariable(String name, double value) {
+        getFunctionBlock(null).setVariable(name, value);
+    }
+
+    /** Evaluates the first block. */
+    public void evaluate() {
+        getFunctionBlock(null).evaluate();
+    }
+
+    /** A variable of the first block. */
+    public FisVariable getVariable(String name) {
+        return getFunctionBlock(null).getVariable(name);
+    }
+
+    @Override
+    public String toString() {
+        return "FIS " + system.fileName() + " " + system.blocks();
+    }
+}

@@ -1,0 +1,135 @@
+package org.smas.fcl.engine;
+
+import java.util.Arrays;
+
+import org.smas.fcl.Accumulation;
+import org.smas.fcl.DefuzzMethod;
+
+/**
+ * jFuzzyLogic's numeric defuzzification: the output set sampled at 1000 points
+ * {@code x = min, x += step}, COG = Σ x·μ / Σ μ in sample order. Terms are pre-sampled at compile
+ * time, so an evaluation only combines arrays; sums skip the all-zero ends, which adds only exact
+ * zeros. Mutable: one instance per evaluator and output.
+ */
+public final class SampledDefuzzifier {
+    private final OutputModel model;
+    private final Accumulation accumulation;
+    private final DefuzzMethod method;
+    private final double[] values = new double[OutputModel.SAMPLES];
+
+    public SampledDefuzzifier(OutputModel model) {
+        this.model = model;
+        this.accumulation = model.variable.accumulation();
+        this.method = model.variable.method();
+    }
+
+    /** The defuzzified value, or NaN when nothing fired (the caller applies DEFAULT). */
+    public double defuzzify(ActivatedSet set) {
+        if (method == DefuzzMethod.COGS) {
+            return Singletons.centroid(model, set, accumulation);
+        }
+        if (set.count == 0 || model.sampleX.length == 0) {
+            return Double.NaN;
+        }
+        final int n = OutputModel.SAMPLES;
+        int from = n;
+        int to = -1;
+        for (int e = 0; e < set.count; e++) {
+            int t = set.term[e];
+            from = Math.min(from, model.firstSample[t]);
+            to = Math.max(to, model.lastSample[t]);
+        }
+        if (to < from) {
+            return Double.NaN;
+        }
+        Arrays.fill(values, from, to + 1, 0.0);
+        final double[] samples = model.samples;
+        for (int e = 0; e < set.count; e++) {
+            int t = set.term[e];
+            int base = t * n;
+            double l = set.level[e];
+            boolean prod = set.prod[e];
+            int end = model.lastSample[t];
+            for (int i = model.firstSample[t]; i <= end; i++) {
+                double mu = samples[base + i];
+                double v = prod ? l * mu : Math.min(l, mu);
+                values[i] = accumulate(values[i], v);
+            }
+        }
+        switch (method) {
+            case COG:
+                return centreOfGravity(from, to);
+            case MM:
+                return meanOfMaxima(from, to);
+            case LM:
+            case RM:
+                return extremeMaximum(from, to, method == DefuzzMethod.LM);
+            default:
+                throw new IllegalStateException(method.name());
+        }
+    }
+
+    private double accumulate(double acc, double v) {
+        switch (accumulation) {
+            case MAX:
+                return Math.max(acc, v);
+            case SUM:
+                return acc + v;
+            default:
+                return Math.min(1, acc + v);
+        }
+    }
+
+    private double centreOfGravity(int from, int to) {
+        double sum = 0;
+        double weighted = 0;
+        final double[] xs = model.sampleX;
+        for (int i = from; i <= to; i++) {
+            sum += values[i];
+            weighted += xs[i] * values[i];
+        }
+        return sum > 0 ? weighted / sum : Double.NaN;
+    }
+
+    private double meanOfMaxima(int from, int to) {
+        double top = 0;
+        for (int i = from; i <= to; i++) {
+            top = Math.max(top, values[i]);
+        }
+        if (!(top > 0)) {
+            return Double.NaN;
+        }
+        double sumX = 0;
+        int count = 0;
+        for (int i = from; i <= to; i++) {
+            if (values[i] == top) {
+                sumX += model.lo + model.step * i;
+                count++;
+            }
+        }
+        return sumX / count;
+    }
+
+    private double extremeMaximum(int from, int to, boolean leftmost) {
+        double top = 0;
+        for (int i = from; i <= to; i++) {
+            top = Math.max(top, values[i]);
+        }
+        if (!(top > 0)) {
+            return Double.NaN;
+        }
+        if (leftmost) {
+            for (int i = from; i <= to; i++) {
+                if (values[i] == top) {
+                    return model.lo + model.step * i;
+                }
+            }
+        }
+        for (int i = to; i >= from; i--) {
+            if (values[i] == top) {
+                return model.lo + model.step * i;
+            }
+        }
+        return Double.NaN;
+    }
+}

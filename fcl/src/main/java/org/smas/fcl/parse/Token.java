@@ -1,0 +1,22 @@
+package org.smas.fcl.parse;
+
+/** One lexical token; {@code text} keeps the spelling of the file. */
+public record Token(Kind kind, String text, double number, SourcePos pos) {
+
+    public enum Kind { WORD, NUMBER, ASSIGN, COLON, SEMICOLON, LPAREN, RPAREN, COMMA, DOTS, END }
+
+    /** Case-insensitive keyword test (FCL keywords are not case sensitive). */
+    public boolean is(String keyword) {
+        return kind == Kind.WORD && text.equalsIgnoreCase(keyword);
+    }
+
+    /** How the token is named in an error message. */
+    public String describe() {
+        return switch (kind) {
+            case END -> "end of file";
+            case WORD -> "'" + text + "'";
+            case NUMBER -> "number " + text;
+            default -> "'" + text + "'";
+        };
+    }
+}

@@ -1,0 +1,138 @@
+package org.smas.rcs;
+
+import java.io.PrintStream;
+import java.net.InetAddress;
+import java.net.UnknownHostException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.atomic.AtomicBoolean;
+
+import org.smas.protocol.Endpoint;
+import org.smas.rcs.behaviour.FuzzyRules;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ParameterException;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code smas rcs --coach HOST:PORT}: one robot control system. Everything else (robot id, vision and
+ * simulator endpoints, coordination mode) comes with the control permit.
+ */
+@Command(name = "smas rcs", mixinStandardHelpOptions = true, version = "smas rcs 0.1.0",
+        description = {"Robot control system: asks the coach for a control permit, subscribes to vision and plays one"
+                + " robot until the match ends. Decision-time statistics are printed on exit."})
+public final class RcsMain implements Callable<Integer> {
+
+    @Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--coach", required = true, paramLabel = "HOST:PORT", converter = EndpointConverter.class,
+            description = "The coach's permit server.")
+    private Endpoint coach;
+
+    @Option(names = "--fcl-dir", paramLabel = "DIR",
+            description = "Directory with edited rule files (avoidCollision.fcl, ballPassing.fcl); missing files come"
+                    + " from the bundled set.")
+    private Path fclDir;
+
+    @Option(names = "--bind", paramLabel = "HOST", defaultValue = "0.0.0.0",
+            description = "Local address of the UDP socket for vision and actions (default: ${DEFAULT-VALUE}).")
+    private String bind;
+
+    @Option(names = "--name", paramLabel = "NAME", description = "Display name shown by the coach.")
+    private String name;
+
+    @Option(names = "--secret", paramLabel = "SECRET", description = "Team secret, when the coach asks for one.")
+    private String secret;
+
+    public static void main(String[] args) {
+        System.exit(run(args));
+    }
+
+    /** Runs the command line; returns the exit code (picocli: 2 for bad usage). */
+    public static int run(String... args) {
+        return new CommandLine(new RcsMain()).execute(args);
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        FuzzyRules rules = loadRules();
+        checkBind();
+        RcsConfig config = RcsConfig.defaults(coach).withBindHost(bind).withName(name != null ? name : defaultName())
+                .withSecret(secret).withFclDir(fclDir);
+        RobotControl rcs = RobotControl.start(config, rules);
+        AtomicBoolean printed = new AtomicBoolean();
+        PrintStream out = System.out;
+        Thread hook = new Thread(() -> {
+            rcs.close();
+            summary(rcs, printed, out);
+        }, "rcs-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        int code;
+        try {
+            code = rcs.finished().get();
+        } catch (ExecutionException e) {
+            code = 1;
+        }
+        rcs.close();
+        summary(rcs, printed, out);
+        try {
+            Runtime.getRuntime().removeShutdownHook(hook);
+        } catch (IllegalStateException e) {
+            // already shutting down
+        }
+        return code;
+    }
+
+    private static void summary(RobotControl rcs, AtomicBoolean printed, PrintStream out) {
+        if (printed.compareAndSet(false, true)) {
+            rcs.stats().print(out, rcs.label());
+            out.flush();
+        }
+    }
+
+    private FuzzyRules loadRules() {
+        if (fclDir == null) {
+            return FuzzyRules.bundled();
+        }
+        if (!Files.isDirectory(fclDir)) {
+            throw new ParameterException(spec.commandLine(), "--fcl-dir: not a directory: " + fclDir);
+        }
+        try {
+            return FuzzyRules.fromDirectory(fclDir);
+        } catch (IllegalArgumentException e) {
+            throw new ParameterException(spec.commandLine(), "--fcl-dir: " + e.getMessage());
+        }
+    }
+
+    private void checkBind() {
+        try {
+            InetAddress.getByName(bind);
+        } catch (UnknownHostException e) {
+            throw new ParameterException(spec.commandLine(), "--bind: unknown host '" + bind + "'");
+        }
+    }
+
+    private static String defaultName() {
+        return "rcs-" + ProcessHandle.current().pid();
+    }
+
+    /** {@code HOST:PORT} with a clear message. */
+    static final class EndpointConverter implements CommandLine.ITypeConverter<Endpoint> {
+        @Override
+        public Endpoint convert(String value) {
+            try {
+                Endpoint e = Endpoint.parse(value);
+                if (e.port() == 0) {
+                    throw new CommandLine.TypeConversionException("port 0 is not a coach port: '" + value + "'");
+                }
+                return e;
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+}

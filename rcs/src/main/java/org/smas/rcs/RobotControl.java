@@ -1,0 +1,219 @@
+package org.smas.rcs;
+
+import java.io.IOException;
+import java.net.InetSocketAddress;
+import java.time.Duration;
+import java.util.Objects;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.atomic.AtomicInteger;
+
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.smas.protocol.Channel;
+import org.smas.protocol.CoachInstruction;
+import org.smas.protocol.DeclineReason;
+import org.smas.protocol.Endpoint;
+import org.smas.protocol.PermitDecline;
+import org.smas.protocol.PermitGrant;
+import org.smas.protocol.RobotAction;
+import org.smas.rcs.behaviour.FuzzyRules;
+import org.smas.transport.UdpTransport;
+import org.smas.vision.VisionClient;
+import org.smas.vision.VisionClientOptions;
+
+/**
+ * A running robot control system (SPEC §1, RCS side): gets a control permit from the coach, subscribes to
+ * vision on a local UDP port, decides on every frame and sends the action to the simulator, until the match
+ * ends. Startable in-process (tests run several in one JVM).
+ */
+public final class RobotControl implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(RobotControl.class);
+    /** Exit code when the coach refuses for good (bad secret, malformed request). */
+    public static final int EXIT_REFUSED = 2;
+    /** After this many "id held" declines the RCS takes any free id. */
+    private static final int ID_HELD_RETRIES = 5;
+
+    private final RcsConfig config;
+    private final DecisionStats stats = new DecisionStats();
+    /** Send-only socket for actions. */
+    private final UdpTransport udp;
+    private volatile VisionClient vision;
+    private final DecisionLoop loop;
+    private final CoachLink coach;
+    private final CompletableFuture<Integer> finished = new CompletableFuture<>();
+    private final AtomicInteger idHeldDeclines = new AtomicInteger();
+
+    private volatile int robotId;
+    private volatile InetSocketAddress visionAddress;
+    private volatile InetSocketAddress simAddress;
+
+    private RobotControl(RcsConfig config, FuzzyRules rules) throws IOException {
+        this.config = config;
+        this.loop = new DecisionLoop(rules, this::sendAction, stats, config.answerTimeout(), id -> finish(0),
+                "rcs-decide");
+        this.udp = UdpTransport.bind(config.bindHost(), 0, null);
+        this.coach = new CoachLink(config, new Permits());
+    }
+
+    /** Starts an RCS: binds its UDP socket and begins connecting to the coach. */
+    public static RobotControl start(RcsConfig config, FuzzyRules rules) throws IOException {
+        Objects.requireNonNull(config, "config");
+        Objects.requireNonNull(rules, "rules");
+        RobotControl rcs = new RobotControl(config, rules);
+        rcs.loop.start();
+        rcs.coach.start();
+        return rcs;
+    }
+
+    /** Completes with the process exit code: 0 when the match ended, {@link #EXIT_REFUSED} when refused. */
+    public CompletableFuture<Integer> finished() {
+        return finished;
+    }
+
+    public DecisionStats stats() {
+        return stats;
+    }
+
+    /** The robot id of the permit, or 0 before the first grant. */
+    public int robotId() {
+        return robotId;
+    }
+
+    public boolean coachConnected() {
+        return coach.connected();
+    }
+
+    /** The local UDP port vision frames come to, or −1 before the first permit. */
+    public int visionPort() {
+        VisionClient v = vision;
+        return v == null ? -1 : v.localPort();
+    }
+
+    /** A short name for logs and the summary. */
+    public String label() {
+        return (config.name() != null ? config.name() : "rcs") + (robotId != 0 ? "#" + robotId : "");
+    }
+
+    private void sendAction(RobotAction action) {
+        InetSocketAddress to = simAddress;
+        if (to != null) {
+            udp.send(action, to);
+        }
+    }
+
+    /** (Re)subscribes to vision from a fresh local port; the client keeps the subscription alive. */
+    private synchronized void subscribe(InetSocketAddress to, int id) {
+        VisionClient old = vision;
+        vision = null;
+        if (old != null) {
+            old.close();
+        }
+        try {
+            VisionClientOptions options = VisionClientOptions.of(to, Channel.RCS, id)
+                    .withBind(config.bindHost(), 0)
+                    .withIntervals(config.resubscribeAfter(), config.resubscribeAfter().multipliedBy(3));
+            vision = VisionClient.start(options, loop::onFrame);
+        } catch (IOException e) {
+            LOG.error("{}: cannot open the vision port on {}: {}", label(), config.bindHost(), e.getMessage());
+            finish(1);
+        }
+    }
+
+    private void finish(int code) {
+        finished.complete(code);
+    }
+
+    /** Where to reach a service the coach named: a wildcard host means "on the coach's machine". */
+    private InetSocketAddress resolve(Endpoint e) {
+        String host = e.host();
+        if (host.equals("0.0.0.0") || host.equals("::") || host.equals("*")) {
+            host = config.coach().host();
+        }
+        return new InetSocketAddress(host, e.port());
+    }
+
+    @Override
+    public void close() {
+        synchronized (this) {
+            VisionClient v = vision;
+            vision = null;
+            if (v != null) {
+                v.close();
+            }
+        }
+        coach.close();
+        loop.stop();
+        try {
+            loop.join(Duration.ofSeconds(1));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        udp.close();
+        finished.complete(0);
+    }
+
+    /** Reactions to the coach link. */
+    private final class Permits implements CoachLink.Listener {
+        @Override
+        public void onGrant(PermitGrant grant) {
+            boolean first = robotId == 0;
+            boolean moved = robotId != 0 && robotId != grant.robotId();
+            robotId = grant.robotId();
+            idHeldDeclines.set(0);
+            InetSocketAddress vision = resolve(grant.vision());
+            simAddress = resolve(grant.sim());
+            boolean newVision = !vision.equals(visionAddress);
+            visionAddress = vision;
+            loop.onPermit(grant.robotId(), grant.mode());
+            loop.onCoachConnected(true);
+            if (first || moved) {
+                LOG.info("{}: permit for robot {} ({} side, {} mode); vision {}, simulator {}", label(),
+                        grant.robotId(), grant.side(), grant.mode(), vision, simAddress);
+            } else {
+                stats.reconnected();
+                LOG.info("{}: coach reconnected, robot {} kept", label(), grant.robotId());
+            }
+            if (newVision || first || moved) {
+                subscribe(vision, grant.robotId());
+            }
+        }
+
+        @Override
+        public boolean onDecline(PermitDecline decline) {
+            String why = decline.text() == null ? "" : " (" + decline.text() + ")";
+            switch (decline.reason()) {
+                case DeclineReason.BAD_SECRET, DeclineReason.MALFORMED -> {
+                    LOG.error("{}: the coach refused the permit, reason {}{}; giving up", label(), decline.reason(), why);
+                    finish(EXIT_REFUSED);
+                    return false;
+                }
+                case DeclineReason.ID_HELD -> {
+                    if (idHeldDeclines.incrementAndGet() >= ID_HELD_RETRIES) {
+                        LOG.warn("{}: robot id still held elsewhere{}; asking for any free id", label(), why);
+                        coach.wantId(0);
+                    }
+                    return true;
+                }
+                case DeclineReason.TEAM_FULL -> {
+                    LOG.warn("{}: team full{}; retrying", label(), why);
+                    return true;
+                }
+                default -> {
+                    LOG.warn("{}: permit declined, reason {}{}; retrying", label(), decline.reason(), why);
+                    return true;
+                }
+            }
+        }
+
+        @Override
+        public void onInstruction(CoachInstruction instruction) {
+            loop.onInstruction(instruction);
+        }
+
+        @Override
+        public void onLost() {
+            LOG.warn("{}: coach lost; playing on", label());
+            loop.onCoachConnected(false);
+        }
+    }
+}

@@ -1,0 +1,67 @@
+package org.smas.rcs.behaviour;
+
+import org.smas.geom.Field;
+import org.smas.geom.Vec2;
+
+/**
+ * Catch a pass (instruction {@code ID me 5 p}). When the order comes I predict the passer's path with the
+ * same fuzzy correction the passer uses ({@link PassAngleControl}, same inputs) and move to the nearest point of
+ * it (no nearer the ball than the passer's aim point), fixed for this order. Once the ball rolls my way I move to the nearest point of its actual line,
+ * and when it is close I drive into it so it sticks (dribbles) instead of bouncing off.
+ */
+final class CatchPass {
+    private static final double R = Field.ROBOT_RADIUS;
+    /** The ball counts as caught within this distance of my centre. */
+    static final double CAUGHT = 1.6 * R;
+    /** Ball speed above which its actual line is used instead of the prediction. */
+    static final double ROLLING = 0.15;
+    /** Distance at which I go straight at an incoming ball. */
+    static final double MEET = 0.25;
+
+    private final ObstacleAvoidance avoidance;
+    private final PassAngleControl passAngle;
+    /** Where the predicted path is met, fixed when the order comes: chasing a path that moves with me never ends. */
+    private Vec2 meetingPoint;
+
+    CatchPass(ObstacleAvoidance avoidance, PassAngleControl passAngle) {
+        this.avoidance = avoidance;
+        this.passAngle = passAngle;
+    }
+
+    /** A new catch order starts. */
+    void start() {
+        meetingPoint = null;
+    }
+
+    /** One frame of catching. Returns true once the ball is caught. */
+    boolean act(WorldView w, Move out) {
+        Vec2 toBall = w.ball();
+        if (toBall.r() < CAUGHT) {
+            out.set(toBall.t(), 0.5, false);
+            return true;
+        }
+        Vec2 ball = w.ballAbs();
+        Vec2 me = w.me();
+        Vec2 v = w.ballVelocity();
+        Vec2 fromBall = me.minus(ball);
+        Vec2 spot;
+        if (v.r() > ROLLING && v.dot(fromBall) > 0) {
+            if (toBall.r() < MEET) {
+                out.set(toBall.t(), 1, false);
+                return false;
+            }
+            Vec2 u = v.unit();
+            spot = ball.plus(u.times(fromBall.dot(u)));
+        } else {
+            if (meetingPoint == null) {
+                Vec2 u = Vec2.polar(1, passAngle.passBearing(w, ball, me));
+                double s = Math.max(PassAngleControl.AIM_FRACTION * fromBall.r(), fromBall.dot(u));
+                meetingPoint = ball.plus(u.times(s));
+            }
+            spot = meetingPoint;
+        }
+        Vec2 target = BallControl.clampToField(w, w.fromMe(spot));
+        avoidance.goTo(w, target, BallControl.arrivalSpeed(target.r()), out);
+        return false;
+    }
+}

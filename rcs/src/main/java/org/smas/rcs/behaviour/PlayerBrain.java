@@ -1,0 +1,145 @@
+package org.smas.rcs.behaviour;
+
+import java.util.Objects;
+
+import org.smas.protocol.CoachInstruction;
+import org.smas.protocol.GameState;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.Strategy;
+import org.smas.protocol.VisionFrame;
+
+/**
+ * The decision making of one robot: vision frame (+ the latest coach instructions) → {@link Command}.
+ * No sockets, no clocks, no randomness: the same brain runs in an RCS process and inside the simulator.
+ *
+ * <p>Priority each frame (SPEC §5): pass (if told) → catch pass (if told, for a limited number of frames) →
+ * assist (if told and able) → own role. A {@link TeamStyle#DMOD} brain ignores instructions and plays the
+ * role of its player number.
+ *
+ * <p>Not thread-safe: one thread drives a brain (its fuzzy evaluators are confined to it).
+ */
+public final class PlayerBrain {
+    private final int robotId;
+    private final TeamStyle style;
+    private final WorldView view;
+    private final Move move = new Move();
+    private final Orders orders;
+
+    private final Goalie goalie;
+    private final Backup backup;
+    private final Offside offside;
+    private final DriveBall driveBall;
+    private final Center center;
+    private final Pass pass;
+    private final CatchPass catchPass;
+    private final Assist assist;
+
+    private double lastHeading;
+
+    public PlayerBrain(int robotId, TeamStyle style, FuzzyRules rules) {
+        if (!ObjectIds.isRobot(robotId)) {
+            throw new IllegalArgumentException("not a robot id: " + robotId);
+        }
+        this.robotId = robotId;
+        this.style = Objects.requireNonNull(style, "style");
+        Objects.requireNonNull(rules, "rules");
+        this.view = new WorldView(robotId);
+        this.orders = new Orders(robotId);
+        ObstacleAvoidance avoidance = new ObstacleAvoidance(rules.avoidance());
+        PassAngleControl passAngle = new PassAngleControl(rules.passAngle());
+        BallControl ballControl = new BallControl(avoidance);
+        this.driveBall = new DriveBall(ballControl, style);
+        this.goalie = new Goalie(ballControl, avoidance);
+        this.backup = new Backup(driveBall, avoidance);
+        this.offside = new Offside(avoidance);
+        this.center = new Center(driveBall, avoidance);
+        this.pass = new Pass(ballControl, passAngle);
+        this.catchPass = new CatchPass(avoidance, passAngle);
+        this.assist = new Assist(avoidance);
+        this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
+    }
+
+    public int robotId() {
+        return robotId;
+    }
+
+    public TeamStyle style() {
+        return style;
+    }
+
+    /** Takes the parts of a coach instruction that concern this robot (ignored by the DMOD style). */
+    public void instruct(CoachInstruction instruction) {
+        if (!style.followsCoach() || instruction == null) {
+            return;
+        }
+        switch (orders.apply(instruction)) {
+            case PASS -> pass.start();
+            case CATCH -> catchPass.start();
+            default -> {
+            }
+        }
+    }
+
+    /** Decides this frame's command. Stands still when the game is not running or I am not in the frame. */
+    public Command decide(VisionFrame frame) {
+        orders.tick();
+        if (!view.update(frame)) {
+            return Command.stop(lastHeading);
+        }
+        lastHeading = view.toFieldHeading(view.heading());
+        GameState state = frame.state();
+        if (state != null && state != GameState.RUNNING) {
+            return Command.stop(lastHeading);
+        }
+        if (style.followsCoach()) {
+            playCoached();
+        } else {
+            playRole(Strategy.initialRole(robotId));
+        }
+        return new Command(view.toFieldHeading(move.heading), move.speed, move.kick);
+    }
+
+    private void playCoached() {
+        if (orders.passing()) {
+            if (!pass.act(view, orders.passTo(), move)) {
+                return;
+            }
+            orders.passDone();
+        }
+        if (orders.catching()) {
+            if (catchPass.act(view, move)) {
+                orders.catchDone();
+            }
+            return;
+        }
+        if (orders.assisting() && assist.act(view, orders.assistOf(), orders.role() == Strategy.GOALIE, move)) {
+            return;
+        }
+        playRole(orders.role());
+    }
+
+    private void playRole(int role) {
+        switch (role) {
+            case Strategy.GOALIE -> goalie.act(view, move);
+            case Strategy.BACKUP -> backup.act(view, move);
+            case Strategy.OFFSIDE -> offside.act(view, move);
+            case Strategy.DRIVE_BALL -> driveBall.act(view, move);
+            default -> center.act(view, move);
+        }
+    }
+
+    /** The active player strategy code ({@link Strategy}): pass or catch while told, else the standing role. */
+    public int currentRole() {
+        return style.followsCoach() ? orders.current() : Strategy.initialRole(robotId);
+    }
+
+    /** The teammate this robot assists (team strategy assist), or 0. */
+    public int assisting() {
+        return style.followsCoach() && orders.assisting() ? orders.assistOf() : 0;
+    }
+
+    /** This brain's current world view (for tests and tools; refilled by every {@link #decide}). */
+    WorldView view() {
+        return view;
+    }
+}

@@ -1,0 +1,467 @@
+package org.smas.sim;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.concurrent.locks.LockSupport;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.smas.protocol.GameState;
+import org.smas.protocol.GameStateChange;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.VisionFrame;
+import org.smas.sim.match.FrameBuilder;
+import org.smas.sim.match.Goal;
+import org.smas.sim.match.Match;
+import org.smas.sim.match.MatchSetup;
+import org.smas.sim.match.RelayedPilot;
+import org.smas.sim.match.Roster;
+import org.smas.sim.net.ActionIntake;
+import org.smas.sim.net.FramePublisher;
+import org.smas.sim.net.FrameTimes;
+import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.stats.LatencyStats;
+import org.smas.sim.stats.PassTracker;
+import org.smas.sim.world.Referee;
+import org.smas.sim.world.World;
+
+/**
+ * The simulator's model at run time: plays a {@link Match} tick by tick on its own match thread, paced by the
+ * {@link ClockMode}, publishing every frame, applying remote robots' actions from the {@link ActionIntake},
+ * recording and counting. No window code: views read {@link #snapshot()} or listen, and drive the game with
+ * {@link #start()}, {@link #pause()}, {@link #resume()} and {@link #end()} (thread-safe, from any thread).
+ *
+ * <p>Game states: waiting → running → paused ↔ running → ended. While waiting or paused the current frame is
+ * still broadcast at the frame rate (with its game state) so robots see the world; the world does not move.
+ */
+public final class MatchEngine implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(MatchEngine.class);
+    /** Realtime: after falling this many ticks behind, stop catching up and carry on from now. */
+    private static final int MAX_CATCH_UP_TICKS = 4;
+    /** How often the engine asks the vision system who subscribed. */
+    private static final int SUBSCRIBER_REFRESH_TICKS = 20;
+    /** Pass time limit (decided): a kicked pass must reach a robot within this many seconds. */
+    private static final double PASS_LIMIT_SECONDS = 5;
+
+    private final EngineSettings settings;
+    private final MatchSetup setup;
+    private final Roster roster;
+    private final Match match;
+    private final int[] remoteIds;
+    private final FrameTimes frameTimes = new FrameTimes();
+    private final LatencyStats latency = new LatencyStats();
+    private final ActionIntake intake;
+    private final PassTracker passes;
+    private final List<MatchListener> listeners = new CopyOnWriteArrayList<>();
+    private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
+    private final CountDownLatch ended = new CountDownLatch(1);
+    private final long tickNanos;
+
+    private volatile FramePublisher vision = FramePublisher.NONE;
+    private volatile MatchRecorder recorder;
+    private volatile WorldSnapshot snapshot;
+    private volatile Thread matchThread;
+    private volatile long wallNanos;
+
+    // match thread only
+    private long frameTag;
+    private long framesSent;
+    private long lateOrMissing;
+    private long lockstepTimeouts;
+    private long overruns;
+    private Set<Integer> subscribed = Set.of();
+    private GameState announcedState;
+
+    public MatchEngine(EngineSettings settings, Roster roster) {
+        this.settings = settings;
+        this.setup = settings.setup();
+        this.roster = roster;
+        this.match = new Match(setup, roster);
+        List<Integer> remote = new ArrayList<>();
+        for (int id = ObjectIds.WEST_FIRST; id <= ObjectIds.EAST_LAST; id++) {
+            if (setup.isRemote(id)) {
+                remote.add(id);
+            }
+        }
+        this.remoteIds = remote.stream().mapToInt(Integer::intValue).toArray();
+        this.intake = new ActionIntake(setup::isRemote, settings.failsafeMillis(), System::nanoTime, frameTimes,
+                latency);
+        this.intake.onAction(this::wake);
+        this.passes = new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
+        this.tickNanos = setup.tickMs() * 1_000_000L;
+        this.snapshot = buildSnapshot(GameState.WAITING);
+    }
+
+    // ---- wiring (before running) ----
+
+    /** Where frames go (default: nowhere). */
+    public void publishTo(FramePublisher publisher) {
+        this.vision = publisher;
+    }
+
+    /** Records the match (optional). */
+    public void recordTo(MatchRecorder recorder) {
+        this.recorder = recorder;
+    }
+
+    /** The intake to bind to the action port. */
+    public ActionIntake intake() {
+        return intake;
+    }
+
+    public void addListener(MatchListener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(MatchListener l) {
+        listeners.remove(l);
+    }
+
+    // ---- commands (any thread) ----
+
+    /** Waiting → running. Returns whether the state changed. */
+    public boolean start() {
+        return change(GameState.WAITING, GameState.RUNNING);
+    }
+
+    /** Running → paused. */
+    public boolean pause() {
+        return change(GameState.RUNNING, GameState.PAUSED);
+    }
+
+    /** Paused → running. */
+    public boolean resume() {
+        return change(GameState.PAUSED, GameState.RUNNING);
+    }
+
+    /** Any state → ended (the match stops where it is; the log and summary are completed). */
+    public boolean end() {
+        GameState before = state.getAndSet(GameState.ENDED);
+        wake();
+        return before != GameState.ENDED;
+    }
+
+    private boolean change(GameState from, GameState to) {
+        boolean changed = state.compareAndSet(from, to);
+        if (changed) {
+            wake();
+        }
+        return changed;
+    }
+
+    private void wake() {
+        Thread t = matchThread;
+        if (t != null) {
+            LockSupport.unpark(t);
+        }
+    }
+
+    // ---- reading (any thread) ----
+
+    public GameState state() {
+        return state.get();
+    }
+
+    /** The latest picture of the match (after the last tick). */
+    public WorldSnapshot snapshot() {
+        return snapshot;
+    }
+
+    public EngineSettings settings() {
+        return settings;
+    }
+
+    /** Waits for the match to end; returns whether it did within the time. */
+    public boolean awaitEnd(Duration timeout) throws InterruptedException {
+        return ended.await(timeout.toNanos(), TimeUnit.NANOSECONDS);
+    }
+
+    public boolean isEnded() {
+        return ended.getCount() == 0;
+    }
+
+    // ---- the match thread ----
+
+    /** Starts the match thread. */
+    public Thread launch() {
+        Thread t = new Thread(this::run, "smas-match");
+        t.start();
+        return t;
+    }
+
+    /** Runs the match on the calling thread until it ends. */
+    public void run() {
+        matchThread = Thread.currentThread();
+        long began = System.nanoTime();
+        GameState seen = GameState.WAITING;
+        try {
+            long deadline = System.nanoTime();
+            boolean announced = false;
+            while (true) {
+                GameState st = state.get();
+                if (st != seen) {
+                    fireStateChange(seen, st);
+                    seen = st;
+                }
+                if (st == GameState.ENDED) {
+                    break;
+                }
+                if (st != GameState.RUNNING) {
+                    announced = false;
+                    if (st == GameState.WAITING && readyToStart()) {
+                        start();
+                        continue;
+                    }
+                    broadcast(match.frame(), st);
+                    snapshot = buildSnapshot(st);
+                    fireAfterTick(snapshot);
+                    deadline = sleepUntil(deadline + tickNanos, st);
+                    continue;
+                }
+                if (!announced) {
+                    // the running world's first frame: robots answer it before the first tick
+                    broadcast(match.frame(), GameState.RUNNING);
+                    announced = true;
+                    deadline = System.nanoTime();
+                    deadline = pace(deadline);
+                    continue;
+                }
+                playTick();
+                if (match.finished()) {
+                    state.compareAndSet(GameState.RUNNING, GameState.ENDED);
+                    continue;
+                }
+                deadline = pace(deadline);
+            }
+        } catch (RuntimeException e) {
+            LOG.error("match stopped by an error at tick {}", match.tick(), e);
+            state.set(GameState.ENDED);
+            throw e;
+        } finally {
+            wallNanos = System.nanoTime() - began;
+            finish(seen);
+        }
+    }
+
+    private boolean readyToStart() {
+        if (!settings.autoStart()) {
+            return false;
+        }
+        if (remoteIds.length == 0) {
+            return true;
+        }
+        subscribed = vision.subscribedRobots();
+        int n = 0;
+        for (int id : remoteIds) {
+            if (subscribed.contains(id)) {
+                n++;
+            }
+        }
+        return n >= Math.min(settings.startWhen(), remoteIds.length);
+    }
+
+    private void playTick() {
+        for (int id : remoteIds) {
+            if (!intake.hasAnswered(id, frameTag)) {
+                lateOrMissing++;
+            }
+            RelayedPilot relay = roster.relayed(id);
+            relay.set(intake.next(id, relay.current()));
+        }
+        match.decide();
+        MatchRecorder rec = recorder;
+        if (rec != null) {
+            rec.recordTick(match);
+        }
+        long played = match.tick();
+        Referee.Call call = match.advance();
+        World w = match.world();
+        passes.onStep(played, w.touchedBy(), w.kickedBy(), call != Referee.Call.PLAY_ON);
+        if (remoteIds.length > 0 && match.tick() % SUBSCRIBER_REFRESH_TICKS == 0) {
+            subscribed = vision.subscribedRobots();
+        }
+        GameState now = match.finished() ? GameState.ENDED : GameState.RUNNING;
+        broadcast(match.frame(), now);
+        WorldSnapshot s = buildSnapshot(state.get() == GameState.ENDED ? GameState.ENDED : now);
+        snapshot = s;
+        if (call == Referee.Call.WEST_SCORES || call == Referee.Call.EAST_SCORES) {
+            Goal g = new Goal(played, call == Referee.Call.WEST_SCORES ? org.smas.protocol.Side.WEST
+                    : org.smas.protocol.Side.EAST);
+            for (MatchListener l : listeners) {
+                safely(() -> l.onGoal(g, s));
+            }
+        }
+        fireAfterTick(s);
+    }
+
+    /** Waits for the next tick: the wall clock in real time, the remote robots' answers in lockstep. */
+    private long pace(long deadline) {
+        if (settings.clock() == ClockMode.REALTIME) {
+            long next = deadline + tickNanos;
+            long now = System.nanoTime();
+            if (now - next > MAX_CATCH_UP_TICKS * tickNanos) {
+                overruns++;
+                next = now;
+            }
+            return sleepUntil(next, GameState.RUNNING);
+        }
+        if (remoteIds.length == 0) {
+            return deadline;
+        }
+        long limit = System.nanoTime() + settings.lockstepTimeoutMs() * 1_000_000L;
+        while (!allAnswered()) {
+            long left = limit - System.nanoTime();
+            if (left <= 0) {
+                lockstepTimeouts++;
+                break;
+            }
+            if (state.get() != GameState.RUNNING) {
+                break;
+            }
+            LockSupport.parkNanos(this, left);
+        }
+        return System.nanoTime();
+    }
+
+    private boolean allAnswered() {
+        for (int id : remoteIds) {
+            if (!intake.hasAnswered(id, frameTag)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Parks until {@code deadline} or until the state leaves {@code while_}; returns the deadline. */
+    private long sleepUntil(long deadline, GameState while_) {
+        long left;
+        while ((left = deadline - System.nanoTime()) > 0 && state.get() == while_) {
+            LockSupport.parkNanos(this, left);
+        }
+        return deadline;
+    }
+
+    private void broadcast(VisionFrame frame, GameState st) {
+        long tag = ++frameTag;
+        VisionFrame out = FrameBuilder.forSending(frame, tag, -1, st);
+        frameTimes.sent(tag, System.nanoTime());
+        vision.publish(out);
+        framesSent++;
+    }
+
+    private void finish(GameState seen) {
+        try {
+            if (seen != GameState.ENDED) {
+                fireStateChange(seen, GameState.ENDED);
+            }
+            broadcast(match.frame(), GameState.ENDED);
+            vision.publishState(new GameStateChange(frameTag, GameState.ENDED));
+            snapshot = buildSnapshot(GameState.ENDED);
+            fireAfterTick(snapshot);
+            MatchRecorder rec = recorder;
+            if (rec != null) {
+                rec.finish(match);
+            }
+        } finally {
+            ended.countDown();
+        }
+    }
+
+    private void fireStateChange(GameState from, GameState to) {
+        if (announcedState == to) {
+            return;
+        }
+        announcedState = to;
+        vision.publishState(new GameStateChange(frameTag, to));
+        for (MatchListener l : listeners) {
+            safely(() -> l.onStateChange(from, to));
+        }
+    }
+
+    private void fireAfterTick(WorldSnapshot s) {
+        for (MatchListener l : listeners) {
+            safely(() -> l.afterTick(s));
+        }
+    }
+
+    private void safely(Runnable r) {
+        try {
+            r.run();
+        } catch (RuntimeException e) {
+            LOG.warn("match listener failed: {}", e.toString());
+        }
+    }
+
+    private WorldSnapshot buildSnapshot(GameState st) {
+        World w = match.world();
+        List<RobotView> robots = new ArrayList<>(World.ROBOTS);
+        for (int i = 0; i < World.ROBOTS; i++) {
+            int id = World.idOf(i);
+            boolean remote = setup.isRemote(id);
+            robots.add(new RobotView(id, ObjectIds.sideOf(id), w.robotX(i), w.robotY(i), w.robotHeading(i), remote,
+                    remote && subscribed.contains(id), remote ? intake.appliedBy(id) : 0,
+                    remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id)));
+        }
+        return new WorldSnapshot(match.tick(), match.totalTicks(), setup.tickMs(), st, settings.clock(),
+                match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), robots,
+                match.goals(), match.lastToucher(), framesSent, lateOrMissing);
+    }
+
+    /** Feeds the ground-truth pass accounting (from the match thread, e.g. a listener). */
+    public PassTracker passes() {
+        return passes;
+    }
+
+    // ---- results (after the end) ----
+
+    public Match match() {
+        return match;
+    }
+
+    public LatencyStats latency() {
+        return latency;
+    }
+
+    public long framesSent() {
+        return framesSent;
+    }
+
+    public long lateOrMissing() {
+        return lateOrMissing;
+    }
+
+    public long lockstepTimeouts() {
+        return lockstepTimeouts;
+    }
+
+    public long realtimeOverruns() {
+        return overruns;
+    }
+
+    public long sendFailures() {
+        return vision.sendFailures();
+    }
+
+    /** Wall time the match thread ran, in nanos (after the end). */
+    public long wallNanos() {
+        return wallNanos;
+    }
+
+    /** Ends the match and waits briefly for the match thread to complete its log. */
+    @Override
+    public void close() {
+        end();
+        try {
+            if (matchThread != null && !awaitEnd(Duration.ofSeconds(5))) {
+                LOG.warn("match thread did not finish within 5 s");
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}

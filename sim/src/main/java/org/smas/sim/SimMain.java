@@ -1,0 +1,159 @@
+package org.smas.sim;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.smas.protocol.Endpoint;
+import org.smas.sim.match.MatchSetup;
+import org.smas.sim.match.TeamKind;
+import org.smas.vision.VisionOptions;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code smas sim}: the simulator, its built-in teams and the vision system, headless or with its panel. */
+@Command(name = "smas sim", mixinStandardHelpOptions = true, versionProvider = SimMain.Version.class,
+        description = "TeamBots-style soccer simulator: plays a match, broadcasts vision frames over UDP, takes "
+                + "robot actions over UDP, records and summarises.")
+public final class SimMain implements Callable<Integer> {
+
+    @Option(names = "--headless", description = "no control panel; the match starts by itself once the remote "
+            + "robots have subscribed to vision")
+    boolean headless;
+
+    @Option(names = "--seed", defaultValue = "1", description = "seed of the ball noise (default ${DEFAULT-VALUE})")
+    long seed;
+
+    @Option(names = "--minutes", defaultValue = "60", description = "match length (default ${DEFAULT-VALUE})")
+    double minutes;
+
+    @Option(names = "--tick-ms", defaultValue = "25", description = "fixed step in ms (default ${DEFAULT-VALUE})")
+    int tickMs;
+
+    @Option(names = "--clock", defaultValue = "realtime", paramLabel = "realtime|lockstep",
+            description = "realtime: a tick every tick length; lockstep: a tick as soon as every remote robot "
+                    + "answered (default ${DEFAULT-VALUE})")
+    String clock;
+
+    @Option(names = "--west", defaultValue = "remote", paramLabel = "remote|baseline|dmod",
+            description = "who plays west (default ${DEFAULT-VALUE})")
+    String west;
+
+    @Option(names = "--east", defaultValue = "dmod", paramLabel = "remote|baseline|dmod",
+            description = "who plays east (default ${DEFAULT-VALUE})")
+    String east;
+
+    @Option(names = "--bind", defaultValue = "127.0.0.1", description = "address of the UDP ports (default ${DEFAULT-VALUE})")
+    String bind;
+
+    @Option(names = "--vision-port", defaultValue = "" + VisionOptions.DEFAULT_PORT,
+            description = "UDP port for vision subscriptions (default ${DEFAULT-VALUE})")
+    int visionPort;
+
+    @Option(names = "--action-port", defaultValue = "40002", description = "UDP port for robot actions (default ${DEFAULT-VALUE})")
+    int actionPort;
+
+    @Option(names = "--broadcast", paramLabel = "HOST:PORT", description = "also send every frame to this LAN broadcast address")
+    String broadcast;
+
+    @Option(names = "--multicast", paramLabel = "GROUP:PORT", description = "also send every frame to this multicast group")
+    String multicast;
+
+    @Option(names = "--interface", paramLabel = "NAME", description = "network interface for --multicast/--broadcast")
+    String interfaceName;
+
+    @Option(names = "--record", paramLabel = "FILE", description = "write the match log here (replay with smas replay)")
+    Path record;
+
+    @Option(names = "--summary", paramLabel = "FILE", description = "write the JSON summary here at the end")
+    Path summary;
+
+    @Option(names = "--failsafe-ms", defaultValue = "250",
+            description = "a remote robot without actions for longer stops (default ${DEFAULT-VALUE})")
+    long failsafeMs;
+
+    @Option(names = "--lockstep-timeout-ms", defaultValue = "100",
+            description = "lockstep: longest wait for the remote robots' answers (default ${DEFAULT-VALUE})")
+    long lockstepTimeoutMs;
+
+    @Option(names = "--fcl-dir", paramLabel = "DIR", description = "fuzzy rule files of the built-in teams (default: bundled)")
+    Path fclDir;
+
+    @Option(names = "--start-when", paramLabel = "N", defaultValue = "-1",
+            description = "headless: start once N remote robots subscribed (default: all remote robots)")
+    int startWhen;
+
+    public static void main(String[] args) {
+        System.exit(new CommandLine(new SimMain()).execute(args));
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        SimConfig config;
+        try {
+            config = config();
+        } catch (IllegalArgumentException e) {
+            System.err.println("smas sim: " + e.getMessage());
+            return 2;
+        }
+        MatchWindow window = null;
+        if (!config.headless()) {
+            window = MatchWindow.find().orElse(null);
+            if (window == null) {
+                System.err.println("smas sim: no control panel in this build; running headless");
+                config = withHeadless(config);
+            }
+        }
+        Simulator sim;
+        try {
+            sim = Simulator.open(config);
+        } catch (java.io.IOException e) {
+            System.err.println("smas sim: cannot open ports: " + e.getMessage());
+            return 2;
+        }
+        Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));
+        if (window != null) {
+            window.open(sim, config);
+        }
+        sim.runToEnd();
+        var s = sim.engine().snapshot();
+        System.out.println("final score " + s.scoreWest() + "-" + s.scoreEast() + " after " + s.tick() + " ticks");
+        sim.close();
+        if (window != null) {
+            window.awaitClosed(); // the window shows the match summary until the user closes it
+        }
+        return 0;
+    }
+
+    SimConfig config() {
+        return new SimConfig(headless, seed, minutes, tickMs, ClockMode.parse(clock), TeamKind.parse(west),
+                TeamKind.parse(east), bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
+                endpoint("--multicast", multicast), interfaceName, record, summary, failsafeMs, lockstepTimeoutMs,
+                fclDir, startWhen);
+    }
+
+    private static SimConfig withHeadless(SimConfig c) {
+        return new SimConfig(true, c.seed(), c.minutes(), c.tickMs(), c.clock(), c.west(), c.east(), c.bind(),
+                c.visionPort(), c.actionPort(), c.broadcast(), c.multicast(), c.interfaceName(), c.record(),
+                c.summary(), c.failsafeMs(), c.lockstepTimeoutMs(), c.fclDir(), c.startWhen());
+    }
+
+    private static Endpoint endpoint(String option, String value) {
+        if (value == null) {
+            return null;
+        }
+        try {
+            return Endpoint.parse(value);
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException(option + ": " + e.getMessage());
+        }
+    }
+
+    /** {@code --version}. */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            return new String[] {"smas sim " + Simulator.version() + " (default match " + MatchSetup.DEFAULT_MINUTES
+                    + " min at " + MatchSetup.DEFAULT_TICK_MS + " ms)"};
+        }
+    }
+}

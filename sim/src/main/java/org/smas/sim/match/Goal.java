@@ -1,0 +1,7 @@
+package org.smas.sim.match;
+
+import org.smas.protocol.Side;
+
+/** A goal: the tick whose step scored it and the side that scored. */
+public record Goal(long tick, Side side) {
+}

@@ -1,0 +1,12 @@
+package org.smas.sim.match;
+
+import org.smas.protocol.VisionFrame;
+
+/**
+ * Decides one robot's command each tick: an in-process brain, the latest command of a remote robot, or a
+ * recorded command when replaying. Called on the match thread only.
+ */
+@FunctionalInterface
+public interface Pilot {
+    RobotCommand decide(VisionFrame frame);
+}

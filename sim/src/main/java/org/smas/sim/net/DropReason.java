@@ -1,0 +1,25 @@
+package org.smas.sim.net;
+
+import java.util.Locale;
+
+/** Why an incoming robot action was not applied. */
+public enum DropReason {
+    /** The robot id is not a robot (not 6–15). */
+    UNKNOWN_ROBOT,
+    /** The robot is played in-process, not remote-controlled. */
+    NOT_REMOTE,
+    /** Steer or speed is NaN or infinite. */
+    NON_FINITE,
+    /** The operation or short code is out of range. */
+    BAD_CODE,
+    /** Answers an older frame than an action already received (reordered datagram). */
+    STALE,
+    /** A newer action of the same robot arrived before the tick could apply this one. */
+    SUPERSEDED,
+    /** Some other message arrived on the action port. */
+    NOT_AN_ACTION;
+
+    public String label() {
+        return name().toLowerCase(Locale.ROOT);
+    }
+}

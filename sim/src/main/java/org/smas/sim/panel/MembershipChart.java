@@ -1,0 +1,136 @@
+package org.smas.sim.panel;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Font;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.jfree.chart.ChartFactory;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.plot.PlotOrientation;
+import org.jfree.chart.plot.ValueMarker;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.ui.RectangleAnchor;
+import org.jfree.chart.ui.TextAnchor;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+import org.smas.fcl.Term;
+import org.smas.fcl.membership.Membership;
+import org.smas.fcl.membership.PiecewiseLinear;
+
+/**
+ * A chart of one fuzzy variable: the membership function of every term over the variable's universe, and
+ * vertical markers for live values (inputs or the defuzzified output).
+ */
+final class MembershipChart {
+    private static final int SAMPLES = 240;
+    private static final Color MARKER = new Color(0xd81b60);
+
+    private final String variable;
+    private final XYPlot plot;
+    private final ChartPanel panel;
+    private final List<ValueMarker> markers = new ArrayList<>();
+    private final List<Double> shown = new ArrayList<>();
+
+    MembershipChart(String block, String variable, boolean output, List<Term> terms, double lo, double hi) {
+        this.variable = variable;
+        XYSeriesCollection data = new XYSeriesCollection();
+        for (Term t : terms) {
+            data.addSeries(series(t, lo, hi));
+        }
+        JFreeChart chart = ChartFactory.createXYLineChart(block + " · " + variable + (output ? " (output)" : ""),
+                variable, "μ", data, PlotOrientation.VERTICAL, true, false, false);
+        chart.getTitle().setFont(chart.getTitle().getFont().deriveFont(Font.BOLD, 12f));
+        plot = chart.getXYPlot();
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(new Color(0xdddddd));
+        plot.setRangeGridlinePaint(new Color(0xdddddd));
+        plot.getRangeAxis().setRange(0, 1.08);
+        plot.getDomainAxis().setRange(lo, hi > lo ? hi : lo + 1);
+        for (int i = 0; i < data.getSeriesCount(); i++) {
+            plot.getRenderer().setSeriesStroke(i, new BasicStroke(2f));
+        }
+        panel = new ChartPanel(chart, false, false, false, false, false);
+        panel.setPreferredSize(new Dimension(330, 210));
+        panel.setMinimumDrawWidth(120);
+        panel.setMinimumDrawHeight(90);
+        panel.setMaximumDrawWidth(4000);
+        panel.setMaximumDrawHeight(3000);
+        panel.setMouseZoomable(false);
+    }
+
+    /** The term's μ(x): exact corners for a point-list term, sampled otherwise; end values held to the universe. */
+    private static XYSeries series(Term t, double lo, double hi) {
+        XYSeries s = new XYSeries(t.name(), false, true);
+        Membership m = t.membership();
+        PiecewiseLinear p = m.asPiecewiseLinear();
+        if (p != null) {
+            if (lo < p.x(0)) {
+                s.add(lo, p.y(0));
+            }
+            for (int i = 0; i < p.size(); i++) {
+                s.add(p.x(i), p.y(i));
+            }
+            if (hi > p.x(p.size() - 1)) {
+                s.add(hi, p.y(p.size() - 1));
+            }
+        } else {
+            for (int i = 0; i <= SAMPLES; i++) {
+                double x = lo + (hi - lo) * i / SAMPLES;
+                s.add(x, m.degree(x));
+            }
+        }
+        return s;
+    }
+
+    ChartPanel panel() {
+        return panel;
+    }
+
+    String variable() {
+        return variable;
+    }
+
+    /** Replaces the markers: one per value, each labelled. Values that are not finite are left out. */
+    void mark(List<Double> values, List<String> labels) {
+        List<Double> finite = new ArrayList<>();
+        List<String> text = new ArrayList<>();
+        for (int i = 0; i < values.size(); i++) {
+            if (Double.isFinite(values.get(i))) {
+                finite.add(values.get(i));
+                text.add(labels.get(i));
+            }
+        }
+        if (finite.equals(shown)) {
+            return;
+        }
+        for (ValueMarker m : markers) {
+            plot.removeDomainMarker(m);
+        }
+        markers.clear();
+        for (int i = 0; i < finite.size(); i++) {
+            ValueMarker m = new ValueMarker(finite.get(i), MARKER, new BasicStroke(2f));
+            m.setLabel(text.get(i));
+            m.setLabelFont(new Font(Font.SANS_SERIF, Font.BOLD, 11));
+            m.setLabelPaint(MARKER);
+            m.setLabelAnchor(i % 2 == 0 ? RectangleAnchor.TOP_RIGHT : RectangleAnchor.BOTTOM_RIGHT);
+            m.setLabelTextAnchor(i % 2 == 0 ? TextAnchor.TOP_LEFT : TextAnchor.BOTTOM_LEFT);
+            plot.addDomainMarker(m);
+            markers.add(m);
+        }
+        shown.clear();
+        shown.addAll(finite);
+    }
+
+    /** The marked values (for tests). */
+    List<Double> marked() {
+        return List.copyOf(shown);
+    }
+
+    static String num(double v) {
+        return String.format(Locale.ROOT, "%.2f", v);
+    }
+}

@@ -1,0 +1,74 @@
+package org.smas.sim.record;
+
+import java.io.IOException;
+import java.io.Writer;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import org.smas.sim.match.MatchSetup;
+import org.smas.sim.match.TeamKind;
+
+/**
+ * The header of a match log: {@code # smas-log 1} then {@code # key=value} lines. Holds what a replay needs
+ * (seed, length, step, teams, clock, rule files) and the versions that wrote it.
+ *
+ * @param setup   the match as set up
+ * @param fclDir  the directory of the fuzzy rule files, or {@code null} for the bundled ones
+ * @param version the simulator version that wrote the log
+ */
+public record LogHeader(MatchSetup setup, String fclDir, String version) {
+
+    public static final String MAGIC = "# smas-log 1";
+    public static final String END_PREFIX = "# end";
+
+    /** Writes the header lines. */
+    public void writeTo(Writer out) throws IOException {
+        out.write(MAGIC);
+        out.write('\n');
+        for (Map.Entry<String, String> e : fields().entrySet()) {
+            out.write("# " + e.getKey() + "=" + e.getValue() + "\n");
+        }
+    }
+
+    private Map<String, String> fields() {
+        Map<String, String> m = new LinkedHashMap<>();
+        m.put("seed", Long.toString(setup.seed()));
+        m.put("minutes", Double.toString(setup.minutes()));
+        m.put("tick_ms", Integer.toString(setup.tickMs()));
+        m.put("west", setup.west().label());
+        m.put("east", setup.east().label());
+        m.put("clock", setup.lockstep() ? "lockstep" : "realtime");
+        m.put("fcl", fclDir == null ? "bundled" : fclDir);
+        m.put("version", version);
+        m.put("protocol", "1");
+        return m;
+    }
+
+    /** Parses the {@code key=value} lines that followed the magic line. */
+    public static LogHeader parse(Map<String, String> fields) {
+        try {
+            long seed = Long.parseLong(require(fields, "seed"));
+            double minutes = Double.parseDouble(require(fields, "minutes"));
+            int tickMs = Integer.parseInt(require(fields, "tick_ms"));
+            TeamKind west = TeamKind.parse(require(fields, "west"));
+            TeamKind east = TeamKind.parse(require(fields, "east"));
+            String clock = require(fields, "clock").toLowerCase(Locale.ROOT);
+            if (!clock.equals("lockstep") && !clock.equals("realtime")) {
+                throw new IllegalArgumentException("clock must be lockstep or realtime, got " + clock);
+            }
+            String fcl = fields.getOrDefault("fcl", "bundled");
+            return new LogHeader(new MatchSetup(seed, minutes, tickMs, west, east, clock.equals("lockstep")),
+                    fcl.equals("bundled") ? null : fcl, fields.getOrDefault("version", "unknown"));
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("bad number in log header: " + e.getMessage(), e);
+        }
+    }
+
+    private static String require(Map<String, String> fields, String key) {
+        String v = fields.get(key);
+        if (v == null) {
+            throw new IllegalArgumentException("log header lacks '" + key + "'");
+        }
+        return v;
+    }
+}

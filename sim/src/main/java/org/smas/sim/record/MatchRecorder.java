@@ -1,0 +1,127 @@
+package org.smas.sim.record;
+
+import java.io.BufferedWriter;
+import java.io.Closeable;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.smas.protocol.ActionOp;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.RobotAction;
+import org.smas.protocol.VisionFrame;
+import org.smas.sim.match.Match;
+import org.smas.sim.match.RobotCommand;
+import org.smas.sim.world.World;
+
+/**
+ * Writes a match log: the {@link LogHeader}, then per tick the tick's frame and the command every robot got,
+ * as protocol lines ({@code CH 1} frame tagged with the tick, {@code CH 7} actions tagged with the tick), then
+ * the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
+ * same match write the same bytes. Flushed every {@link #FLUSH_TICKS} ticks and on close: a killed simulator
+ * loses at most about a second.
+ *
+ * <p>Written from the match thread; {@link #close()} may come from a shutdown hook, hence the lock.
+ */
+public final class MatchRecorder implements Closeable {
+    /** One simulated second at the default 25 ms step. */
+    public static final int FLUSH_TICKS = 40;
+
+    private final Writer out;
+    private final ProtocolCodec codec;
+    private final StringBuilder line = new StringBuilder(1024);
+    private long ticksSinceFlush;
+    private boolean closed;
+
+    public MatchRecorder(Writer out, ProtocolCodec codec, LogHeader header) throws IOException {
+        this.out = out;
+        this.codec = codec;
+        header.writeTo(out);
+        out.flush();
+    }
+
+    public static MatchRecorder open(Path file, ProtocolCodec codec, LogHeader header) throws IOException {
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        return new MatchRecorder(new BufferedWriter(Files.newBufferedWriter(file, StandardCharsets.UTF_8), 1 << 16),
+                codec, header);
+    }
+
+    /** Records a decided tick: its frame and the command each robot got. */
+    public synchronized void recordTick(Match match) {
+        if (closed) {
+            return;
+        }
+        VisionFrame frame = match.frame();
+        line.setLength(0);
+        codec.encodeTo(frame, line);
+        line.append('\n');
+        for (int i = 0; i < World.ROBOTS; i++) {
+            RobotCommand c = match.command(i);
+            codec.encodeTo(action(frame.tick(), World.idOf(i), c), line);
+            line.append('\n');
+        }
+        write();
+        if (++ticksSinceFlush >= FLUSH_TICKS) {
+            flush();
+        }
+    }
+
+    /** The command as a protocol action line (tag = tick, no decision time). */
+    public static RobotAction action(long tick, int robotId, RobotCommand c) {
+        return new RobotAction(tick, robotId, c.heading(), c.speed(),
+                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, -1);
+    }
+
+    /** Records the frame after the last tick and the end line, and closes. */
+    public synchronized void finish(Match match) {
+        if (closed) {
+            return;
+        }
+        line.setLength(0);
+        codec.encodeTo(match.frame(), line);
+        line.append('\n');
+        line.append(LogHeader.END_PREFIX).append(" ticks=").append(match.tick())
+                .append(" score=").append(match.scoreWest()).append('-').append(match.scoreEast()).append('\n');
+        write();
+        close();
+    }
+
+    private void write() {
+        try {
+            out.append(line);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write the match log", e);
+        }
+    }
+
+    public synchronized void flush() {
+        if (closed) {
+            return;
+        }
+        ticksSinceFlush = 0;
+        try {
+            out.flush();
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot write the match log", e);
+        }
+    }
+
+    /** Flushes and closes without an end line (the log then reads as truncated). */
+    @Override
+    public synchronized void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        try {
+            out.close();
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot close the match log", e);
+        }
+    }
+}

@@ -1,0 +1,137 @@
+package org.smas.sim.record;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.StringReader;
+import java.io.StringWriter;
+import org.junit.jupiter.api.Test;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.sim.match.Match;
+import org.smas.sim.match.MatchSetup;
+import org.smas.sim.match.TeamKind;
+import org.smas.sim.replay.ReplayReport;
+import org.smas.sim.replay.ReplayVerifier;
+import org.smas.sim.testing.ChaserRoster;
+
+class RecordingTest {
+    private static final ProtocolCodec CODEC = new ProtocolCodec();
+
+    static String record(long seed, double minutes) throws IOException {
+        return record(seed, minutes, Long.MAX_VALUE);
+    }
+
+    /** Records a match, ended early after {@code stopAfter} ticks. */
+    static String record(long seed, double minutes, long stopAfter) throws IOException {
+        MatchSetup setup = MatchSetup.of(seed, minutes, TeamKind.BASELINE, TeamKind.DMOD);
+        StringWriter out = new StringWriter();
+        MatchRecorder rec = new MatchRecorder(out, CODEC, new LogHeader(setup, null, "test"));
+        Match match = new Match(setup, new ChaserRoster(setup));
+        while (!match.finished() && match.tick() < stopAfter) {
+            match.decide();
+            rec.recordTick(match);
+            match.advance();
+        }
+        rec.finish(match);
+        return out.toString();
+    }
+
+    static ReplayReport replay(String log) throws IOException {
+        try (MatchLogReader reader = new MatchLogReader(new StringReader(log))) {
+            return new ReplayVerifier(CODEC, ChaserRoster::create).verify(reader, null);
+        }
+    }
+
+    @Test
+    void sameSeedWritesTheSameBytesAndADifferentSeedDoesNot() throws IOException {
+        String a = record(7, 0.5);
+        String b = record(7, 0.5);
+        String c = record(8, 0.5);
+        assertThat(a).isEqualTo(b);
+        assertThat(a).isNotEqualTo(c);
+        assertThat(a).startsWith(LogHeader.MAGIC + "\n# seed=7\n");
+        // 1200 ticks of one frame and ten actions, the final frame and the end line
+        long frames = a.lines().filter(l -> l.startsWith("CH 1;")).count();
+        long actions = a.lines().filter(l -> l.startsWith("CH 7;")).count();
+        assertThat(frames).isEqualTo(1201);
+        assertThat(actions).isEqualTo(12000);
+        assertThat(a).doesNotContain("sentMicros").endsWith("\n");
+    }
+
+    @Test
+    void aRecordedMatchReplaysExactly() throws IOException {
+        String log = record(3, 0.5);
+        ReplayReport report = replay(log);
+        assertThat(report.matches()).as(report.describe()).isTrue();
+        assertThat(report.truncated()).isFalse();
+        assertThat(report.ticksVerified()).isEqualTo(1200);
+        assertThat(report.describe()).startsWith("replay OK: 1200 ticks");
+    }
+
+    @Test
+    void aTamperedFrameIsReportedWithItsTickAndObject() throws IOException {
+        String log = record(3, 0.5);
+        String[] lines = log.split("\n", -1);
+        int target = -1;
+        int frames = 0;
+        for (int i = 0; i < lines.length; i++) {
+            if (lines[i].startsWith("CH 1;") && frames++ == 500) {
+                target = i;
+                break;
+            }
+        }
+        // move robot 9 by a little in frame 500
+        String line = lines[target];
+        int at = line.indexOf("ID 9 1 ");
+        int xStart = at + "ID 9 1 ".length();
+        int xEnd = line.indexOf(' ', xStart);
+        double x = Double.parseDouble(line.substring(xStart, xEnd));
+        lines[target] = line.substring(0, xStart) + (x + 0.001) + line.substring(xEnd);
+        ReplayReport report = replay(String.join("\n", lines));
+        assertThat(report.matches()).isFalse();
+        assertThat(report.divergence().tick()).isEqualTo(500);
+        assertThat(report.divergence().objectId()).isEqualTo(9);
+        assertThat(report.ticksVerified()).isEqualTo(500);
+    }
+
+    @Test
+    void aTamperedActionOfABuiltInRobotIsReported() throws IOException {
+        String log = record(3, 0.2);
+        String tampered = log.replaceFirst("CH 7;TAG 77;ID 12 ([^ ]+) ", "CH 7;TAG 77;ID 12 1.5 ");
+        assertThat(tampered).isNotEqualTo(log);
+        ReplayReport report = replay(tampered);
+        assertThat(report.divergence().tick()).isEqualTo(77);
+        assertThat(report.divergence().objectId()).isEqualTo(12);
+    }
+
+    @Test
+    void aMatchEndedEarlyReplaysUpToItsLastTick() throws IOException {
+        String log = record(3, 0.5, 345);
+        assertThat(log).contains("# end ticks=345 ");
+        ReplayReport report = replay(log);
+        assertThat(report.matches()).as(report.describe()).isTrue();
+        assertThat(report.truncated()).isFalse();
+        assertThat(report.ticksVerified()).isEqualTo(345);
+    }
+
+    @Test
+    void aTruncatedLogIsReportedNotFailed() throws IOException {
+        String log = record(5, 0.5);
+        // cut in the middle of a line, as a killed writer would leave it
+        String cut = log.substring(0, log.length() * 2 / 3);
+        ReplayReport report = replay(cut);
+        assertThat(report.matches()).isTrue();
+        assertThat(report.truncated()).isTrue();
+        assertThat(report.ticksVerified()).isBetween(700L, 900L);
+        assertThat(report.describe()).startsWith("log ends at tick " + report.ticksVerified() + " (truncated)");
+    }
+
+    @Test
+    void aLogWithoutItsEndLineIsTruncatedEvenWhenLinesAreWhole() throws IOException {
+        String log = record(5, 0.1);
+        String noEnd = log.substring(0, log.indexOf(LogHeader.END_PREFIX));
+        ReplayReport report = replay(noEnd);
+        assertThat(report.truncated()).isTrue();
+        assertThat(report.matches()).isTrue();
+    }
+}

@@ -1,0 +1,32 @@
+package org.smas.sim.stats;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+
+class PassTrackerTest {
+
+    @Test
+    void countsCompletionsInterceptionsAndTimeouts() {
+        PassTracker t = new PassTracker(100);
+        t.passStarted(8, 7, 0);
+        t.onStep(1, 8, 8, false);
+        t.onStep(2, 8, 0, false);
+        t.onStep(30, 7, 0, false);
+        t.passStarted(7, 9, 40);
+        t.onStep(41, 7, 7, false);
+        t.onStep(50, 6, 0, false);
+        t.passStarted(9, 6, 60);
+        t.onStep(61, 9, 9, false);
+        t.onStep(70, 12, 0, false);
+        t.passStarted(6, 8, 80);
+        t.onStep(81, 6, 6, false);
+        t.onStep(90, 0, 0, true);
+        t.passStarted(6, 8, 100);
+        t.onStep(101, 6, 6, false);
+        t.onStep(202, 0, 0, false);
+        assertThat(t.summary()).containsEntry("started", 5L).containsEntry("completed", 1L)
+                .containsEntry("completed_by_other_teammate", 1L).containsEntry("intercepted", 1L)
+                .containsEntry("out_of_play", 1L).containsEntry("expired", 1L);
+    }
+}

@@ -1,0 +1,61 @@
+package org.smas.tests.launch;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+class MatchCommandsTest {
+
+    private static Installation fakeInstall(Path root) throws Exception {
+        for (String m : List.of("sim", "coach", "rcs")) {
+            Path jar = root.resolve(m).resolve("target").resolve("smas-" + m + ".jar");
+            Files.createDirectories(jar.getParent());
+            Files.writeString(jar, "");
+        }
+        return new Installation(root, Path.of("/jdk/bin/java"));
+    }
+
+    @Test
+    void everyProcessGetsTheSamePortsAndSettings(@TempDir Path root) throws Exception {
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs"));
+        MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
+
+        String sim = String.join(" ", c.sim(Path.of("/s.json")));
+        String coach = String.join(" ", c.coach());
+        String rcs = String.join(" ", c.rcs(3));
+
+        assertThat(sim).startsWith("/jdk/bin/java -Dsmas.root=" + root + " -jar " + root + "/sim/target/smas-sim.jar")
+                .contains("--headless", "--seed 42", "--minutes 0.5", "--clock lockstep", "--west remote",
+                        "--east dmod", "--vision-port 5001", "--action-port 5002", "--summary /s.json");
+        assertThat(coach).contains("--port 5000", "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002",
+                "--team west", "--mode synchronized");
+        assertThat(rcs).contains("--coach 127.0.0.1:5000", "--name rcs-3");
+    }
+
+    @Test
+    void wholeMinutesPrintWithoutAFraction() {
+        assertThat(MatchCommands.minutes(5)).isEqualTo("5");
+        assertThat(MatchCommands.minutes(0.25)).isEqualTo("0.25");
+    }
+
+    @Test
+    void aMissingJarIsAClearError(@TempDir Path root) {
+        Installation none = new Installation(root, Path.of("java"));
+        assertThatThrownBy(() -> none.jar("sim")).hasMessageContaining("smas-sim.jar").hasMessageContaining("build");
+    }
+
+    @Test
+    void badSettingsAreRejected(@TempDir Path dir) {
+        MatchConfig ok = MatchConfig.lockstep(1, 1, dir);
+        assertThatThrownBy(() -> ok.withClockAndMode("fast", "synchronized")).hasMessageContaining("clock");
+        assertThatThrownBy(() -> ok.withClockAndMode("lockstep", "chaotic")).hasMessageContaining("mode");
+        assertThatThrownBy(() -> ok.withWest("martians")).hasMessageContaining("west");
+        assertThatThrownBy(() -> ok.withMinutes(0)).hasMessageContaining("minutes");
+    }
+}

@@ -1,0 +1,105 @@
+package org.smas.tests.system;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestInfo;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.smas.tests.launch.MatchConfig;
+import org.smas.tests.launch.MatchResult;
+import org.smas.tests.regression.JsonDiff;
+import org.smas.tests.regression.MatchLogDigest;
+import org.smas.tests.regression.RegressionRecord;
+import org.smas.tests.summary.JsonFiles;
+
+import java.io.InputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.TimeUnit;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/**
+ * Short seeded lockstep matches with all seven processes real must reproduce their stored summaries
+ * ({@code src/test/resources/regression/seed-N.json}) exactly: score, goals, ticks, pass counts and the
+ * SHA-256 of the match log. Re-record after an intended behaviour change (tests/README.md):
+ * {@code mvn -B -pl tests verify -Dsmas.rerecord=true}.
+ */
+@Tag("system")
+@Timeout(value = 3, unit = TimeUnit.MINUTES)
+@ExtendWith(KeepLogsOnFailure.class)
+class RegressionMatchesTest {
+    static final double MINUTES = 0.5;
+    private static final boolean RERECORD = Boolean.getBoolean("smas.rerecord");
+
+    @ParameterizedTest(name = "seed {0}")
+    @ValueSource(longs = {1, 2, 3})
+    void matchReproducesItsStoredSummaryAndReplays(long seed, TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        ObjectNode actual = playRecorded(seed, dir);
+
+        Path stored = storedFile(seed);
+        if (RERECORD) {
+            JsonFiles.write(stored, actual);
+        } else {
+            JsonNode expected = expected(seed);
+            List<String> changes = JsonDiff.diff(expected, actual);
+            assertThat(changes).as("seed %d differs from %s (expected → actual):%n  %s%n"
+                            + "If the change is intended, re-record: mvn -B -pl tests verify -Dsmas.rerecord=true",
+                    seed, stored, String.join("\n  ", changes)).isEmpty();
+        }
+
+        Path replayOut = dir.resolve("replay.log");
+        int code = SystemMatches.replay(dir.resolve("match.log"), replayOut);
+        assertThat(code).as("replay of the match log verifies (output in %s):%n%s", replayOut,
+                Files.readString(replayOut)).isZero();
+        SystemMatches.assertCleanLogs(List.of(replayOut));
+    }
+
+    /** Two runs of one seed at the same time, competing for the two cores, still play the same match. */
+    @Test
+    void sameSeedSideBySidePlaysTheSameMatch(TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        CompletableFuture<ObjectNode> a = CompletableFuture.supplyAsync(() -> playUnchecked(4, dir.resolve("a")));
+        CompletableFuture<ObjectNode> b = CompletableFuture.supplyAsync(() -> playUnchecked(4, dir.resolve("b")));
+
+        ObjectNode first = a.get(150, TimeUnit.SECONDS);
+        ObjectNode second = b.get(150, TimeUnit.SECONDS);
+
+        assertThat(JsonDiff.diff(first, second)).as("the same seed gave different matches").isEmpty();
+    }
+
+    private static ObjectNode playUnchecked(long seed, Path dir) {
+        try {
+            Files.createDirectories(dir);
+            return playRecorded(seed, dir);
+        } catch (Exception e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    private static ObjectNode playRecorded(long seed, Path dir) throws Exception {
+        Path log = dir.resolve("match.log");
+        MatchResult r = SystemMatches.play(MatchConfig.lockstep(seed, MINUTES, dir).withRecord(log));
+        SystemMatches.assertCleanLogs(r);
+        return RegressionRecord.of(r.summary(), MatchLogDigest.sha256(log));
+    }
+
+    static Path storedFile(long seed) {
+        return SystemMatches.INSTALL.root().resolve("tests/src/test/resources/regression/seed-" + seed + ".json");
+    }
+
+    private static JsonNode expected(long seed) throws Exception {
+        try (InputStream in = RegressionMatchesTest.class.getResourceAsStream("/regression/seed-" + seed + ".json")) {
+            assertThat(in).as("no stored summary for seed %d; record it: mvn -B -pl tests verify -Dsmas.rerecord=true",
+                    seed).isNotNull();
+            return JsonFiles.MAPPER.readTree(in);
+        }
+    }
+}

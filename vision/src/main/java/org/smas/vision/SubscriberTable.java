@@ -1,0 +1,124 @@
+package org.smas.vision;
+
+import java.net.InetSocketAddress;
+import java.time.Duration;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.atomic.LongAdder;
+import org.smas.protocol.VisionSubscription;
+
+/**
+ * Who gets frames: subscribers keyed by target address and port, renewed by repeated subscriptions and
+ * forgotten after a time-out without renewal. Thread-safe: subscriptions arrive on the socket thread,
+ * frames go out on the simulator's.
+ */
+final class SubscriberTable {
+    private static final class Entry {
+        final InetSocketAddress target;
+        final Instant since;
+        volatile int robotId;
+        volatile int channel;
+        volatile long lastSeenNanos;
+        volatile Instant lastSeen;
+
+        Entry(InetSocketAddress target, Instant since) {
+            this.target = target;
+            this.since = since;
+        }
+    }
+
+    /** What a subscription message changed. */
+    enum Change { ADDED, RENEWED, REMOVED, NOT_SUBSCRIBED, REFUSED }
+
+    private final ConcurrentHashMap<InetSocketAddress, Entry> entries = new ConcurrentHashMap<>();
+    private final long timeoutNanos;
+    private final int max;
+    private volatile InetSocketAddress[] targets = new InetSocketAddress[0];
+    final LongAdder subscriptions = new LongAdder();
+    final LongAdder unsubscriptions = new LongAdder();
+    final LongAdder expired = new LongAdder();
+    final LongAdder refused = new LongAdder();
+
+    SubscriberTable(Duration timeout, int max) {
+        this.timeoutNanos = timeout.toNanos();
+        this.max = max;
+    }
+
+    /** Applies a subscription (or unsubscription) from {@code sender}. */
+    Change apply(VisionSubscription s, InetSocketAddress sender) {
+        InetSocketAddress target = new InetSocketAddress(sender.getAddress(), s.port());
+        if (!s.subscribe()) {
+            unsubscriptions.increment();
+            if (entries.remove(target) != null) {
+                rebuild();
+                return Change.REMOVED;
+            }
+            return Change.NOT_SUBSCRIBED;
+        }
+        subscriptions.increment();
+        Entry e = entries.get(target);
+        boolean added = false;
+        if (e == null) {
+            if (entries.size() >= max) {
+                refused.increment();
+                return Change.REFUSED;
+            }
+            Entry fresh = new Entry(target, Instant.now());
+            e = entries.putIfAbsent(target, fresh);
+            if (e == null) {
+                e = fresh;
+                added = true;
+            }
+        }
+        e.robotId = s.robotId();
+        e.channel = s.channel();
+        e.lastSeenNanos = System.nanoTime();
+        e.lastSeen = Instant.now();
+        if (added) {
+            rebuild();
+            return Change.ADDED;
+        }
+        return Change.RENEWED;
+    }
+
+    /** Current targets (cheap: a cached array, rebuilt only when the set changes). */
+    InetSocketAddress[] targets() {
+        return targets;
+    }
+
+    /** Forgets subscribers silent for longer than the time-out; returns how many. */
+    int expire() {
+        if (timeoutNanos == 0) {
+            return 0;
+        }
+        long now = System.nanoTime();
+        int n = 0;
+        for (Entry e : entries.values()) {
+            if (now - e.lastSeenNanos > timeoutNanos && entries.remove(e.target, e)) {
+                n++;
+            }
+        }
+        if (n > 0) {
+            expired.add(n);
+            rebuild();
+        }
+        return n;
+    }
+
+    List<Subscriber> snapshot() {
+        List<Subscriber> out = new ArrayList<>(entries.size());
+        for (Entry e : entries.values()) {
+            out.add(new Subscriber(e.target.getAddress(), e.target.getPort(), e.robotId, e.channel, e.since,
+                    e.lastSeen));
+        }
+        out.sort(Comparator.comparing(Subscriber::since));
+        return out;
+    }
+
+    private synchronized void rebuild() {
+        targets = entries.keySet().toArray(new InetSocketAddress[0]);
+    }
+}

@@ -1,0 +1,116 @@
+package org.smas.vision;
+
+import java.io.IOException;
+import java.net.InetSocketAddress;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.concurrent.atomic.LongAdder;
+import java.util.function.Consumer;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.smas.protocol.Message;
+import org.smas.protocol.VisionFrame;
+import org.smas.protocol.VisionSubscription;
+import org.smas.transport.MessageHandler;
+import org.smas.transport.TransportStats;
+import org.smas.transport.UdpTransport;
+
+/**
+ * A subscriber's side of the vision system: binds a UDP port, subscribes from it (so the vision system
+ * learns the right address), re-sends the subscription every {@code retry} until frames arrive and every
+ * {@code keepAlive} after that, and hands each frame to a consumer on the socket's thread. Frames older than
+ * the newest one seen (by TAG) are still delivered; callers that must not go back in time compare tags.
+ */
+public final class VisionClient implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(VisionClient.class);
+
+    private final VisionClientOptions options;
+    private final Consumer<VisionFrame> frames;
+    private final UdpTransport udp;
+    private final AtomicLong nextTag = new AtomicLong(1);
+    private final LongAdder framesReceived = new LongAdder();
+    private final LongAdder subscriptionsSent = new LongAdder();
+    private volatile VisionFrame latest;
+    private volatile long lastFrameNanos;
+    private volatile long lastSubscribeNanos;
+    private final ScheduledFuture<?> renewal;
+
+    private VisionClient(VisionClientOptions options, Consumer<VisionFrame> frames) throws IOException {
+        this.options = options;
+        this.frames = frames;
+        this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage);
+        subscribe(true);
+        long retryMs = options.retry().toMillis();
+        this.renewal = udp.executor().scheduleAtFixedRate(this::renew, retryMs, retryMs, TimeUnit.MILLISECONDS);
+    }
+
+    /** Binds, subscribes and keeps the subscription alive until {@link #close()}. */
+    public static VisionClient start(VisionClientOptions options, Consumer<VisionFrame> frames) throws IOException {
+        return new VisionClient(options, frames);
+    }
+
+    private void renew() {
+        long now = System.nanoTime();
+        boolean flowing = lastFrameNanos != 0 && now - lastFrameNanos < options.keepAlive().toNanos();
+        if (!flowing || now - lastSubscribeNanos >= options.keepAlive().toNanos() - options.retry().toNanos() / 2) {
+            subscribe(true);
+        }
+    }
+
+    private void subscribe(boolean on) {
+        lastSubscribeNanos = System.nanoTime();
+        subscriptionsSent.increment();
+        udp.send(new VisionSubscription(options.channel(), nextTag.getAndIncrement(), udp.localPort(),
+                options.robotId(), on), options.vision());
+    }
+
+    private void onMessage(Message m, InetSocketAddress sender) {
+        if (m instanceof VisionFrame f) {
+            if (lastFrameNanos == 0) {
+                LOG.info("vision frames arriving from {} on port {}", sender, udp.localPort());
+            }
+            lastFrameNanos = System.nanoTime();
+            latest = f;
+            framesReceived.increment();
+            frames.accept(f);
+            return;
+        }
+        MessageHandler other = options.otherMessages();
+        if (other != null) {
+            other.onMessage(m, sender);
+        }
+    }
+
+    /** The UDP port frames arrive on. */
+    public int localPort() {
+        return udp.localPort();
+    }
+
+    /** The newest frame received, or {@code null}. */
+    public VisionFrame latest() {
+        return latest;
+    }
+
+    public long framesReceived() {
+        return framesReceived.sum();
+    }
+
+    public long subscriptionsSent() {
+        return subscriptionsSent.sum();
+    }
+
+    public TransportStats stats() {
+        return udp.stats();
+    }
+
+    /** Unsubscribes (best effort) and closes the socket. */
+    @Override
+    public void close() {
+        renewal.cancel(false);
+        if (udp.isOpen()) {
+            subscribe(false);
+        }
+        udp.close();
+    }
+}

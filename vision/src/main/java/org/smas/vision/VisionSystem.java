@@ -1,0 +1,165 @@
+package org.smas.vision;
+
+import java.io.IOException;
+import java.net.InetSocketAddress;
+import java.util.List;
+import java.util.concurrent.atomic.LongAdder;
+import org.slf4j.Logger;
+import org.slf4j.LoggerFactory;
+import org.smas.protocol.Message;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.VisionFrame;
+import org.smas.protocol.VisionSubscription;
+import org.smas.transport.MessageHandler;
+import org.smas.transport.UdpOptions;
+import org.smas.transport.UdpTransport;
+
+/**
+ * The vision system the simulator hosts: a UDP port where coach and RCSs subscribe
+ * ({@code SUB port [robotId]}, the address taken from the datagram), and {@link #publish} sending each
+ * frame — encoded once — to every subscriber, and optionally to a LAN broadcast or multicast address.
+ * Thread-safe; publishing never blocks, and costs nothing but the count when nobody listens.
+ */
+public final class VisionSystem implements AutoCloseable {
+    private static final Logger LOG = LoggerFactory.getLogger(VisionSystem.class);
+    /** How often publishing looks for expired subscribers. */
+    private static final long EXPIRY_CHECK_NANOS = 1_000_000_000L;
+
+    private final VisionOptions options;
+    private final ProtocolCodec codec = new ProtocolCodec();
+    private final SubscriberTable table;
+    private final UdpTransport udp;
+    private final LongAdder framesPublished = new LongAdder();
+    private final LongAdder datagramsSent = new LongAdder();
+    private final LongAdder sendFailures = new LongAdder();
+    private final LongAdder ignored = new LongAdder();
+    /** Guarded by {@code this}: publishing is serialised (one encode buffer). */
+    private final StringBuilder text = new StringBuilder(1024);
+    private long lastExpiryCheck = System.nanoTime();
+
+    private VisionSystem(VisionOptions options) throws IOException {
+        this.options = options;
+        this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers());
+        UdpOptions udpOptions = UdpOptions.defaults();
+        if (options.extraTarget() != null) {
+            udpOptions = options.extraTarget().getAddress().isMulticastAddress()
+                    ? udpOptions.withNetworkInterface(options.networkInterface())
+                    : udpOptions.withBroadcast(true);
+        }
+        this.udp = UdpTransport.bind(options.bindHost(), options.port(), this::onMessage, udpOptions);
+    }
+
+    /** Starts listening for subscriptions. */
+    public static VisionSystem start(VisionOptions options) throws IOException {
+        VisionSystem v = new VisionSystem(options);
+        LOG.info("vision system listening on UDP {}{}", v.localAddress(),
+                options.extraTarget() != null ? ", also sending to " + options.extraTarget() : "");
+        return v;
+    }
+
+    /**
+     * Sends a frame to every subscriber (and the extra target). A frame whose send time is −1 gets the wall
+     * clock stamped in when {@link VisionOptions#stampSendTime()} is on.
+     */
+    public void publish(VisionFrame frame) {
+        framesPublished.increment();
+        InetSocketAddress extra = options.extraTarget();
+        if (table.targets().length == 0 && extra == null && !expiryDue()) {
+            return;
+        }
+        VisionFrame f = frame;
+        if (options.stampSendTime() && frame.sentMicros() < 0) {
+            f = new VisionFrame(frame.tag(), frame.scoreWest(), frame.scoreEast(), frame.objects(), frame.tick(),
+                    options.microsClock().getAsLong(), frame.state(), frame.lockstep());
+        }
+        sendToAll(f);
+    }
+
+    /** Sends any other message (e.g. a {@link org.smas.protocol.GameStateChange}) to every subscriber. */
+    public void publishMessage(Message message) {
+        sendToAll(message);
+    }
+
+    private synchronized void sendToAll(Message m) {
+        if (expiryDue()) {
+            lastExpiryCheck = System.nanoTime();
+            int n = table.expire();
+            if (n > 0) {
+                LOG.info("forgot {} vision subscriber(s) that stopped renewing", n);
+            }
+        }
+        InetSocketAddress[] targets = table.targets();
+        InetSocketAddress extra = options.extraTarget();
+        if (targets.length == 0 && extra == null) {
+            return;
+        }
+        text.setLength(0);
+        codec.encodeTo(m, text);
+        byte[] bytes = new byte[text.length()];
+        for (int i = 0; i < bytes.length; i++) {
+            bytes[i] = (byte) text.charAt(i);
+        }
+        for (InetSocketAddress t : targets) {
+            send(bytes, t);
+        }
+        if (extra != null) {
+            send(bytes, extra);
+        }
+    }
+
+    private void send(byte[] bytes, InetSocketAddress to) {
+        if (udp.sendEncoded(bytes, to)) {
+            datagramsSent.increment();
+        } else {
+            sendFailures.increment();
+        }
+    }
+
+    private boolean expiryDue() {
+        return System.nanoTime() - lastExpiryCheck > EXPIRY_CHECK_NANOS;
+    }
+
+    private void onMessage(Message m, InetSocketAddress sender) {
+        if (m instanceof VisionSubscription s) {
+            switch (table.apply(s, sender)) {
+                case ADDED -> LOG.info("vision subscriber {}:{} (robot {}, channel {})", sender.getAddress()
+                        .getHostAddress(), s.port(), s.robotId(), s.channel());
+                case REMOVED -> LOG.info("vision subscriber {}:{} left", sender.getAddress().getHostAddress(), s.port());
+                case REFUSED -> LOG.warn("refused vision subscriber {}:{}: already {} subscribers",
+                        sender.getAddress().getHostAddress(), s.port(), options.maxSubscribers());
+                default -> { }
+            }
+            return;
+        }
+        MessageHandler other = options.otherMessages();
+        if (other != null) {
+            other.onMessage(m, sender);
+        } else {
+            ignored.increment();
+        }
+    }
+
+    /** Who gets frames now, oldest first. */
+    public List<Subscriber> subscribers() {
+        return table.snapshot();
+    }
+
+    public VisionStats stats() {
+        return new VisionStats(framesPublished.sum(), datagramsSent.sum(), sendFailures.sum() + udp.stats().sendFailures(),
+                table.subscriptions.sum(), table.unsubscriptions.sum(), table.expired.sum(), table.refused.sum(),
+                ignored.sum(), udp.stats());
+    }
+
+    public InetSocketAddress localAddress() {
+        return udp.localAddress();
+    }
+
+    public int localPort() {
+        return udp.localPort();
+    }
+
+    @Override
+    public void close() {
+        udp.close();
+    }
+}
