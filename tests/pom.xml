@@ -15,6 +15,8 @@
     <app.mainClass>org.smas.tests.MatchMain</app.mainClass>
     <tests.excludedGroups>none</tests.excludedGroups>
     <smas.rerecord>false</smas.rerecord>
+    <!-- where the system tests take the other modules' jars from (ROOT/<module>/target/smas-<module>.jar) -->
+    <smas.jars.root>${maven.multiModuleProjectDirectory}</smas.jars.root>
   </properties>
 
   <profiles>
@@ -84,6 +86,8 @@
           <forkedProcessTimeoutInSeconds>900</forkedProcessTimeoutInSeconds>
           <systemPropertyValues>
             <smas.rerecord>${smas.rerecord}</smas.rerecord>
+            <smas.root>${smas.jars.root}</smas.root>
+            <smas.regression.dir>${project.basedir}/src/test/resources/regression</smas.regression.dir>
             <smas.logs>${project.build.directory}/system-logs</smas.logs>
           </systemPropertyValues>
         </configuration>

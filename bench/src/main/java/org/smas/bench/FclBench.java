@@ -8,6 +8,7 @@ import org.openjdk.jmh.runner.RunnerException;
 import org.openjdk.jmh.runner.options.Options;
 import org.openjdk.jmh.runner.options.OptionsBuilder;
 import org.openjdk.jmh.runner.options.TimeValue;
+import org.smas.bench.fcl.CpuTimeProbe;
 import org.smas.bench.fcl.FuzzyEvaluationBenchmark;
 
 /**
@@ -47,17 +48,26 @@ public final class FclBench {
                 .shouldFailOnError(true)
                 .build();
         Collection<RunResult> results = new Runner(opts).run();
+        double load = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        int cores = Runtime.getRuntime().availableProcessors();
         System.out.println();
-        System.out.println("Fuzzy evaluation (2 inputs set, evaluate, all outputs read):");
+        System.out.printf("Fuzzy evaluation (2 inputs set, evaluate, all outputs read); load average %.1f on %d cores%n",
+                load, cores);
+        System.out.println("  system          mode   JMH wall ns/eval       thread CPU ns/eval   vs jFuzzyLogic (~60 µs)");
         for (RunResult r : results) {
             String system = r.getParams().getParam("system");
             String mode = r.getParams().getParam("mode");
             double score = r.getPrimaryResult().getScore();
             double err = r.getPrimaryResult().getScoreError();
-            String verdict = mode.equals("EXACT")
-                    ? (score <= TARGET_NS ? "within" : "OVER") + " the 500 ns target" : "bit-compatible sampling";
-            System.out.printf("  %-15s %-5s %9.1f ns/eval (±%.1f)  %s, %.0fx faster than jFuzzyLogic's ~60 µs%n",
-                    system, mode, score, err, verdict, JFUZZYLOGIC_NS / score);
+            double cpu = CpuTimeProbe.nanosPerEvaluation(system, mode, quick ? 100_000 : 300_000);
+            String verdict = !mode.equals("EXACT") ? ""
+                    : "  500 ns target: wall " + (score <= TARGET_NS ? "met" : "missed") + ", CPU "
+                            + (cpu <= TARGET_NS ? "met" : "missed");
+            System.out.printf("  %-15s %-5s %9.1f (±%7.1f)   %9.1f           %4.0fx / %4.0fx%s%n", system, mode, score,
+                    err, cpu, JFUZZYLOGIC_NS / score, JFUZZYLOGIC_NS / cpu, verdict);
+        }
+        if (load > cores) {
+            System.out.println("  (the machine was busy: wall-clock figures include time spent waiting for a core)");
         }
     }
 }

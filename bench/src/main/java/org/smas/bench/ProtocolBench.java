@@ -8,6 +8,7 @@ import org.openjdk.jmh.runner.options.Options;
 import org.openjdk.jmh.runner.options.OptionsBuilder;
 import org.openjdk.jmh.runner.options.TimeValue;
 import org.smas.bench.protocol.FrameCodecBenchmark;
+import org.smas.protocol.ProtocolException;
 
 /**
  * {@code smas bench protocol [--quick]}: JMH figures for encoding and decoding one full 11-object vision
@@ -17,7 +18,7 @@ public final class ProtocolBench {
     private ProtocolBench() {
     }
 
-    public static void main(String[] args) throws RunnerException {
+    public static void main(String[] args) throws RunnerException, ProtocolException {
         boolean quick = false;
         for (String a : args) {
             if (a.equals("--help") || a.equals("-h")) {
@@ -51,6 +52,15 @@ public final class ProtocolBench {
             double err = r.getPrimaryResult().getScoreError();
             System.out.printf("  %-12s %8.1f ns/frame  (±%.1f, %s)%n", op, score, err,
                     score < 2000 ? "under the 2 µs target" : "OVER the 2 µs target");
+        }
+        double[] cpu = FrameCodecBenchmark.cpuNanosPerFrame(quick ? 5 : 10, 100_000);
+        System.out.printf("Thread CPU time (best of the rounds; unaffected by other processes' load):%n");
+        System.out.printf("  %-12s %8.1f ns/frame%n  %-12s %8.1f ns/frame%n", "encodeFrame", cpu[0], "decodeFrame", cpu[1]);
+        double load = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
+        int cpus = Runtime.getRuntime().availableProcessors();
+        if (load > cpus) {
+            System.out.printf("Note: load average %.1f on %d CPUs while measuring; the JMH wall-clock figures are inflated.%n",
+                    load, cpus);
         }
     }
 }

@@ -1,5 +1,7 @@
 package org.smas.bench;
 
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.smas.sim.EngineSettings;
@@ -52,21 +54,30 @@ public final class SimBench implements Callable<Integer> {
         }
         double best = 0;
         double sum = 0;
+        double cpuSum = 0;
+        ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         for (int i = 0; i < runs; i++) {
+            long cpuBefore = cpu.getCurrentThreadCpuTime();
             MatchEngine e = play(1 + i, minutes);
+            double cpuSeconds = (cpu.getCurrentThreadCpuTime() - cpuBefore) / 1e9;
             double wall = e.wallNanos() / 1e9;
             double tps = e.match().tick() / wall;
             best = Math.max(best, tps);
             sum += tps;
-            System.out.printf(Locale.ROOT, "  run %d (seed %d): %d ticks in %.2f s = %,.0f ticks/s, %.0f simulated s per wall s, score %d-%d%n",
-                    i + 1, 1 + i, e.match().tick(), wall, tps, tps * e.match().setup().dt(), e.match().scoreWest(),
-                    e.match().scoreEast());
+            cpuSum += e.match().tick() / cpuSeconds;
+            System.out.printf(Locale.ROOT, "  run %d (seed %d): %d ticks in %.2f s wall (%.2f s cpu) = %,.0f ticks/s, "
+                            + "%.0f simulated s per wall s, score %d-%d%n",
+                    i + 1, 1 + i, e.match().tick(), wall, cpuSeconds, tps, tps * e.match().setup().dt(),
+                    e.match().scoreWest(), e.match().scoreEast());
         }
         if (runs > 0) {
             double mean = sum / runs;
+            double cpuMean = cpuSum / runs;
             System.out.printf(Locale.ROOT, "  mean %,.0f ticks/s (best %,.0f) = %.0f simulated s per wall s; %.1f x TeamBots' %,.0f steps/s; "
                             + "a 60-minute match (144,000 ticks) takes %.2f s%n",
                     mean, best, mean * 0.025, mean / TEAMBOTS_STEPS_PER_SECOND, TEAMBOTS_STEPS_PER_SECOND, 144_000 / mean);
+            System.out.printf(Locale.ROOT, "  per cpu second of the match thread: %,.0f ticks (%.2f s cpu per 60-minute match)"
+                    + " — the figure to trust on a loaded machine%n", cpuMean, 144_000 / cpuMean);
         }
         if (seeds > 0) {
             goals();

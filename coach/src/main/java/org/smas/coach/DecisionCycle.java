@@ -69,11 +69,13 @@ public final class DecisionCycle {
 
     /** Decides on the world model as it stands (one call per frame). */
     public Decision decide(IntPredicate permitted) {
-        long n = frame++;
         java.util.Arrays.fill(chosen, false);
         TeamStrategy team = null;
         GameState state = world.state();
         boolean running = state == null || state == GameState.RUNNING;
+        // only running frames count: how many waiting frames arrive before the start depends on process timing,
+        // and every frame-counted rule (refresh, pass time-out, cool-down) must not (lockstep is deterministic)
+        long n = running ? frame++ : frame;
 
         GoalieSwap.Swap swap = null;
         if (running) {

@@ -219,7 +219,8 @@ final class BlockCompiler {
                     cons.add(new int[] {ruleIndex, o, t});
                     consProd.add(prod);
                 }
-                infos.add(new RuleInfo(rb.name(), r.label(), r.text(), r.weight(), r.pos().line()));
+                infos.add(new RuleInfo(rb.name(), r.label(), r.text(), r.weight(), r.pos().line(), c,
+                        prod ? Activation.PROD : Activation.MIN));
             }
         }
         start.add(code.size());

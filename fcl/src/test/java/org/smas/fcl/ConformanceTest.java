@@ -127,4 +127,25 @@ class ConformanceTest {
         assertThat(exact.getVariable("turn")).isCloseTo(210.0 / 17, within(1e-12));
         assertThat(jfl.getVariable("turn")).isEqualTo(12.352885201313647);
     }
+
+    /** ../shared/ref/fis/README.md: jFuzzyLogic's error against the exact centroid is up to 0.055°, 0.42° and 0.001. */
+    @ParameterizedTest
+    @CsvSource({"ballPassing, turn, 0.05, 0.056", "avoidCollision, turn, 0.4, 0.43", "avoidCollision, speed, 0.0009, 0.0011"})
+    void theModesDifferByJFuzzyLogicsMeasuredError(String system, String output, double atLeast, double atMost)
+            throws IOException {
+        FunctionBlock block = bundled(system);
+        FuzzyEvaluator exact = block.newEvaluator(CogMode.EXACT);
+        FuzzyEvaluator jfl = block.newEvaluator(CogMode.JFL);
+        int o = block.outputIndex(output);
+        double max = 0;
+        for (double[] row : SharedRef.csv(system + "_exact.csv").rows()) {
+            for (FuzzyEvaluator e : List.of(exact, jfl)) {
+                e.setInput(0, row[0]);
+                e.setInput(1, row[1]);
+                e.evaluate();
+            }
+            max = Math.max(max, Math.abs(exact.output(o) - jfl.output(o)));
+        }
+        assertThat(max).isBetween(atLeast, atMost);
+    }
 }

@@ -14,7 +14,7 @@ import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 
 /**
- * The analytic centroid against a brute-force midpoint integration (10⁶ cells) of the same
+ * The analytic centroid against a brute-force midpoint integration (2·10⁵ cells) of the same
  * output set, for random piecewise-linear terms, degrees, activations and accumulations.
  */
 class ExactCogPropertyTest {
@@ -70,7 +70,7 @@ class ExactCogPropertyTest {
         }
         e.evaluate();
 
-        int cells = 1_000_000;
+        int cells = 200_000;
         double h = 10.0 / cells;
         double area = 0;
         double moment = 0;

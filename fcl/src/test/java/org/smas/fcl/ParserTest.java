@@ -116,6 +116,10 @@ class ParserTest {
 
         assertThat(f.rules()).extracting(RuleInfo::qualifiedName).containsExactly("r1_1", "r1_2", "r1_3", "r2_first");
         assertThat(f.rules().get(1).weight()).isEqualTo(0.5);
+        assertThat(f.rules().get(0).connectives()).isEqualTo(Connectives.PROD_ASUM);
+        assertThat(f.rules().get(0).activation()).isEqualTo(Activation.PROD);
+        assertThat(f.rules().get(3).connectives()).as("OR : BSUM picks BDIF/BSUM").isEqualTo(Connectives.BDIF_BSUM);
+        assertThat(f.rules().get(3).activation()).isEqualTo(Activation.MIN);
         assertThat(f.rules().get(1).text())
                 .isEqualTo("IF (a IS hi OR b IS hi) AND NOT c IS hi THEN z IS twenty WITH 0.5");
         assertThat(f.rules().get(1).line()).isEqualTo(50);
@@ -345,5 +349,16 @@ class ParserTest {
                 .hasMessageContaining("blocks: First, Second");
         assertThatThrownBy(() -> s.firstBlock().inputIndex("q")).hasMessageContaining("inputs: a, b, c");
         assertThatThrownBy(() -> s.firstBlock().outputIndex("q")).hasMessageContaining("outputs: y, z");
+    }
+
+    @Test
+    void absurdInputFailsCleanly() {
+        String deep = OK_HEAD + "RULEBLOCK r RULE 1 : IF " + "(".repeat(5000) + "x IS lo" + ")".repeat(5000)
+                + " THEN y IS a; END_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+        assertThatThrownBy(() -> FuzzySystem.parse(deep, "deep.fcl")).isInstanceOf(FclException.class)
+                .hasMessage("deep.fcl:6:125: condition nested more than 100 levels deep");
+        String huge = OK_HEAD.replace("(0, 1) (1, 0)", "(0, 1) (1e999, 0)") + "END_FUNCTION_BLOCK\n";
+        assertThatThrownBy(() -> FuzzySystem.parse(huge, "huge.fcl")).isInstanceOf(FclException.class)
+                .hasMessage("huge.fcl:4:30: number out of range: 1e999");
     }
 }

@@ -14,12 +14,18 @@ public enum GameState {
         return code;
     }
 
+    /** By code; values() would clone an array on every call. */
+    private static final GameState[] BY_CODE = values();
+
     public static GameState fromCode(int code) {
-        for (GameState s : values()) {
-            if (s.code == code) {
-                return s;
-            }
+        if (code < 0 || code >= BY_CODE.length || BY_CODE[code].code != code) {
+            throw new IllegalArgumentException("game state code " + code);
         }
-        throw new IllegalArgumentException("game state code " + code);
+        return BY_CODE[code];
+    }
+
+    /** The highest code in use. */
+    public static int maxCode() {
+        return BY_CODE.length - 1;
     }
 }

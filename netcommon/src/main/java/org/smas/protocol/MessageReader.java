@@ -156,7 +156,7 @@ final class MessageReader {
     }
 
     private GameState gameStateCode() throws ProtocolException {
-        return GameState.fromCode(in.readInt("game state", 0, GameState.values().length - 1));
+        return GameState.fromCode(in.readInt("game state", 0, GameState.maxCode()));
     }
 
     private CoachInstruction coachInstruction(long tag, Piece first) throws ProtocolException {
@@ -330,7 +330,15 @@ final class MessageReader {
     }
 
     private void expect(Piece wanted) throws ProtocolException {
-        Piece p = in.prefix();
+        Piece p;
+        try {
+            p = in.prefix();
+        } catch (ProtocolException e) {
+            if (e.kind() != Kind.MALFORMED) {
+                throw e;
+            }
+            p = null;
+        }
         if (p != wanted) {
             throw in.error("bad prefix: expected " + wanted.word());
         }

@@ -112,17 +112,12 @@ final class TextBuffer {
 
     /** Writes the digits of {@code v >= 0} so that the last one lands at {@code end - 1}. */
     static void writeDigits(long v, byte[] a, int end) {
-        // 32-bit arithmetic is cheaper: peel off eight digits at a time while the rest does not fit an int
+        // eight digits at a time while the rest does not fit an int; v / 10^8 as a multiplication, exact for
+        // every v >= 0 (the JIT divides longs by constants slowly)
         while (v > Integer.MAX_VALUE) {
-            long q = v / 100_000_000;
-            int low = (int) (v - q * 100_000_000);
-            for (int i = 0; i < 4; i++) {
-                int q2 = low / 100;
-                int r = low - q2 * 100;
-                a[--end] = ONES[r];
-                a[--end] = TENS[r];
-                low = q2;
-            }
+            long q = Math.multiplyHigh(v, 6_189_700_196_426_901_375L) >>> 25;
+            end -= 8;
+            writeEight((int) (v - q * 100_000_000), a, end);
             v = q;
         }
         int x = (int) v;
@@ -139,5 +134,23 @@ final class TextBuffer {
         } else {
             a[--end] = (byte) ('0' + x);
         }
+    }
+
+    /** Writes {@code 0 <= y < 10^8} as exactly eight digits at {@code a[p, p + 8)}; two independent halves. */
+    private static void writeEight(int y, byte[] a, int p) {
+        int hi = y / 10_000;
+        int lo = y - hi * 10_000;
+        int h1 = hi / 100;
+        int h2 = hi - h1 * 100;
+        int l1 = lo / 100;
+        int l2 = lo - l1 * 100;
+        a[p] = TENS[h1];
+        a[p + 1] = ONES[h1];
+        a[p + 2] = TENS[h2];
+        a[p + 3] = ONES[h2];
+        a[p + 4] = TENS[l1];
+        a[p + 5] = ONES[l1];
+        a[p + 6] = TENS[l2];
+        a[p + 7] = ONES[l2];
     }
 }

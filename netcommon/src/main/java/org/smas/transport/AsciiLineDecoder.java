@@ -26,7 +26,7 @@ final class AsciiLineDecoder extends MessageToMessageDecoder<ByteBuf> {
         int bad = firstNonAscii(line);
         if (bad >= 0) {
             counters.dropped(Kind.NON_ASCII);
-            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", String.format(
+            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", () -> String.format(
                     "byte 0x%02X at column %d is not ASCII: %s", line.getByte(bad) & 0xFF, bad - line.readerIndex() + 1,
                     AsciiText.excerpt(line)));
             return;

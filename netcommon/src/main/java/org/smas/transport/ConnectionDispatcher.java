@@ -62,6 +62,6 @@ final class ConnectionDispatcher extends ChannelInboundHandlerAdapter {
 
     private void failed(ChannelHandlerContext ctx, String where, RuntimeException e) {
         counters.handlerErrors.increment();
-        errorLog.warn(ctx.channel().remoteAddress(), "connection handler " + where + " failed", e.toString());
+        errorLog.warn(ctx.channel().remoteAddress(), "connection handler " + where + " failed", () -> e.toString());
     }
 }

@@ -26,7 +26,7 @@ final class DatagramDispatcher extends SimpleChannelInboundHandler<AddressedMess
                 throw vme;
             }
             counters.handlerErrors.increment();
-            errorLog.warn(msg.address(), "handler failed on message", e.toString());
+            errorLog.warn(msg.address(), "handler failed on message", () -> e.toString());
         }
     }
 
@@ -34,6 +34,6 @@ final class DatagramDispatcher extends SimpleChannelInboundHandler<AddressedMess
     public void exceptionCaught(ChannelHandlerContext ctx, Throwable cause) {
         // a UDP socket error (e.g. ICMP port unreachable) must not close the channel
         counters.handlerErrors.increment();
-        errorLog.warn(ctx.channel().localAddress(), "UDP channel error", cause.toString());
+        errorLog.warn(ctx.channel().localAddress(), "UDP channel error", () -> cause.toString());
     }
 }

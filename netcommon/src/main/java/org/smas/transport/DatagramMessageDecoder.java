@@ -30,13 +30,15 @@ final class DatagramMessageDecoder extends MessageToMessageDecoder<DatagramPacke
     protected void decode(ChannelHandlerContext ctx, DatagramPacket packet, List<Object> out) {
         try {
             if (packet.content().readableBytes() > maxSize) {
-                throw new ProtocolException(Kind.OVERSIZED, "datagram longer than " + maxSize + " bytes", 0, maxSize + 1);
+                throw new ProtocolException(Kind.OVERSIZED, "datagram longer than " + maxSize + " bytes", 0,
+                        maxSize + 1);
             }
             Message m = AsciiText.decode(codec, packet.content(), scratch);
             out.add(new AddressedMessage(m, packet.sender()));
         } catch (ProtocolException e) {
             counters.dropped(e.kind());
-            dropLog.warn(packet.sender(), "dropped datagram", e.getMessage() + ": " + AsciiText.excerpt(packet.content()));
+            dropLog.warn(packet.sender(), "dropped datagram",
+                    () -> e.getMessage() + ": " + AsciiText.excerpt(packet.content()));
         }
     }
 }

@@ -2,6 +2,8 @@ package org.smas.transport;
 
 import java.net.SocketAddress;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.function.LongSupplier;
+import java.util.function.Supplier;
 import org.slf4j.Logger;
 
 /**
@@ -9,20 +11,33 @@ import org.slf4j.Logger;
  * more were suppressed, so a flood of garbage cannot flood the log (or slow the event loop).
  */
 final class DropLog {
+    /** Where the warnings go (a logger in production, a list in tests). */
+    @FunctionalInterface
+    interface Sink {
+        void warn(String line);
+    }
+
     private static final int MAX_SENDERS = 4096;
 
-    private final Logger log;
+    private final Sink sink;
     private final long intervalNanos;
+    private final LongSupplier nanoClock;
     private final ConcurrentHashMap<String, long[]> bySender = new ConcurrentHashMap<>();
 
     DropLog(Logger log, long intervalNanos) {
-        this.log = log;
-        this.intervalNanos = intervalNanos;
+        this(log::warn, intervalNanos, System::nanoTime);
     }
 
-    void warn(SocketAddress sender, String what, String detail) {
+    DropLog(Sink sink, long intervalNanos, LongSupplier nanoClock) {
+        this.sink = sink;
+        this.intervalNanos = intervalNanos;
+        this.nanoClock = nanoClock;
+    }
+
+    /** Warns unless this sender was warned about within the interval; {@code detail} is built only when shown. */
+    void warn(SocketAddress sender, String what, Supplier<String> detail) {
         String key = String.valueOf(sender);
-        long now = System.nanoTime();
+        long now = nanoClock.getAsLong();
         if (bySender.size() > MAX_SENDERS) {
             bySender.clear();
         }
@@ -37,10 +52,7 @@ final class DropLog {
             state[0] = now;
             state[1] = 0;
         }
-        if (suppressed > 0) {
-            log.warn("{} from {}: {} ({} more from this sender suppressed)", what, key, detail, suppressed);
-        } else {
-            log.warn("{} from {}: {}", what, key, detail);
-        }
+        String line = what + " from " + key + ": " + detail.get();
+        sink.warn(suppressed > 0 ? line + " (" + suppressed + " more from this sender suppressed)" : line);
     }
 }

@@ -12,8 +12,14 @@ final class IoGroups {
     private IoGroups() {
     }
 
-    /** Closes a channel and shuts its group down, waiting unless on one of the group's own threads. */
+    /**
+     * Closes a channel and shuts its group down, waiting unless on one of the group's own threads. A second
+     * call does nothing.
+     */
     static void close(Channel channel, EventLoopGroup group) {
+        if (group.isShuttingDown()) {
+            return;
+        }
         if (channel.eventLoop().inEventLoop()) {
             channel.close();
             group.shutdownGracefully(0, 1, TimeUnit.SECONDS);
@@ -24,6 +30,7 @@ final class IoGroups {
     }
 
     static EventLoopGroup create(String name, int threads) {
-        return new MultiThreadIoEventLoopGroup(threads, new DefaultThreadFactory(name, true), NioIoHandler.newFactory());
+        return new MultiThreadIoEventLoopGroup(threads, new DefaultThreadFactory(name, true),
+                NioIoHandler.newFactory());
     }
 }

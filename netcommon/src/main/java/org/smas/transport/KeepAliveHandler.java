@@ -10,8 +10,9 @@ import org.smas.protocol.Heartbeat;
 
 /**
  * Acts on the idle events of an {@link io.netty.handler.timeout.IdleStateHandler}: writes a heartbeat after
- * write silence, closes the connection after read silence. Inbound heartbeats end here (they only keep the
- * connection alive); their tags have their own sequence per connection.
+ * write silence, closes the connection after read silence. Inbound heartbeats pass on to the application
+ * like any message (it may track liveness with them); the heartbeats written here have their own tag
+ * sequence per connection.
  */
 final class KeepAliveHandler extends ChannelDuplexHandler {
     private static final Logger LOG = LoggerFactory.getLogger(KeepAliveHandler.class);
@@ -23,14 +24,6 @@ final class KeepAliveHandler extends ChannelDuplexHandler {
     KeepAliveHandler(int heartbeatChannel, TransportCounters counters) {
         this.heartbeatChannel = heartbeatChannel;
         this.counters = counters;
-    }
-
-    @Override
-    public void channelRead(ChannelHandlerContext ctx, Object msg) {
-        if (msg instanceof Heartbeat) {
-            return;
-        }
-        ctx.fireChannelRead(msg);
     }
 
     @Override

@@ -17,7 +17,7 @@ final class NettyTcpConnection implements TcpConnection {
         this.sendListener = f -> {
             if (!f.isSuccess()) {
                 counters.sendFailures.increment();
-                log.warn(channel.remoteAddress(), "send failed", String.valueOf(f.cause()));
+                log.warn(channel.remoteAddress(), "send failed", () -> String.valueOf(f.cause()));
             }
         };
     }

@@ -65,7 +65,7 @@ public final class TcpClientTransport implements TcpConnection, AutoCloseable {
                             made.set(TcpPipeline.install(ch, options, codec, counters, dropLog, handler, c -> { }));
                         }
                     });
-            ChannelFuture f = b.connect(host, port).syncUninterruptibly();
+            ChannelFuture f = b.connect(host, port).awaitUninterruptibly();
             if (!f.isSuccess()) {
                 throw new IOException("cannot connect to " + host + ":" + port + ": " + f.cause(), f.cause());
             }

@@ -27,13 +27,13 @@ final class TcpErrorHandler extends ChannelInboundHandlerAdapter {
     public void exceptionCaught(ChannelHandlerContext ctx, Throwable cause) {
         if (cause instanceof TooLongFrameException) {
             counters.oversized.increment();
-            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", cause.getMessage());
+            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", () -> cause.getMessage());
         } else if (cause instanceof IOException) {
             LOG.debug("connection {} failed: {}", ctx.channel().remoteAddress(), cause.toString());
             ctx.close();
         } else {
             counters.handlerErrors.increment();
-            dropLog.warn(ctx.channel().remoteAddress(), "connection error", cause.toString());
+            dropLog.warn(ctx.channel().remoteAddress(), "connection error", () -> cause.toString());
         }
     }
 }

@@ -67,7 +67,7 @@ public final class TcpServerTransport implements AutoCloseable {
                             open.add(TcpPipeline.install(ch, options, codec, counters, dropLog, handler, open::remove));
                         }
                     });
-            ChannelFuture bound = b.bind(local).syncUninterruptibly();
+            ChannelFuture bound = b.bind(local).awaitUninterruptibly();
             if (!bound.isSuccess()) {
                 throw new IOException("cannot listen on TCP " + local + ": " + bound.cause(), bound.cause());
             }

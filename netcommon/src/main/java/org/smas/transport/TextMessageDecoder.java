@@ -25,7 +25,7 @@ final class TextMessageDecoder extends MessageToMessageDecoder<String> {
             out.add(codec.decode(text));
         } catch (ProtocolException e) {
             counters.dropped(e.kind());
-            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", e.getMessage() + ": "
+            dropLog.warn(ctx.channel().remoteAddress(), "dropped line", () -> e.getMessage() + ": "
                     + (text.length() > 60 ? text.substring(0, 60) + "..." : text));
         }
     }

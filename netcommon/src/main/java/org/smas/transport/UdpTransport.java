@@ -43,12 +43,12 @@ public final class UdpTransport implements AutoCloseable {
         this.sendListener = f -> {
             if (!f.isSuccess()) {
                 counters.sendFailures.increment();
-                sendLog.warn(channel.localAddress(), "send failed", String.valueOf(f.cause()));
+                sendLog.warn(channel.localAddress(), "send failed", () -> String.valueOf(f.cause()));
             }
         };
     }
 
-    /** Binds {@code host:port} (host {@code null} or "0.0.0.0" = every interface, port 0 = ephemeral) with default options. */
+    /** Binds {@code host:port} with default options (host {@code null} = every interface, port 0 = ephemeral). */
     public static UdpTransport bind(String host, int port, MessageHandler handler) throws IOException {
         return bind(host, port, handler, UdpOptions.defaults());
     }
@@ -68,7 +68,9 @@ public final class UdpTransport implements AutoCloseable {
                     .channel(NioDatagramChannel.class)
                     .option(ChannelOption.SO_BROADCAST, options.broadcast())
                     .option(ChannelOption.SO_RCVBUF, options.receiveBuffer())
-                    .option(ChannelOption.RCVBUF_ALLOCATOR, new FixedRecvByteBufAllocator(options.maxDatagramSize() + 1))
+                    // one byte more than allowed, so that a longer datagram shows as oversized, not truncated
+                    .option(ChannelOption.RCVBUF_ALLOCATOR,
+                            new FixedRecvByteBufAllocator(options.maxDatagramSize() + 1))
                     .option(ChannelOption.WRITE_BUFFER_WATER_MARK,
                             new WriteBufferWaterMark(options.writeLowWater(), options.writeHighWater()))
                     .handler(new ChannelInitializer<DatagramChannel>() {
@@ -85,7 +87,7 @@ public final class UdpTransport implements AutoCloseable {
                 b.option(ChannelOption.IP_MULTICAST_IF, options.networkInterface());
             }
             InetSocketAddress local = host == null ? new InetSocketAddress(port) : new InetSocketAddress(host, port);
-            ChannelFuture bound = b.bind(local).syncUninterruptibly();
+            ChannelFuture bound = b.bind(local).awaitUninterruptibly();
             if (!bound.isSuccess()) {
                 throw new IOException("cannot bind UDP " + local + ": " + bound.cause(), bound.cause());
             }
@@ -93,8 +95,8 @@ public final class UdpTransport implements AutoCloseable {
             if (options.multicastGroup() != null) {
                 ChannelFuture joined = options.networkInterface() != null
                         ? ch.joinGroup(new InetSocketAddress(options.multicastGroup(), ch.localAddress().getPort()),
-                                options.networkInterface()).syncUninterruptibly()
-                        : ch.joinGroup(options.multicastGroup()).syncUninterruptibly();
+                                options.networkInterface()).awaitUninterruptibly()
+                        : ch.joinGroup(options.multicastGroup()).awaitUninterruptibly();
                 if (!joined.isSuccess()) {
                     ch.close();
                     throw new IOException("cannot join multicast group " + options.multicastGroup()

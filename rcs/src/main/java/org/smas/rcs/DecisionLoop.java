@@ -238,8 +238,9 @@ final class DecisionLoop {
         long micros = (System.nanoTime() - t0) / 1000;
         stats.recordDecision(micros);
         sink.send(new RobotAction(frame.tag(), brain.robotId(), c.heading(), c.speed(),
-                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros));
+                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros, c.kick() ? brain.passKickTo() : 0));
         stats.actionSent();
+        stats.playCounters(brain.passOrders(), brain.passesKicked(), brain.catches());
         if (!ended && frame.state() == GameState.ENDED) {
             ended = true;
             onEnded.accept(brain.robotId());

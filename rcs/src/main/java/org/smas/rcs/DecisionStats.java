@@ -19,6 +19,9 @@ public final class DecisionStats {
     private final AtomicLong skipped = new AtomicLong();
     private final AtomicLong instructions = new AtomicLong();
     private final AtomicLong reconnects = new AtomicLong();
+    private volatile long passOrders;
+    private volatile long passesKicked;
+    private volatile long catches;
 
     synchronized void recordDecision(long micros) {
         decisionMicros.recordValue(Math.max(0, Math.min(micros, decisionMicros.getHighestTrackableValue())));
@@ -53,6 +56,27 @@ public final class DecisionStats {
 
     void reconnected() {
         reconnects.incrementAndGet();
+    }
+
+    /** The brain's pass counters, copied after each decision. */
+    void playCounters(long passOrders, long passesKicked, long catches) {
+        if (passOrders != this.passOrders || passesKicked != this.passesKicked || catches != this.catches) {
+            this.passOrders = passOrders;
+            this.passesKicked = passesKicked;
+            this.catches = catches;
+        }
+    }
+
+    public long passOrders() {
+        return passOrders;
+    }
+
+    public long passesKicked() {
+        return passesKicked;
+    }
+
+    public long catches() {
+        return catches;
     }
 
     public long frames() {
@@ -94,6 +118,7 @@ public final class DecisionStats {
         out.printf("%s: frames %d, actions %d, instructions %d, skipped %d, answer timeouts %d, unanswered %d,"
                         + " reconnects %d%n", who, frames(), actions(), instructions(), skipped(), answerTimeouts(),
                 unanswered(), reconnects());
+        out.printf("%s: pass orders %d, passes kicked %d, passes caught %d%n", who, passOrders, passesKicked, catches);
         if (h.getTotalCount() == 0) {
             out.printf("%s: no decisions%n", who);
             return;

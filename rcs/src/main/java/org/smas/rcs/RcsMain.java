@@ -48,6 +48,11 @@ public final class RcsMain implements Callable<Integer> {
     @Option(names = "--secret", paramLabel = "SECRET", description = "Team secret, when the coach asks for one.")
     private String secret;
 
+    @Option(names = "--answer-timeout-ms", paramLabel = "MS", defaultValue = "200",
+            description = "Lockstep: how long a frame waits for the coach's answer before it is decided anyway"
+                    + " (default: ${DEFAULT-VALUE}).")
+    private long answerTimeoutMs;
+
     public static void main(String[] args) {
         System.exit(run(args));
     }
@@ -62,7 +67,7 @@ public final class RcsMain implements Callable<Integer> {
         FuzzyRules rules = loadRules();
         checkBind();
         RcsConfig config = RcsConfig.defaults(coach).withBindHost(bind).withName(name != null ? name : defaultName())
-                .withSecret(secret).withFclDir(fclDir);
+                .withSecret(secret).withFclDir(fclDir).withAnswerTimeout(java.time.Duration.ofMillis(answerTimeoutMs));
         RobotControl rcs = RobotControl.start(config, rules);
         AtomicBoolean printed = new AtomicBoolean();
         PrintStream out = System.out;

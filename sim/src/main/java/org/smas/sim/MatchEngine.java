@@ -281,6 +281,12 @@ public final class MatchEngine implements AutoCloseable {
         long played = match.tick();
         Referee.Call call = match.advance();
         World w = match.world();
+        // a pass starts when a remote robot's kick on a pass instruction (RobotAction.passTo) hits the ball
+        int kicker = w.kickedBy();
+        int receiver = kicker != 0 ? intake.passTo(kicker) : 0;
+        if (receiver != 0) {
+            passes.passStarted(kicker, receiver, played);
+        }
         passes.onStep(played, w.touchedBy(), w.kickedBy(), call != Referee.Call.PLAY_ON);
         if (remoteIds.length > 0 && match.tick() % SUBSCRIBER_REFRESH_TICKS == 0) {
             subscribed = vision.subscribedRobots();
@@ -399,16 +405,16 @@ public final class MatchEngine implements AutoCloseable {
 
     private WorldSnapshot buildSnapshot(GameState st) {
         World w = match.world();
-        List<RobotView> robots = new ArrayList<>(World.ROBOTS);
+        RobotView[] robots = new RobotView[World.ROBOTS];
         for (int i = 0; i < World.ROBOTS; i++) {
             int id = World.idOf(i);
             boolean remote = setup.isRemote(id);
-            robots.add(new RobotView(id, ObjectIds.sideOf(id), w.robotX(i), w.robotY(i), w.robotHeading(i), remote,
+            robots[i] = new RobotView(id, ObjectIds.sideOf(id), w.robotX(i), w.robotY(i), w.robotHeading(i), remote,
                     remote && subscribed.contains(id), remote ? intake.appliedBy(id) : 0,
-                    remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id)));
+                    remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id));
         }
         return new WorldSnapshot(match.tick(), match.totalTicks(), setup.tickMs(), st, settings.clock(),
-                match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), robots,
+                match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), List.of(robots),
                 match.goals(), match.lastToucher(), framesSent, lateOrMissing);
     }
 

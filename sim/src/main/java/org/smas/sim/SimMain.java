@@ -13,7 +13,10 @@ import picocli.CommandLine.Option;
 /** {@code smas sim}: the simulator, its built-in teams and the vision system, headless or with its panel. */
 @Command(name = "smas sim", mixinStandardHelpOptions = true, versionProvider = SimMain.Version.class,
         description = "TeamBots-style soccer simulator: plays a match, broadcasts vision frames over UDP, takes "
-                + "robot actions over UDP, records and summarises.")
+                + "robot actions over UDP, records and summarises.",
+        footer = {"", "Control panel (without --headless): press Coach, start five RCS processes (smas rcs --coach "
+                + "HOST:40000), press Start when all are connected. Keys: C Coach, S Start, P Pause/Resume, E End, "
+                + "T trails, F1 help."})
 public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--headless", description = "no control panel; the match starts by itself once the remote "
@@ -61,7 +64,8 @@ public final class SimMain implements Callable<Integer> {
     @Option(names = "--interface", paramLabel = "NAME", description = "network interface for --multicast/--broadcast")
     String interfaceName;
 
-    @Option(names = "--record", paramLabel = "FILE", description = "write the match log here (replay with smas replay)")
+    @Option(names = "--record", paramLabel = "FILE",
+            description = "write the match log here (a name ending in .gz compresses it; replay with smas replay)")
     Path record;
 
     @Option(names = "--summary", paramLabel = "FILE", description = "write the JSON summary here at the end")
@@ -107,7 +111,11 @@ public final class SimMain implements Callable<Integer> {
         try {
             sim = Simulator.open(config);
         } catch (java.io.IOException e) {
-            System.err.println("smas sim: cannot open ports: " + e.getMessage());
+            System.err.println("smas sim: cannot open ports or files: " + e.getMessage());
+            return 2;
+        } catch (RuntimeException e) {
+            // e.g. unreadable fuzzy rule files
+            System.err.println("smas sim: cannot set up the match: " + e.getMessage());
             return 2;
         }
         Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));

@@ -11,6 +11,8 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.smas.protocol.ActionOp;
@@ -39,6 +41,9 @@ class LockstepLoopbackTest {
         SimConfig config = new SimConfig(true, 11, 0.05, 25, ClockMode.LOCKSTEP, TeamKind.REMOTE, TeamKind.DMOD,
                 "127.0.0.1", 0, 0, null, null, null, log, summary, 5_000, 5_000, null, -1);
         List<UdpTransport> robots = new ArrayList<>();
+        AtomicLong sentMicros = new AtomicLong(-1);
+        AtomicLong lastTick = new AtomicLong(-1);
+        AtomicBoolean lockstepFlag = new AtomicBoolean();
         try (Simulator sim = Simulator.open(config)) {
             InetSocketAddress vision = new InetSocketAddress("127.0.0.1", sim.visionPort());
             InetSocketAddress actions = new InetSocketAddress("127.0.0.1", sim.actionPort());
@@ -46,6 +51,11 @@ class LockstepLoopbackTest {
                 int robot = id;
                 UdpTransport[] self = new UdpTransport[1];
                 self[0] = UdpTransport.bind("127.0.0.1", 0, (m, from) -> {
+                    if (m instanceof VisionFrame f && robot == ObjectIds.WEST_FIRST) {
+                        sentMicros.accumulateAndGet(f.sentMicros(), Math::max);
+                        lastTick.accumulateAndGet(f.tick(), Math::max);
+                        lockstepFlag.set(f.lockstep());
+                    }
                     if (m instanceof VisionFrame f && f.state() == GameState.RUNNING) {
                         SeenObject me = f.object(robot);
                         SeenObject ball = f.object(ObjectIds.BALL);
@@ -67,6 +77,10 @@ class LockstepLoopbackTest {
             assertThat(e.intake().applied()).isGreaterThanOrEqualTo(5 * 120);
             assertThat(e.intake().droppedTotal()).isZero();
             assertThat(e.latency().count()).isGreaterThanOrEqualTo(5 * 120);
+            // frames carry the tick, the send time and the clock in their TK piece
+            await().atMost(Duration.ofSeconds(5)).until(() -> lastTick.get() == 120);
+            assertThat(sentMicros.get()).isGreaterThan(1_600_000_000_000_000L);
+            assertThat(lockstepFlag.get()).isTrue();
             // the remote robots did move
             assertThat(e.snapshot().robot(8).x()).isNotEqualTo(-0.15);
         } finally {

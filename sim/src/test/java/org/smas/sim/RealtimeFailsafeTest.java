@@ -40,8 +40,8 @@ class RealtimeFailsafeTest {
             sim.engine().launch();
             MatchEngine engine = sim.engine();
             await().atMost(Duration.ofSeconds(10)).until(() -> engine.snapshot().tick() > 10
-                    && engine.intake().applied() > 5);
-            assertThat(engine.snapshot().robot(6).failsafe()).isFalse();
+                    && engine.intake().applied() > 5 && !engine.snapshot().robot(6).failsafe());
+            long stopsBefore = engine.intake().failsafeStops();
 
             answering.set(0);
             await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().robot(6).failsafe());
@@ -51,7 +51,7 @@ class RealtimeFailsafeTest {
             RobotView later = engine.snapshot().robot(6);
             assertThat(later.x()).isEqualTo(stopped.x());
             assertThat(later.y()).isEqualTo(stopped.y());
-            assertThat(engine.intake().failsafeStops()).isEqualTo(1);
+            assertThat(engine.intake().failsafeStops()).isGreaterThan(stopsBefore);
 
             answering.set(1);
             await().atMost(Duration.ofSeconds(5)).until(() -> !engine.snapshot().robot(6).failsafe()

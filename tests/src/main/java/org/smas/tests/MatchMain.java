@@ -91,6 +91,9 @@ public final class MatchMain implements Callable<Integer> {
     @Option(names = "--failsafe-ms", paramLabel = "MS", description = "passed to the simulator")
     Integer failsafeMs;
 
+    @Option(names = "--answer-timeout-ms", paramLabel = "MS", description = "passed to the RCS processes")
+    Integer answerTimeoutMs;
+
     @Option(names = "--fcl-dir", paramLabel = "DIR", description = "fuzzy rule files for the simulator and the RCSs "
             + "(default: the bundled ones)")
     Path fclDir;
@@ -109,7 +112,7 @@ public final class MatchMain implements Callable<Integer> {
         try {
             config = new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir,
                     noDisplay, echo, split(javaOpts), split(rcsJavaOpts), timeout, lockstepTimeoutMs, failsafeMs,
-                    fclDir);
+                    answerTimeoutMs, fclDir);
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());
             return 2;
@@ -126,6 +129,11 @@ public final class MatchMain implements Callable<Integer> {
         } catch (IllegalStateException e) {
             System.err.println("smas match: " + e.getMessage());
             return 1;
+        }
+        for (MatchResult.ProcessRecord p : result.processes()) {
+            if (p.killed()) {
+                System.out.println("smas match: " + p.name() + " did not stop when asked and was killed");
+            }
         }
         ObjectNode s = result.summary();
         System.out.print(SummaryPrinter.human(s));

@@ -14,6 +14,7 @@ import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
 import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
+import org.smas.transport.UdpOptions;
 import org.smas.transport.UdpTransport;
 
 /**
@@ -21,6 +22,8 @@ import org.smas.transport.UdpTransport;
  * learns the right address), re-sends the subscription every {@code retry} until frames arrive and every
  * {@code keepAlive} after that, and hands each frame to a consumer on the socket's thread. Frames older than
  * the newest one seen (by TAG) are still delivered; callers that must not go back in time compare tags.
+ * With {@link VisionClientOptions#withMulticast} it joins the vision system's multicast group instead of
+ * subscribing.
  */
 public final class VisionClient implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(VisionClient.class);
@@ -39,10 +42,18 @@ public final class VisionClient implements AutoCloseable {
     private VisionClient(VisionClientOptions options, Consumer<VisionFrame> frames) throws IOException {
         this.options = options;
         this.frames = frames;
-        this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage);
-        subscribe(true);
-        long retryMs = options.retry().toMillis();
-        this.renewal = udp.executor().scheduleAtFixedRate(this::renew, retryMs, retryMs, TimeUnit.MILLISECONDS);
+        UdpOptions udpOptions = UdpOptions.defaults();
+        if (options.multicastGroup() != null) {
+            udpOptions = udpOptions.withMulticast(options.multicastGroup(), options.networkInterface());
+        }
+        this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage, udpOptions);
+        if (options.multicastGroup() == null) {
+            subscribe(true);
+            long retryMs = options.retry().toMillis();
+            this.renewal = udp.executor().scheduleAtFixedRate(this::renew, retryMs, retryMs, TimeUnit.MILLISECONDS);
+        } else {
+            this.renewal = null;
+        }
     }
 
     /** Binds, subscribes and keeps the subscription alive until {@link #close()}. */
@@ -107,9 +118,11 @@ public final class VisionClient implements AutoCloseable {
     /** Unsubscribes (best effort) and closes the socket. */
     @Override
     public void close() {
-        renewal.cancel(false);
-        if (udp.isOpen()) {
-            subscribe(false);
+        if (renewal != null) {
+            renewal.cancel(false);
+            if (udp.isOpen()) {
+                subscribe(false);
+            }
         }
         udp.close();
     }

@@ -11,6 +11,7 @@ import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
 import org.smas.transport.MessageHandler;
+import org.smas.transport.TransportStats;
 import org.smas.transport.UdpOptions;
 import org.smas.transport.UdpTransport;
 
@@ -22,7 +23,7 @@ import org.smas.transport.UdpTransport;
  */
 public final class VisionSystem implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(VisionSystem.class);
-    /** How often publishing looks for expired subscribers. */
+    /** How often publishing looks for expired subscribers, at most. */
     private static final long EXPIRY_CHECK_NANOS = 1_000_000_000L;
 
     private final VisionOptions options;
@@ -33,12 +34,14 @@ public final class VisionSystem implements AutoCloseable {
     private final LongAdder datagramsSent = new LongAdder();
     private final LongAdder sendFailures = new LongAdder();
     private final LongAdder ignored = new LongAdder();
-    /** Guarded by {@code this}: publishing is serialised (one encode buffer). */
-    private final StringBuilder text = new StringBuilder(1024);
-    private long lastExpiryCheck = System.nanoTime();
+    private volatile long lastExpiryCheck = System.nanoTime();
+
+    private final long expiryCheckNanos;
 
     private VisionSystem(VisionOptions options) throws IOException {
         this.options = options;
+        long timeout = options.subscriberTimeout().toNanos();
+        this.expiryCheckNanos = timeout == 0 ? Long.MAX_VALUE : Math.min(EXPIRY_CHECK_NANOS, Math.max(1, timeout / 4));
         this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers());
         UdpOptions udpOptions = UdpOptions.defaults();
         if (options.extraTarget() != null) {
@@ -93,12 +96,7 @@ public final class VisionSystem implements AutoCloseable {
         if (targets.length == 0 && extra == null) {
             return;
         }
-        text.setLength(0);
-        codec.encodeTo(m, text);
-        byte[] bytes = new byte[text.length()];
-        for (int i = 0; i < bytes.length; i++) {
-            bytes[i] = (byte) text.charAt(i);
-        }
+        byte[] bytes = codec.encodeBytes(m);
         for (InetSocketAddress t : targets) {
             send(bytes, t);
         }
@@ -116,7 +114,7 @@ public final class VisionSystem implements AutoCloseable {
     }
 
     private boolean expiryDue() {
-        return System.nanoTime() - lastExpiryCheck > EXPIRY_CHECK_NANOS;
+        return System.nanoTime() - lastExpiryCheck > expiryCheckNanos;
     }
 
     private void onMessage(Message m, InetSocketAddress sender) {
@@ -124,7 +122,8 @@ public final class VisionSystem implements AutoCloseable {
             switch (table.apply(s, sender)) {
                 case ADDED -> LOG.info("vision subscriber {}:{} (robot {}, channel {})", sender.getAddress()
                         .getHostAddress(), s.port(), s.robotId(), s.channel());
-                case REMOVED -> LOG.info("vision subscriber {}:{} left", sender.getAddress().getHostAddress(), s.port());
+                case REMOVED -> LOG.info("vision subscriber {}:{} left", sender.getAddress().getHostAddress(),
+                        s.port());
                 case REFUSED -> LOG.warn("refused vision subscriber {}:{}: already {} subscribers",
                         sender.getAddress().getHostAddress(), s.port(), options.maxSubscribers());
                 default -> { }
@@ -145,9 +144,10 @@ public final class VisionSystem implements AutoCloseable {
     }
 
     public VisionStats stats() {
-        return new VisionStats(framesPublished.sum(), datagramsSent.sum(), sendFailures.sum() + udp.stats().sendFailures(),
+        TransportStats transport = udp.stats();
+        return new VisionStats(framesPublished.sum(), datagramsSent.sum(), sendFailures.sum() + transport.sendFailures(),
                 table.subscriptions.sum(), table.unsubscriptions.sum(), table.expired.sum(), table.refused.sum(),
-                ignored.sum(), udp.stats());
+                ignored.sum(), transport);
     }
 
     public InetSocketAddress localAddress() {

@@ -70,4 +70,36 @@ public class FrameCodecBenchmark {
         b.setUp();
         return b.texts[0];
     }
+
+    /**
+     * Thread CPU time per encode and per decode, in ns, measured in-process after a warm-up: a cross-check
+     * that stays meaningful when other processes load the machine (wall-clock JMH figures then inflate).
+     */
+    public static double[] cpuNanosPerFrame(int rounds, int perRound) throws ProtocolException {
+        java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        FrameCodecBenchmark b = new FrameCodecBenchmark();
+        b.setUp();
+        double bestEncode = Double.MAX_VALUE;
+        double bestDecode = Double.MAX_VALUE;
+        long sink = 0;
+        for (int r = 0; r < rounds; r++) {
+            long t0 = mx.getCurrentThreadCpuTime();
+            for (int i = 0; i < perRound; i++) {
+                b.out.setLength(0);
+                b.codec.encodeTo(b.frames[i & 7], b.out);
+                sink += b.out.length();
+            }
+            long t1 = mx.getCurrentThreadCpuTime();
+            for (int i = 0; i < perRound; i++) {
+                sink += b.codec.decode(b.texts[i & 7]).tag();
+            }
+            long t2 = mx.getCurrentThreadCpuTime();
+            bestEncode = Math.min(bestEncode, (t1 - t0) / (double) perRound);
+            bestDecode = Math.min(bestDecode, (t2 - t1) / (double) perRound);
+        }
+        if (sink == 42) {
+            System.out.print("");
+        }
+        return new double[] {bestEncode, bestDecode};
+    }
 }

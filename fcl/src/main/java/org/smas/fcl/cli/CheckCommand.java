@@ -54,7 +54,13 @@ final class CheckCommand implements Callable<Integer> {
                 terms(out, v.terms());
             }
             out.println("  rules (" + b.rules().size() + ")");
+            String lastBlock = null;
             for (RuleInfo r : b.rules()) {
+                if (!r.block().equals(lastBlock)) {
+                    out.println("   RULEBLOCK " + r.block() + ": AND " + r.connectives().andName() + ", OR "
+                            + r.connectives().orName() + ", ACT " + r.activation());
+                    lastBlock = r.block();
+                }
                 out.println("    " + r.block() + " RULE " + r.label() + ": " + r.text());
             }
             for (String w : b.warnings()) {

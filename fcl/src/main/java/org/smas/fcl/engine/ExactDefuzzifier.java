@@ -251,7 +251,7 @@ public final class ExactDefuzzifier {
     private void piece(double p, double q, double fp, double fq) {
         double w = q - p;
         area += w * (fp + fq) * 0.5;
-        moment += w * (fp * (2 * p + q) + fq * (p + 2 * q)) * (1.0 / 6.0);
+        moment += w * (fp * (2 * p + q) + fq * (p + 2 * q)) / 6.0;
         if (method != DefuzzMethod.COG) {
             if (pieces == pieceP.length) {
                 grow();

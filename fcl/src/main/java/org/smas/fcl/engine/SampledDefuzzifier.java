@@ -16,11 +16,18 @@ public final class SampledDefuzzifier {
     private final Accumulation accumulation;
     private final DefuzzMethod method;
     private final double[] values = new double[OutputModel.SAMPLES];
+    // union of the active terms' nonzero sample ranges: [rangeFrom[k], rangeTo[k]], sorted, disjoint
+    private final int[] rangeFrom;
+    private final int[] rangeTo;
+    private int ranges;
 
     public SampledDefuzzifier(OutputModel model) {
         this.model = model;
         this.accumulation = model.variable.accumulation();
         this.method = model.variable.method();
+        int n = Math.max(1, model.termCount * 2);
+        this.rangeFrom = new int[n];
+        this.rangeTo = new int[n];
     }
 
     /** The defuzzified value, or NaN when nothing fired (the caller applies DEFAULT). */
@@ -42,7 +49,14 @@ public final class SampledDefuzzifier {
         if (to < from) {
             return Double.NaN;
         }
-        Arrays.fill(values, from, to + 1, 0.0);
+        mergeRanges(set);
+        if (method == DefuzzMethod.COG) {
+            for (int k = 0; k < ranges; k++) {
+                Arrays.fill(values, rangeFrom[k], rangeTo[k] + 1, 0.0);
+            }
+        } else {
+            Arrays.fill(values, from, to + 1, 0.0); // the maxima scans read the gaps too
+        }
         final double[] samples = model.samples;
         for (int e = 0; e < set.count; e++) {
             int t = set.term[e];
@@ -80,15 +94,51 @@ public final class SampledDefuzzifier {
         }
     }
 
+    /** Samples outside every active term are exact zeros, and adding zeros changes no sum: skip them. */
     private double centreOfGravity(int from, int to) {
         double sum = 0;
         double weighted = 0;
         final double[] xs = model.sampleX;
-        for (int i = from; i <= to; i++) {
-            sum += values[i];
-            weighted += xs[i] * values[i];
+        final double[] v = values;
+        for (int k = 0; k < ranges; k++) {
+            int end = rangeTo[k];
+            for (int i = rangeFrom[k]; i <= end; i++) {
+                sum += v[i];
+                weighted += xs[i] * v[i];
+            }
         }
         return sum > 0 ? weighted / sum : Double.NaN;
+    }
+
+    private void mergeRanges(ActivatedSet set) {
+        int n = 0;
+        for (int e = 0; e < set.count; e++) {
+            int t = set.term[e];
+            int a = model.firstSample[t];
+            int b = model.lastSample[t];
+            if (b < a) {
+                continue;
+            }
+            int k = n++;
+            while (k > 0 && rangeFrom[k - 1] > a) { // insertion by start
+                rangeFrom[k] = rangeFrom[k - 1];
+                rangeTo[k] = rangeTo[k - 1];
+                k--;
+            }
+            rangeFrom[k] = a;
+            rangeTo[k] = b;
+        }
+        int m = 0;
+        for (int k = 0; k < n; k++) {
+            if (m > 0 && rangeFrom[k] <= rangeTo[m - 1] + 1) {
+                rangeTo[m - 1] = Math.max(rangeTo[m - 1], rangeTo[k]);
+            } else {
+                rangeFrom[m] = rangeFrom[k];
+                rangeTo[m] = rangeTo[k];
+                m++;
+            }
+        }
+        ranges = m;
     }
 
     private double meanOfMaxima(int from, int to) {

@@ -19,7 +19,7 @@ final class Singletons {
             boolean hit = false;
             for (int e = 0; e < set.count; e++) {
                 if (set.term[e] == t) {
-                    double d = set.prod[e] ? set.level[e] : set.level[e]; // a singleton's peak is 1
+                    double d = set.level[e]; // MIN or PROD of a degree with a singleton's peak 1
                     w = hit ? accumulation.combine(w, d) : d;
                     hit = true;
                 }

@@ -105,7 +105,11 @@ public final class Lexer {
             digits();
         }
         String s = text.substring(start, at);
-        return new Token(Token.Kind.NUMBER, s, Double.parseDouble(s), pos);
+        double v = Double.parseDouble(s);
+        if (Double.isInfinite(v)) {
+            throw new FclException(file, pos.line(), pos.column(), "number out of range: " + s);
+        }
+        return new Token(Token.Kind.NUMBER, s, v, pos);
     }
 
     private void digits() {

@@ -22,9 +22,13 @@ public final class Parser {
     private static final String SECTIONS = "VAR_INPUT, VAR_OUTPUT, FUZZIFY, DEFUZZIFY, RULEBLOCK or END_FUNCTION_BLOCK";
     private static final String SHAPES = "points (x, y), a number or one of trian, trape, gauss, gbell, sigm, singleton";
 
+    /** Deeper conditions are surely a mistake; the limit keeps the recursion far from the stack's end. */
+    private static final int MAX_NESTING = 100;
+
     private final String file;
     private final List<Token> tokens;
     private int at;
+    private int nesting;
 
     public Parser(String text, String file) {
         this.file = file;
@@ -408,14 +412,20 @@ public final class Parser {
 
     private Ast.Condition unary(boolean[] mixed) {
         Token t = peek();
-        if (t.is("NOT")) {
+        if (t.is("NOT") || t.kind() == Token.Kind.LPAREN) {
+            if (++nesting > MAX_NESTING) {
+                throw new FclException(file, t.pos().line(), t.pos().column(),
+                        "condition nested more than " + MAX_NESTING + " levels deep");
+            }
             next();
-            return new Ast.Not(unary(mixed));
-        }
-        if (t.kind() == Token.Kind.LPAREN) {
-            next();
-            Ast.Condition inner = condition(mixed);
-            expect(Token.Kind.RPAREN, "AND, OR or ')'");
+            Ast.Condition inner;
+            if (t.is("NOT")) {
+                inner = new Ast.Not(unary(mixed));
+            } else {
+                inner = condition(mixed);
+                expect(Token.Kind.RPAREN, "AND, OR or ')'");
+            }
+            nesting--;
             return inner;
         }
         Token var = identifier("a condition (variable IS term, NOT or '(')");

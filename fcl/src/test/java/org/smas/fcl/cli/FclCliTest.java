@@ -79,7 +79,7 @@ class FclCliTest {
         assertThat(r.code()).isZero();
         assertThat(r.out()).contains("FUNCTION_BLOCK avoidCollision", "  input distance",
                 "    near := (0, 1) (1, 0)", "  output speed  universe [0.1, 1]  METHOD COG  ACCU MAX  DEFAULT 1",
-                "  rules (18)", "    No2 RULE 9: IF distance IS veryFar AND angle IS large THEN speed IS fastSpeed",
+                "  rules (18)", "   RULEBLOCK No2: AND MIN, OR MAX, ACT MIN", "    No2 RULE 9: IF distance IS veryFar AND angle IS large THEN speed IS fastSpeed",
                 "problems: none");
     }
 

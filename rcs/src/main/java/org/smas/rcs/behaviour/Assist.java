@@ -2,6 +2,7 @@ package org.smas.rcs.behaviour;
 
 import org.smas.geom.Field;
 import org.smas.geom.Vec2;
+import org.smas.protocol.Strategy;
 
 /**
  * Assist (team strategy {@code GS 5 x}; the design left it unfinished). Every field player other than the
@@ -13,7 +14,8 @@ import org.smas.geom.Vec2;
  *   <li><b>support</b>: the others get open ahead of x on the far side of the field (0.4 further up, at the
  *       opposite y), ready for the next pass or a rebound.</li>
  * </ul>
- * The goalie never assists. Returns false when this robot is not able to assist, so it plays its role.
+ * The goalie and the backup never assist (they stay home in case the pass fails). Returns false when this robot
+ * is not able to assist, so it plays its role.
  */
 final class Assist {
     private static final double R = Field.ROBOT_RADIUS;
@@ -29,9 +31,10 @@ final class Assist {
         this.avoidance = avoidance;
     }
 
-    boolean act(WorldView w, int receiverId, boolean goalie, Move out) {
+    boolean act(WorldView w, int receiverId, int role, Move out) {
         int r = w.teammateIndex(receiverId);
-        if (goalie || r < 0 || w.nearestTeammateToBall()) {
+        // the goalie and the backup stay home: a pass can fail, and then the counter-attack comes
+        if (role == Strategy.GOALIE || role == Strategy.BACKUP || r < 0 || w.nearestTeammateToBall()) {
             return false;
         }
         Vec2 receiver = w.teammateAbs(r);

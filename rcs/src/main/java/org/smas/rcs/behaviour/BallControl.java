@@ -33,6 +33,12 @@ final class BallControl {
     /** Slowest approach to the point behind the ball (slowing down there avoids overshooting it). */
     private static final double MIN_APPROACH_SPEED = 0.6;
 
+    /**
+     * Mean turn the simulator's ball noise gives every kick (uniform 0..0.1 rad, always counter-clockwise; a
+     * rotation by π keeps the sense, so the same holds in the team frame): kicks aim this much clockwise.
+     */
+    static final double KICK_BIAS = 0.05;
+
     private final ObstacleAvoidance avoidance;
 
     BallControl(ObstacleAvoidance avoidance) {
@@ -87,14 +93,21 @@ final class BallControl {
         return dx * dx + dy * dy <= KICK_REACH * KICK_REACH;
     }
 
-    /** Whether a ball kicked from {@code ball} along {@code heading} enters their goal mouth (no bounces). */
+    /**
+     * Whether a ball kicked from {@code ball} by a robot heading {@code heading} enters their goal mouth (no
+     * bounces), allowing for the kick's mean counter-clockwise turn.
+     */
     static boolean rayHitsTheirGoal(Vec2 ball, double heading) {
+        heading += KICK_BIAS;
         double c = StrictMath.cos(heading);
         if (c <= 1e-6) {
             return false;
         }
-        double y = ball.y() + StrictMath.tan(heading) * (Field.HALF_LENGTH - ball.x());
-        return Math.abs(y) < Field.GOAL_HALF_WIDTH - Field.BALL_RADIUS;
+        double run = Field.HALF_LENGTH - ball.x();
+        double y = ball.y() + StrictMath.tan(heading) * run;
+        // the kick leaves anywhere within ±0.05 rad of the mean: keep that spread inside the mouth too
+        double spread = KICK_BIAS * run / c;
+        return Math.abs(y) < Field.GOAL_HALF_WIDTH - Field.BALL_RADIUS - spread;
     }
 
     /** A point (vector from me) moved inside the area robot centres can reach. */

@@ -22,6 +22,7 @@ final class CatchPass {
     private final PassAngleControl passAngle;
     /** Where the predicted path is met, fixed when the order comes: chasing a path that moves with me never ends. */
     private Vec2 meetingPoint;
+    private boolean caught;
 
     CatchPass(ObstacleAvoidance avoidance, PassAngleControl passAngle) {
         this.avoidance = avoidance;
@@ -31,13 +32,24 @@ final class CatchPass {
     /** A new catch order starts. */
     void start() {
         meetingPoint = null;
+        caught = false;
     }
 
-    /** One frame of catching. Returns true once the ball is caught. */
+    /** Whether the last catch ended with the ball at my feet. */
+    boolean caught() {
+        return caught;
+    }
+
+    /** One frame of catching. Returns true once the catch is over: ball caught, or taken by an opponent. */
     boolean act(WorldView w, Move out) {
         Vec2 toBall = w.ball();
         if (toBall.r() < CAUGHT) {
             out.set(toBall.t(), 0.5, false);
+            caught = true;
+            return true;
+        }
+        if (w.opponentHasBall(Pass.LOST_REACH)) {
+            out.hold(w);
             return true;
         }
         Vec2 ball = w.ballAbs();

@@ -12,10 +12,10 @@ import org.smas.protocol.TeamStrategy;
  * run out after a number of frames (or when done) and fall back to the standing role.
  */
 final class Orders {
-    /** Frames a pass order lasts at most (3 s). */
-    static final int PASS_FRAMES = 120;
-    /** Frames a catch order lasts at most (2 s). */
-    static final int CATCH_FRAMES = 80;
+    /** Frames a pass order lasts at most (1.5 s): a pass not made by then is given up, the carrier plays on. */
+    static final int PASS_FRAMES = 60;
+    /** Frames a catch order lasts at most (4 s: the pass may take a while to be kicked, then to roll). */
+    static final int CATCH_FRAMES = 160;
     /** Frames an assist order lasts unless renewed or cancelled (2 s). */
     static final int ASSIST_FRAMES = 80;
 
@@ -103,8 +103,8 @@ final class Orders {
 
     /** Counts one frame off the temporary orders. */
     void tick() {
-        if (passFrames > 0) {
-            passFrames--;
+        if (passFrames > 0 && --passFrames == 0) {
+            madePassTo = passTo;
         }
         if (catchFrames > 0) {
             catchFrames--;

@@ -16,38 +16,48 @@ final class Pass {
     static final double LINED_UP = Math.PI / 16;
     /** A ball faster than this after my kick has left: the pass is made (pushing moves it at ≤ 0.3). */
     static final double KICKED_SPEED = 0.38;
+    /** An opponent this close to the ball, and nearer than any of us, has taken it: the pass is off. */
+    static final double LOST_REACH = 2 * org.smas.geom.Field.ROBOT_RADIUS;
 
     private final BallControl ballControl;
     private final PassAngleControl passAngle;
     private boolean kickSent;
+    private boolean kicked;
 
     Pass(BallControl ballControl, PassAngleControl passAngle) {
         this.ballControl = ballControl;
         this.passAngle = passAngle;
     }
 
+    /** Whether the ball left after my kick (the pass was made, not abandoned). */
+    boolean kicked() {
+        return kicked;
+    }
+
     /** A new pass order starts. */
     void start() {
         kickSent = false;
+        kicked = false;
     }
 
     /**
-     * One frame of the pass to {@code receiverId}. Returns true when the pass is over (kicked, or the receiver
-     * is not in view) and the robot should go back to its role.
+     * One frame of the pass to {@code receiverId}. Returns true when the pass is over (kicked, the receiver is not
+     * in view, or an opponent took the ball) and the robot should go back to its role.
      */
     boolean act(WorldView w, int receiverId, Move out) {
         if (kickSent && w.ballVelocity().r() > KICKED_SPEED) {
+            kicked = true;
             return true;
         }
         int i = w.teammateIndex(receiverId);
-        if (i < 0) {
+        if (i < 0 || (!kickSent && w.opponentHasBall(LOST_REACH))) {
             return true;
         }
         Vec2 aim = passAngle.aimPoint(w, w.ballAbs(), w.teammateAbs(i));
         double bearing = aim.minus(w.ballAbs()).t();
         boolean pushing = ballControl.dribble(w, bearing, LINED_UP, out);
         out.kick = pushing && BallControl.ballAtKicker(w)
-                && Math.abs(Angles.normalize(w.heading() - bearing)) < KICK_TOLERANCE;
+                && Math.abs(Angles.normalize(w.heading() + BallControl.KICK_BIAS - bearing)) < KICK_TOLERANCE;
         kickSent |= out.kick;
         return false;
     }

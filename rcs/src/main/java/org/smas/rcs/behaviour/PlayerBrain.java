@@ -35,6 +35,11 @@ public final class PlayerBrain {
     private final Assist assist;
 
     private double lastHeading;
+    /** The receiver when this frame's command kicks on a pass order, else 0. */
+    private int passKickTo;
+    private long passOrders;
+    private long passesKicked;
+    private long catches;
 
     public PlayerBrain(int robotId, TeamStyle style, FuzzyRules rules) {
         if (!ObjectIds.isRobot(robotId)) {
@@ -73,7 +78,10 @@ public final class PlayerBrain {
             return;
         }
         switch (orders.apply(instruction)) {
-            case PASS -> pass.start();
+            case PASS -> {
+                pass.start();
+                passOrders++;
+            }
             case CATCH -> catchPass.start();
             default -> {
             }
@@ -82,6 +90,7 @@ public final class PlayerBrain {
 
     /** Decides this frame's command. Stands still when the game is not running or I am not in the frame. */
     public Command decide(VisionFrame frame) {
+        passKickTo = 0;
         orders.tick();
         if (!view.update(frame)) {
             return Command.stop(lastHeading);
@@ -102,17 +111,24 @@ public final class PlayerBrain {
     private void playCoached() {
         if (orders.passing()) {
             if (!pass.act(view, orders.passTo(), move)) {
+                passKickTo = move.kick ? orders.passTo() : 0;
                 return;
+            }
+            if (pass.kicked()) {
+                passesKicked++;
             }
             orders.passDone();
         }
         if (orders.catching()) {
             if (catchPass.act(view, move)) {
+                if (catchPass.caught()) {
+                    catches++;
+                }
                 orders.catchDone();
             }
             return;
         }
-        if (orders.assisting() && assist.act(view, orders.assistOf(), orders.role() == Strategy.GOALIE, move)) {
+        if (orders.assisting() && assist.act(view, orders.assistOf(), orders.role(), move)) {
             return;
         }
         playRole(orders.role());
@@ -136,6 +152,29 @@ public final class PlayerBrain {
     /** The teammate this robot assists (team strategy assist), or 0. */
     public int assisting() {
         return style.followsCoach() && orders.assisting() ? orders.assistOf() : 0;
+    }
+
+    /**
+     * The intended receiver when the command of the last {@link #decide} kicks on a pass order, else 0: the RCS
+     * puts it on the action ({@code RobotAction.passTo}) so the simulator can judge the pass from ground truth.
+     */
+    public int passKickTo() {
+        return passKickTo;
+    }
+
+    /** Pass orders received (a repeated order for the same pass counts once). */
+    public long passOrders() {
+        return passOrders;
+    }
+
+    /** Passes kicked (the ball left my kicker faster than a push). */
+    public long passesKicked() {
+        return passesKicked;
+    }
+
+    /** Catch orders that ended with the ball at my feet. */
+    public long catches() {
+        return catches;
     }
 
     /** This brain's current world view (for tests and tools; refilled by every {@link #decide}). */

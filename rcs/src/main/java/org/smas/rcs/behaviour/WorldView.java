@@ -255,6 +255,27 @@ public final class WorldView {
         return true;
     }
 
+    /**
+     * Whether an opponent has the ball: it is within {@code reach} of the ball and nearer to it than I and every
+     * teammate are.
+     */
+    public boolean opponentHasBall(double reach) {
+        int o = opponentNearest(ballAbs);
+        if (o < 0) {
+            return false;
+        }
+        double theirs = oppsAbs[o].minus(ballAbs).r2();
+        if (theirs > reach * reach || theirs >= ball.r2()) {
+            return false;
+        }
+        for (int i = 0; i < mateCount; i++) {
+            if (matesAbs[i].minus(ballAbs).r2() <= theirs) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** Index of the opponent nearest to a team-frame point, or −1 when none is seen. */
     public int opponentNearest(Vec2 abs) {
         int best = -1;

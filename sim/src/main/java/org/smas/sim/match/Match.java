@@ -23,6 +23,8 @@ public final class Match {
     private final Pilot[] pilots = new Pilot[World.ROBOTS];
     private final RobotCommand[] commands = new RobotCommand[World.ROBOTS];
     private final List<Goal> goals = new ArrayList<>();
+    /** Immutable copy of {@link #goals}, rebuilt only when a goal is scored (read every tick by snapshots). */
+    private List<Goal> goalsView = List.of();
     private final double dt;
     private final long totalTicks;
     private long tick;
@@ -72,10 +74,9 @@ public final class Match {
             lastToucher = world.touchedBy();
         }
         lastCall = referee.judge(world);
-        if (lastCall == Referee.Call.WEST_SCORES) {
-            goals.add(new Goal(tick, Side.WEST));
-        } else if (lastCall == Referee.Call.EAST_SCORES) {
-            goals.add(new Goal(tick, Side.EAST));
+        if (lastCall == Referee.Call.WEST_SCORES || lastCall == Referee.Call.EAST_SCORES) {
+            goals.add(new Goal(tick, lastCall == Referee.Call.WEST_SCORES ? Side.WEST : Side.EAST));
+            goalsView = List.copyOf(goals);
         }
         tick++;
         frame = buildFrame();
@@ -126,8 +127,9 @@ public final class Match {
         return commands[index];
     }
 
+    /** Every goal so far (immutable). */
     public List<Goal> goals() {
-        return List.copyOf(goals);
+        return goalsView;
     }
 
     public int goalCount() {

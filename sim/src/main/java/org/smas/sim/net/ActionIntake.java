@@ -33,7 +33,8 @@ public final class ActionIntake implements MessageHandler {
     private static final int LONG_FORM = -1;
 
     /** An accepted action waiting to be applied: the long form ({@code code} −1) or a short code. */
-    private record Pending(long seq, long tag, int code, double steer, double speed, boolean kick, long receivedNanos) {
+    private record Pending(long seq, long tag, int code, double steer, double speed, boolean kick, long receivedNanos,
+                           int passTo) {
     }
 
     private final IntPredicate isRemote;
@@ -49,6 +50,8 @@ public final class ActionIntake implements MessageHandler {
     private final AtomicLongArray acceptedPerRobot = new AtomicLongArray(SLOTS);
     private final AtomicLongArray lastResponseMicros = new AtomicLongArray(SLOTS);
     private final boolean[] failsafe = new boolean[SLOTS];
+    /** Receiver of the pass kick in the command {@link #next} gave each robot last, else 0 (match thread). */
+    private final int[] appliedPassTo = new int[SLOTS];
     private final AtomicLong seq = new AtomicLong();
     private final Map<DropReason, LongAdder> dropped = new EnumMap<>(DropReason.class);
     private final LongAdder applied = new LongAdder();
@@ -107,7 +110,8 @@ public final class ActionIntake implements MessageHandler {
                 clamped.increment();
                 speed = speed < 0 ? 0 : 1;
             }
-            accept(a.robotId(), a.tag(), LONG_FORM, a.steer(), speed, a.kick(), now, a.decisionMicros());
+            accept(a.robotId(), a.tag(), LONG_FORM, a.steer(), speed, a.kick(), now, a.decisionMicros(),
+                    a.kick() ? a.passTo() : 0);
         } else if (m instanceof CodedAction c) {
             if (!admissible(c.robotId())) {
                 return;
@@ -116,7 +120,7 @@ public final class ActionIntake implements MessageHandler {
                 drop(DropReason.BAD_CODE, c.robotId());
                 return;
             }
-            accept(c.robotId(), c.tag(), c.code(), 0, 0, c.code() == ActionOp.CODE_KICK, now, -1);
+            accept(c.robotId(), c.tag(), c.code(), 0, 0, c.code() == ActionOp.CODE_KICK, now, -1, 0);
         } else {
             dropped.get(DropReason.NOT_AN_ACTION).increment();
         }
@@ -135,12 +139,16 @@ public final class ActionIntake implements MessageHandler {
     }
 
     private void accept(int id, long tag, int code, double steer, double speed, boolean kick, long now,
-                        long decisionMicros) {
+                        long decisionMicros, int passTo) {
+        if (tag > frameTimes.latestTag()) {
+            drop(DropReason.UNKNOWN_FRAME, id);
+            return;
+        }
         if (tag < answered.get(id)) {
             drop(DropReason.STALE, id);
             return;
         }
-        Pending p = new Pending(seq.incrementAndGet(), tag, code, steer, speed, kick, now);
+        Pending p = new Pending(seq.incrementAndGet(), tag, code, steer, speed, kick, now, passTo);
         Pending before = latest.getAndSet(id, p);
         if (before != null && before.seq() > appliedSeq.get(id)) {
             drop(DropReason.SUPERSEDED, id);
@@ -166,6 +174,7 @@ public final class ActionIntake implements MessageHandler {
      * time. Match thread only.
      */
     public RobotCommand next(int id, RobotCommand previous) {
+        appliedPassTo[id] = 0;
         Pending p = latest.get(id);
         if (p == null) {
             return RobotCommand.stop(previous.heading());
@@ -179,6 +188,7 @@ public final class ActionIntake implements MessageHandler {
             return RobotCommand.stop(previous.heading());
         }
         failsafe[id] = false;
+        appliedPassTo[id] = p.code() == LONG_FORM ? p.passTo() : 0;
         if (appliedSeq.get(id) != p.seq()) {
             appliedSeq.set(id, p.seq());
             applied.increment();
@@ -190,6 +200,14 @@ public final class ActionIntake implements MessageHandler {
             case ActionOp.CODE_KICK -> new RobotCommand(previous.heading(), 0, true);
             default -> previous;
         };
+    }
+
+    /**
+     * The intended receiver when the command {@link #next} last gave this robot kicks on a pass instruction
+     * ({@code RobotAction.passTo}), else 0. Match thread only.
+     */
+    public int passTo(int id) {
+        return id >= 0 && id < SLOTS ? appliedPassTo[id] : 0;
     }
 
     /** Whether the robot has answered the frame with this tag (or a later one). */

@@ -12,6 +12,8 @@ public enum DropReason {
     NON_FINITE,
     /** The operation or short code is out of range. */
     BAD_CODE,
+    /** Answers a frame that was never sent (a tag from the future would block the robot's later actions). */
+    UNKNOWN_FRAME,
     /** Answers an older frame than an action already received (reordered datagram). */
     STALE,
     /** A newer action of the same robot arrived before the tick could apply this one. */

@@ -10,6 +10,7 @@ public final class FrameTimes {
 
     private final long[] tags = new long[CAPACITY];
     private final long[] nanos = new long[CAPACITY];
+    private volatile long latest = -1;
 
     public FrameTimes() {
         java.util.Arrays.fill(tags, -1);
@@ -19,6 +20,12 @@ public final class FrameTimes {
         int i = (int) (tag & (CAPACITY - 1));
         tags[i] = tag;
         nanos[i] = nanoTime;
+        latest = Math.max(latest, tag);
+    }
+
+    /** Tag of the newest frame sent, or −1 before the first. */
+    public long latestTag() {
+        return latest;
     }
 
     /** Send time of a frame, or −1 when it is unknown or too old. */

@@ -2,6 +2,7 @@ package org.smas.sim.panel;
 
 import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
+import java.util.function.Supplier;
 import javax.swing.SwingWorker;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -22,7 +23,7 @@ final class CoachLauncher implements AutoCloseable {
     private volatile String failure;
 
     /** Starts the coach unless it runs or is starting; {@code onChange} hears the outcome on the Swing thread. */
-    void start(CoachConfig config, Consumer<State> onChange) {
+    void start(Supplier<CoachConfig> config, Consumer<State> onChange) {
         if (state == State.STARTING || state == State.RUNNING || state == State.CLOSED) {
             return;
         }
@@ -31,7 +32,7 @@ final class CoachLauncher implements AutoCloseable {
         new SwingWorker<Coach, Void>() {
             @Override
             protected Coach doInBackground() {
-                return Coach.start(config);
+                return Coach.start(config.get()); // may resolve this machine's address: off the Swing thread
             }
 
             @Override

@@ -13,7 +13,6 @@ import javax.swing.BorderFactory;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import javax.swing.JScrollPane;
 import org.smas.fcl.FunctionBlock;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.OutputVariable;
@@ -42,6 +41,7 @@ final class FuzzyView extends JPanel {
             robot.addItem(id);
         }
         robot.setName("fuzzyRobot");
+        // the chosen robot is ringed on the field from then on
         robot.addActionListener(e -> onSelect.accept(selectedRobot()));
         JPanel top = new JPanel(new FlowLayout(FlowLayout.LEFT));
         top.add(new JLabel("Robot:"));
@@ -53,7 +53,8 @@ final class FuzzyView extends JPanel {
         JPanel blocks = new JPanel(new GridLayout(2, 1, 4, 4));
         blocks.add(blockPanel(probe.avoidanceBlock(), "avoid", avoidanceText));
         blocks.add(blockPanel(probe.passBlock(), "pass", passText));
-        add(new JScrollPane(blocks), BorderLayout.CENTER);
+        blocks.setPreferredSize(new java.awt.Dimension(760, 520));
+        add(blocks, BorderLayout.CENTER);
     }
 
     private JPanel blockPanel(FunctionBlock b, String key, JLabel text) {

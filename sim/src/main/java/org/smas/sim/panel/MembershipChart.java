@@ -30,6 +30,8 @@ final class MembershipChart {
     private static final Color MARKER = new Color(0xd81b60);
 
     private final String variable;
+    private final double lo;
+    private final double hi;
     private final XYPlot plot;
     private final ChartPanel panel;
     private final List<ValueMarker> markers = new ArrayList<>();
@@ -37,6 +39,8 @@ final class MembershipChart {
 
     MembershipChart(String block, String variable, boolean output, List<Term> terms, double lo, double hi) {
         this.variable = variable;
+        this.lo = lo;
+        this.hi = hi > lo ? hi : lo + 1;
         XYSeriesCollection data = new XYSeriesCollection();
         for (Term t : terms) {
             data.addSeries(series(t, lo, hi));
@@ -54,7 +58,7 @@ final class MembershipChart {
             plot.getRenderer().setSeriesStroke(i, new BasicStroke(2f));
         }
         panel = new ChartPanel(chart, false, false, false, false, false);
-        panel.setPreferredSize(new Dimension(330, 210));
+        panel.setPreferredSize(new Dimension(200, 200));
         panel.setMinimumDrawWidth(120);
         panel.setMinimumDrawHeight(90);
         panel.setMaximumDrawWidth(4000);
@@ -116,8 +120,13 @@ final class MembershipChart {
             m.setLabel(text.get(i));
             m.setLabelFont(new Font(Font.SANS_SERIF, Font.BOLD, 11));
             m.setLabelPaint(MARKER);
-            m.setLabelAnchor(i % 2 == 0 ? RectangleAnchor.TOP_RIGHT : RectangleAnchor.BOTTOM_RIGHT);
-            m.setLabelTextAnchor(i % 2 == 0 ? TextAnchor.TOP_LEFT : TextAnchor.BOTTOM_LEFT);
+            // labels beside the line, on the side with room, alternating top and bottom when there are several
+            boolean right = finite.get(i) < lo + 0.7 * (hi - lo);
+            boolean top = i % 2 == 0;
+            m.setLabelAnchor(top ? (right ? RectangleAnchor.TOP_RIGHT : RectangleAnchor.TOP_LEFT)
+                    : (right ? RectangleAnchor.BOTTOM_RIGHT : RectangleAnchor.BOTTOM_LEFT));
+            m.setLabelTextAnchor(top ? (right ? TextAnchor.TOP_LEFT : TextAnchor.TOP_RIGHT)
+                    : (right ? TextAnchor.BOTTOM_LEFT : TextAnchor.BOTTOM_RIGHT));
             plot.addDomainMarker(m);
             markers.add(m);
         }

@@ -71,6 +71,11 @@ public record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpo
         return engine.settings().setup().team(coachedSide) == TeamKind.REMOTE ? org.smas.protocol.ObjectIds.TEAM_SIZE : 0;
     }
 
+    /** How robot control systems address the coach: the bind address, or a placeholder for a wildcard bind. */
+    public String coachHostForRobots() {
+        return isWildcard(bind) ? "THIS-HOST" : bind;
+    }
+
     /** The coach's configuration: the simulator's own endpoints, advertised with a LAN address when bound wide. */
     public CoachConfig coachConfig() {
         CoachConfig.Builder b = CoachConfig.builder().bindHost(bind).port(coachPort).vision(vision).sim(actions)

@@ -19,7 +19,7 @@ final class SlotTableModel extends AbstractTableModel {
     SlotTableModel(Side side) {
         int first = ObjectIds.firstId(side);
         for (int i = 0; i < ObjectIds.TEAM_SIZE; i++) {
-            rows.add(new TeamSlot(first + i, TeamSlot.Link.FREE, "", "", 0, -1, 0, false));
+            rows.add(new TeamSlot(first + i, TeamSlot.Link.FREE, "", "", 0, -1, 0, false, false));
         }
     }
 
@@ -50,6 +50,17 @@ final class SlotTableModel extends AbstractTableModel {
         int n = 0;
         for (TeamSlot s : rows) {
             if (s.connected()) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /** Slots whose robot subscribed to vision frames (with a permit from this coach or another). */
+    int subscribed() {
+        int n = 0;
+        for (TeamSlot s : rows) {
+            if (s.subscribed()) {
                 n++;
             }
         }

@@ -4,19 +4,25 @@ import org.smas.protocol.GameState;
 
 /**
  * When the Start button may be pressed, and if not, the hint saying why: the match is waiting, and the coach
- * runs with every robot of its team holding a permit (SPEC §1: start when all five are connected).
+ * runs with every robot of its team holding a permit (SPEC §1: start when all five are connected). When the
+ * coach runs in another process (as {@code smas match} starts it) the panel sees no permits; there every robot
+ * having subscribed to vision (which a robot does once it holds its permit) counts instead.
  */
 final class StartRule {
     private StartRule() {
     }
 
     /** {@code null} when the match may start, else what the user must do first. */
-    static String whyNot(GameState game, CoachLauncher.State coach, String coachFailure, int held, int needed) {
+    static String whyNot(GameState game, CoachLauncher.State coach, String coachFailure, int held, int subscribed,
+                         int needed) {
         if (game != GameState.WAITING) {
             return game == GameState.ENDED ? "The match has ended" : "The match has started";
         }
         if (needed == 0) {
             return null; // no remote robots: nothing to wait for
+        }
+        if (coach != CoachLauncher.State.RUNNING && subscribed >= needed) {
+            return null; // coached from another process
         }
         switch (coach) {
             case IDLE:

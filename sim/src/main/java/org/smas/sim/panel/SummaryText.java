@@ -30,6 +30,21 @@ final class SummaryText {
         return sb.toString();
     }
 
+    /** A window showing the summary (not modal: the panel stays usable). */
+    static javax.swing.JDialog dialog(java.awt.Frame owner, String text) {
+        javax.swing.JTextArea area = new javax.swing.JTextArea(text);
+        area.setName("summaryText");
+        area.setEditable(false);
+        area.setFont(new java.awt.Font(java.awt.Font.MONOSPACED, java.awt.Font.PLAIN, 13));
+        area.setBorder(javax.swing.BorderFactory.createEmptyBorder(8, 8, 8, 8));
+        javax.swing.JDialog d = new javax.swing.JDialog(owner, "Match summary", false);
+        d.setName("summaryDialog");
+        d.add(new javax.swing.JScrollPane(area));
+        d.pack();
+        d.setLocationRelativeTo(owner);
+        return d;
+    }
+
     private static void appendLatency(StringBuilder sb, String label, Map<?, ?> m) {
         sb.append(String.format(Locale.ROOT, "%-16s p50 %s ms, p90 %s ms, p99 %s ms, max %s ms (%s actions)%n", label,
                 ms(m.get("p50")), ms(m.get("p90")), ms(m.get("p99")), ms(m.get("max")), m.get("count")));

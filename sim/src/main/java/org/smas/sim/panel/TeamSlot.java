@@ -18,12 +18,13 @@ import org.smas.sim.net.ActionIntake;
  * @param lastResponseMs response time of its latest action, or −1 before any
  * @param dropped        its actions the simulator dropped
  * @param failsafe       stopped because its actions stopped
+ * @param subscribed     its controller subscribed to vision frames
  */
 record TeamSlot(int robotId, Link link, String address, String role, long answered, double lastResponseMs,
-                long dropped, boolean failsafe) {
+                long dropped, boolean failsafe, boolean subscribed) {
 
     enum Link {
-        CONNECTED("connected"), RESERVED("reconnecting"), FREE("—");
+        CONNECTED("connected"), RESERVED("reconnecting"), VISION_ONLY("on vision (other coach)"), FREE("—");
 
         final String text;
 
@@ -33,16 +34,15 @@ record TeamSlot(int robotId, Link link, String address, String role, long answer
     }
 
     static TeamSlot of(int robotId, PermitView permit, RobotView robot, ActionIntake intake) {
-        Link link = permit == null ? Link.FREE : permit.connected() ? Link.CONNECTED : Link.RESERVED;
+        boolean subscribed = robot != null && robot.subscribed();
+        Link link = permit != null ? (permit.connected() ? Link.CONNECTED : Link.RESERVED)
+                : subscribed ? Link.VISION_ONLY : Link.FREE;
         String address = permit == null || permit.remoteAddress() == null ? "" : permit.remoteAddress();
-        if (permit != null && permit.name() != null && !permit.name().isBlank()) {
-            address = permit.name() + " @ " + address;
-        }
         String role = permit == null ? "" : Strategy.name(permit.role());
         long answered = intake.acceptedFrom(robotId);
         long micros = intake.lastResponseMicros(robotId);
         return new TeamSlot(robotId, link, address, role, answered, answered == 0 ? -1 : micros / 1000.0,
-                robot == null ? 0 : robot.actionsDropped(), robot != null && robot.failsafe());
+                robot == null ? 0 : robot.actionsDropped(), robot != null && robot.failsafe(), subscribed);
     }
 
     boolean connected() {

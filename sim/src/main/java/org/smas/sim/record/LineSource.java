@@ -1,5 +1,6 @@
 package org.smas.sim.record;
 
+import java.io.EOFException;
 import java.io.IOException;
 import java.io.Reader;
 
@@ -21,7 +22,12 @@ final class LineSource {
         StringBuilder sb = null;
         while (true) {
             if (pos == len) {
-                len = in.read(buf, 0, buf.length);
+                try {
+                    len = in.read(buf, 0, buf.length);
+                } catch (EOFException e) {
+                    // a compressed log cut off by a killed writer: its end is where the data stops
+                    len = -1;
+                }
                 pos = 0;
                 if (len <= 0) {
                     len = 0;

@@ -2,6 +2,8 @@ package org.smas.sim.record;
 
 import java.io.Closeable;
 import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -10,6 +12,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.zip.GZIPInputStream;
 
 /**
  * Reads a match log written by {@link MatchRecorder}: the header, then one {@link TickLines} per tick (frame
@@ -54,7 +57,11 @@ public final class MatchLogReader implements Closeable {
     }
 
     public static MatchLogReader open(Path file) throws IOException {
-        return new MatchLogReader(Files.newBufferedReader(file, StandardCharsets.UTF_8));
+        InputStream raw = Files.newInputStream(file);
+        if (file.getFileName().toString().endsWith(".gz")) {
+            raw = new GZIPInputStream(raw, 1 << 16);
+        }
+        return new MatchLogReader(new InputStreamReader(raw, StandardCharsets.UTF_8));
     }
 
     public LogHeader header() {

@@ -3,11 +3,14 @@ package org.smas.sim.record;
 import java.io.BufferedWriter;
 import java.io.Closeable;
 import java.io.IOException;
+import java.io.OutputStream;
+import java.io.OutputStreamWriter;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.zip.GZIPOutputStream;
 import org.smas.protocol.ActionOp;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.RobotAction;
@@ -22,6 +25,8 @@ import org.smas.sim.world.World;
  * the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
  * same match write the same bytes. Flushed every {@link #FLUSH_TICKS} ticks and on close: a killed simulator
  * loses at most about a second.
+ *
+ * <p>A file name ending in {@code .gz} writes the log gzip-compressed (about a tenth of the size).
  *
  * <p>Written from the match thread; {@link #close()} may come from a shutdown hook, hence the lock.
  */
@@ -47,7 +52,12 @@ public final class MatchRecorder implements Closeable {
         if (parent != null) {
             Files.createDirectories(parent);
         }
-        return new MatchRecorder(new BufferedWriter(Files.newBufferedWriter(file, StandardCharsets.UTF_8), 1 << 16),
+        OutputStream raw = Files.newOutputStream(file);
+        if (file.getFileName().toString().endsWith(".gz")) {
+            // sync flush: what was flushed can be read back even when the writer is killed
+            raw = new GZIPOutputStream(raw, 1 << 16, true);
+        }
+        return new MatchRecorder(new BufferedWriter(new OutputStreamWriter(raw, StandardCharsets.UTF_8), 1 << 16),
                 codec, header);
     }
 

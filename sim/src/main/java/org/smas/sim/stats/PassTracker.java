@@ -38,6 +38,12 @@ public final class PassTracker {
         if (!ObjectIds.isRobot(passer) || !ObjectIds.isRobot(receiver)) {
             throw new IllegalArgumentException("pass between robots, got " + passer + " to " + receiver);
         }
+        if (armedTick >= 0) {
+            if (passer == this.passer && receiver == this.receiver) {
+                return; // the passer kicking its own pass again: still the same pass
+            }
+            expired++; // a new pass while one is open: the open one did not arrive
+        }
         this.passer = passer;
         this.receiver = receiver;
         this.armedTick = tick;

@@ -247,10 +247,14 @@ public final class World {
         double py = y[i];
         double nx = px;
         double ny = py;
+        double intendedX = px;
+        double intendedY = py;
         if (wantSpeed[i] > 0) {
             double d = wantSpeed[i] * SocSmall.TOP_SPEED * dt;
             nx = px + c * d;
             ny = py + s * d;
+            intendedX = nx;
+            intendedY = ny;
             // a wall stops the motion along its axis only: robots slide
             if (Math.abs(nx) > ROBOT_LIMIT_X) {
                 nx = px;
@@ -282,11 +286,12 @@ public final class World {
             x[i] = nx;
             y[i] = ny;
         }
-        double bx = ballX - nx;
-        double by = ballY - ny;
+        // TeamBots pushes from the intended position: a robot held up by another still shoves the ball on
+        double bx = ballX - intendedX;
+        double by = ballY - intendedY;
         if (bx * bx + by * by < CONTACT2) {
             // the ball takes the robot's commanded speed, even when the robot itself is held up
-            push(i, nx, ny, bx, by, c, s, wantSpeed[i] * SocSmall.TOP_SPEED);
+            push(i, intendedX, intendedY, bx, by, c, s, wantSpeed[i] * SocSmall.TOP_SPEED);
         }
         if (wantKick[i]) {
             double kx = ballX - (nx + c * SocSmall.KICK_SPOT_OFFSET);

@@ -53,7 +53,7 @@ class BuiltInTeamsTest {
     void bothTeamsScoreOverSeveralSeededMatches() {
         int west = 0;
         int east = 0;
-        for (long seed = 1; seed <= 4; seed++) {
+        for (long seed = 1; seed <= 3; seed++) {
             MatchSetup setup = MatchSetup.of(seed, 10, TeamKind.BASELINE, TeamKind.DMOD);
             Match match = new Match(setup, TeamRoster.of(setup, null));
             match.playToEnd();

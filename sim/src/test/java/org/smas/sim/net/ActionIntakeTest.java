@@ -28,6 +28,7 @@ class ActionIntakeTest {
         latency = new LatencyStats();
         // west (6–10) remote, east built in
         intake = new ActionIntake(id -> id <= 10, 250, clock::get, times, latency);
+        times.sent(100, 0);
     }
 
     private void send(int id, double steer, double speed, int op) {
@@ -90,6 +91,14 @@ class ActionIntakeTest {
         intake.onMessage(new RobotAction(9, 9, 2.0, 0.5, ActionOp.MOVE, -1), FROM);
         assertThat(intake.dropped(DropReason.STALE)).isEqualTo(1);
         assertThat(intake.next(9, IDLE).heading()).isEqualTo(0.3);
+    }
+
+    @Test
+    void answersToFramesNeverSentAreDropped() {
+        intake.onMessage(new RobotAction(1_000_000, 9, 0.3, 0.5, ActionOp.MOVE, -1), FROM);
+        assertThat(intake.dropped(DropReason.UNKNOWN_FRAME)).isEqualTo(1);
+        send(9, 0.4, 0.5, ActionOp.MOVE);
+        assertThat(intake.next(9, IDLE).heading()).isEqualTo(0.4);
     }
 
     @Test

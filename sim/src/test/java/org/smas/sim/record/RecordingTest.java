@@ -5,7 +5,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.io.StringReader;
 import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.sim.match.Match;
 import org.smas.sim.match.MatchSetup;
@@ -124,6 +128,34 @@ class RecordingTest {
         assertThat(report.truncated()).isTrue();
         assertThat(report.ticksVerified()).isBetween(700L, 900L);
         assertThat(report.describe()).startsWith("log ends at tick " + report.ticksVerified() + " (truncated)");
+    }
+
+    @Test
+    void aCompressedLogCutOffByAKilledWriterReplaysAsTruncated(@TempDir Path dir) throws IOException {
+        MatchSetup setup = MatchSetup.of(6, 0.5, TeamKind.BASELINE, TeamKind.DMOD);
+        Path file = dir.resolve("m.log.gz");
+        MatchRecorder rec = MatchRecorder.open(file, CODEC, new LogHeader(setup, null, "test"));
+        Match match = new Match(setup, new ChaserRoster(setup));
+        while (!match.finished()) {
+            match.decide();
+            rec.recordTick(match);
+            match.advance();
+        }
+        rec.finish(match);
+        try (MatchLogReader reader = MatchLogReader.open(file)) {
+            ReplayReport whole = new ReplayVerifier(CODEC, ChaserRoster::create).verify(reader, null);
+            assertThat(whole.matches()).as(whole.describe()).isTrue();
+            assertThat(whole.truncated()).isFalse();
+        }
+        byte[] bytes = Files.readAllBytes(file);
+        Path cut = dir.resolve("cut.log.gz");
+        Files.write(cut, Arrays.copyOf(bytes, bytes.length / 2));
+        try (MatchLogReader reader = MatchLogReader.open(cut)) {
+            ReplayReport half = new ReplayVerifier(CODEC, ChaserRoster::create).verify(reader, null);
+            assertThat(half.matches()).as(half.describe()).isTrue();
+            assertThat(half.truncated()).isTrue();
+            assertThat(half.ticksVerified()).isBetween(100L, 1199L);
+        }
     }
 
     @Test

@@ -97,7 +97,7 @@ public final class ExperimentsMain implements Callable<Integer> {
         goals.put("DMod vs baseline", data.baseline);
         Plots.goals(goals, docsDir.resolve("results-goals.png"));
         Path results = docsDir.resolve("RESULTS.md");
-        Files.writeString(results, ResultsReport.markdown(MachineInfo.probe(install.root()), data));
+        Files.writeString(results, ResultsReport.markdown(MachineInfo.probe(docsDir), data));
         System.out.println("experiments: wrote " + results);
         return data.failures.isEmpty() ? 0 : 1;
     }

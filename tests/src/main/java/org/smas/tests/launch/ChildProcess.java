@@ -2,8 +2,6 @@ package org.smas.tests.launch;
 
 import java.io.BufferedReader;
 import java.io.IOException;
-import java.io.InputStreamReader;
-import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -14,8 +12,8 @@ import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
 
 /**
- * One started process of a match. Its stdout and stderr go, merged and line by line, to its own log file
- * (and, when asked, to an echo such as the console with a name prefix).
+ * One started process of a match. Its stdout and stderr go, merged, to its own log file (and, when asked,
+ * line by line to an echo such as the console, with a name prefix).
  */
 public final class ChildProcess {
     private final String name;
@@ -23,26 +21,32 @@ public final class ChildProcess {
     private final Process process;
     private final Path log;
     private final Thread pump;
+    private volatile boolean forced;
 
-    private ChildProcess(String name, List<String> command, Process process, Path log, Consumer<String> echo)
-            throws IOException {
+    private ChildProcess(String name, List<String> command, Process process, Path log, Consumer<String> echo) {
         this.name = name;
         this.command = List.copyOf(command);
         this.process = process;
         this.log = log;
-        Writer out = Files.newBufferedWriter(log, StandardCharsets.UTF_8);
-        this.pump = new Thread(() -> pumpLines(out, echo), "log-" + name);
-        pump.setDaemon(true);
-        pump.start();
+        this.pump = echo == null ? null : new Thread(() -> follow(echo), "echo-" + name);
+        if (pump != null) {
+            pump.setDaemon(true);
+            pump.start();
+        }
     }
 
-    /** Starts {@code command} in {@code workDir}; its output goes to {@code log}; {@code echo} may be null. */
+    /**
+     * Starts {@code command} in {@code workDir}; stdout and stderr go straight to {@code log} (the operating
+     * system writes the file, so nothing is lost however the process ends); {@code echo}, when not null, gets
+     * each line as it appears.
+     */
     public static ChildProcess start(String name, List<String> command, Path workDir, Path log, Consumer<String> echo)
             throws IOException {
         Files.createDirectories(log.toAbsolutePath().getParent());
         Process p = new ProcessBuilder(command)
                 .directory(workDir.toFile())
                 .redirectErrorStream(true)
+                .redirectOutput(log.toFile())
                 .redirectInput(ProcessBuilder.Redirect.from(nullDevice()))
                 .start();
         return new ChildProcess(name, command, p, log, echo);
@@ -52,20 +56,33 @@ public final class ChildProcess {
         return new java.io.File(System.getProperty("os.name", "").startsWith("Windows") ? "NUL" : "/dev/null");
     }
 
-    private void pumpLines(Writer out, Consumer<String> echo) {
-        try (out; BufferedReader in = new BufferedReader(
-                new InputStreamReader(process.getInputStream(), StandardCharsets.UTF_8))) {
-            String line;
-            while ((line = in.readLine()) != null) {
-                out.write(line);
-                out.write('\n');
-                out.flush(); // a crash must leave the last lines in the file
-                if (echo != null) {
-                    echo.accept("[" + name + "] " + line);
+    /** Echoes the log's lines as the process writes them, until it has ended and the file is read. */
+    private void follow(Consumer<String> echo) {
+        try (BufferedReader in = Files.newBufferedReader(log, StandardCharsets.UTF_8)) {
+            StringBuilder partial = new StringBuilder();
+            while (true) {
+                boolean ended = !process.isAlive();
+                int c;
+                while ((c = in.read()) >= 0) {
+                    if (c == '\n') {
+                        echo.accept("[" + name + "] " + partial);
+                        partial.setLength(0);
+                    } else {
+                        partial.append((char) c);
+                    }
                 }
+                if (ended) {
+                    if (partial.length() > 0) {
+                        echo.accept("[" + name + "] " + partial);
+                    }
+                    return;
+                }
+                process.waitFor(100, TimeUnit.MILLISECONDS);
             }
         } catch (IOException e) {
-            // the process went away; what was read is in the file
+            // the log went away; nothing more to echo
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
         }
     }
 
@@ -101,7 +118,7 @@ public final class ChildProcess {
     /** Waits for the process to end; true when it ended in time. The log is complete afterwards. */
     public boolean awaitExit(Duration timeout) throws InterruptedException {
         boolean ended = process.waitFor(timeout.toMillis(), TimeUnit.MILLISECONDS);
-        if (ended) {
+        if (ended && pump != null) {
             pump.join(2000);
         }
         return ended;
@@ -110,16 +127,22 @@ public final class ChildProcess {
     /** Asks the process (and what it started) to stop, then kills it after {@code grace}. */
     public void stop(Duration grace) throws InterruptedException {
         if (!process.isAlive()) {
-            pump.join(2000);
+            awaitExit(grace);
             return;
         }
         process.descendants().forEach(ProcessHandle::destroy);
         process.destroy();
         if (!awaitExit(grace)) {
+            forced = true;
             process.descendants().forEach(ProcessHandle::destroyForcibly);
             process.destroyForcibly();
             awaitExit(grace);
         }
+    }
+
+    /** True when {@link #stop} had to kill the process because it did not end within the grace period. */
+    public boolean forced() {
+        return forced;
     }
 
     /** Kills at once, without waiting; for shutdown hooks. */

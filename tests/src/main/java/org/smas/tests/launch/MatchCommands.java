@@ -76,6 +76,9 @@ public final class MatchCommands {
         add(cmd, "--coach", HOST + ":" + ports.coach());
         add(cmd, "--name", "rcs-" + number);
         add(cmd, "--bind", HOST);
+        if (config.answerTimeoutMs() != null) {
+            add(cmd, "--answer-timeout-ms", config.answerTimeoutMs().toString());
+        }
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }

@@ -12,11 +12,14 @@ import java.util.List;
  * @param basePort     coach port; vision and action ports follow (+1, +2). 0 picks free ports
  * @param logDir       per-process logs, the simulator's own summary and the coach's statistics
  * @param matchTimeout the whole match must end within this, else every process is stopped; null = none
+ * @param lockstepTimeoutMs simulator: longest lockstep wait for the robots' answers; null = its default
+ * @param failsafeMs   simulator: a robot whose actions stopped this long is stopped; null = its default
+ * @param answerTimeoutMs RCS: longest lockstep wait for the coach's answer to a frame; null = its default
  */
 public record MatchConfig(long seed, double minutes, String clock, String mode, String west, String opponent,
                           Path record, Path summary, int basePort, Path logDir, boolean headless, boolean echo,
                           List<String> javaOpts, List<String> rcsJavaOpts, Duration matchTimeout,
-                          Integer lockstepTimeoutMs, Integer failsafeMs, Path fclDir) {
+                          Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir) {
 
     public static final int ROBOTS = 5;
 
@@ -44,6 +47,8 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
     public static final int DETERMINISTIC_LOCKSTEP_TIMEOUT_MS = 20_000;
     /** Likewise the simulator's wall-clock failsafe that stops a robot whose actions stopped coming. */
     public static final int DETERMINISTIC_FAILSAFE_MS = 60_000;
+    /** Likewise a robot's wait for the coach's answer to a frame (the RCS's default is 200 ms). */
+    public static final int DETERMINISTIC_ANSWER_TIMEOUT_MS = 20_000;
 
     /**
      * A headless, deterministic lockstep match with free ports and no echo: the tests' and the experiments'
@@ -52,7 +57,7 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
     public static MatchConfig lockstep(long seed, double minutes, Path logDir) {
         return new MatchConfig(seed, minutes, "lockstep", "synchronized", "remote", "dmod", null, null, 0, logDir,
                 true, false, List.of(), List.of(), defaultTimeout("lockstep", minutes),
-                DETERMINISTIC_LOCKSTEP_TIMEOUT_MS, DETERMINISTIC_FAILSAFE_MS, null);
+                DETERMINISTIC_LOCKSTEP_TIMEOUT_MS, DETERMINISTIC_FAILSAFE_MS, DETERMINISTIC_ANSWER_TIMEOUT_MS, null);
     }
 
     /** Real time needs the match length plus start-up; lockstep is far faster but gets the same bound. */
@@ -66,22 +71,22 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
 
     public MatchConfig withSeed(long s) {
         return new MatchConfig(s, minutes, clock, mode, west, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
     }
 
     public MatchConfig withLogDir(Path dir) {
         return new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, dir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
     }
 
     public MatchConfig withRecord(Path file) {
         return new MatchConfig(seed, minutes, clock, mode, west, opponent, file, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
     }
 
     public MatchConfig withWest(String w) {
         return new MatchConfig(seed, minutes, clock, mode, w, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
     }
 
     /** Real time takes the simulator's own lockstep and failsafe settings. */
@@ -89,11 +94,11 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         boolean rt = c.equals("realtime");
         return new MatchConfig(seed, minutes, c, m, west, opponent, record, summary, basePort, logDir, headless,
                 echo, javaOpts, rcsJavaOpts, defaultTimeout(c, minutes), rt ? null : lockstepTimeoutMs,
-                rt ? null : failsafeMs, fclDir);
+                rt ? null : failsafeMs, rt ? null : answerTimeoutMs, fclDir);
     }
 
     public MatchConfig withMinutes(double min) {
         return new MatchConfig(seed, min, clock, mode, west, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, defaultTimeout(clock, min), lockstepTimeoutMs, failsafeMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, defaultTimeout(clock, min), lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
     }
 }

@@ -43,6 +43,7 @@ public final class MatchLauncher {
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path simSummary = logDir.resolve("sim-summary.json");
         Files.deleteIfExists(simSummary);
+        Files.deleteIfExists(logDir.resolve("commands.txt"));
 
         long t0 = System.nanoTime();
         long deadline = config.matchTimeout() == null ? Long.MAX_VALUE : t0 + config.matchTimeout().toNanos();
@@ -66,11 +67,16 @@ public final class MatchLauncher {
             }
             List<MatchResult.ProcessRecord> records = new ArrayList<>();
             for (ChildProcess c : sup.children()) {
-                records.add(new MatchResult.ProcessRecord(c.name(), c.log(), c.isAlive() ? -1 : c.exitCode()));
+                records.add(new MatchResult.ProcessRecord(c.name(), c.log(), c.isAlive() ? -1 : c.exitCode(),
+                        c.forced()));
             }
             ObjectNode simJson = readJson("sim", simSummary);
             ObjectNode coachJson = coach == null ? null : CoachReport.fromLog(coach.log()).orElse(null);
             ObjectNode summary = MatchSummary.merge(config, simJson, coachJson, wall);
+            ObjectNode exits = summary.putObject("exit_codes");
+            for (MatchResult.ProcessRecord p : records) {
+                exits.put(p.name(), p.exitCode());
+            }
             if (config.summary() != null) {
                 JsonFiles.write(config.summary(), summary);
             }

@@ -18,7 +18,7 @@ public record MatchResult(ObjectNode summary, List<ProcessRecord> processes, Pat
         processes = List.copyOf(processes);
     }
 
-    /** One process's name, log and exit code (−1 when it had to be killed). */
-    public record ProcessRecord(String name, Path log, int exitCode) {
+    /** One process's name, log and exit code, and whether it had to be killed after the grace period. */
+    public record ProcessRecord(String name, Path log, int exitCode, boolean killed) {
     }
 }

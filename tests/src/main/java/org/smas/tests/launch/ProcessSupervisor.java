@@ -1,7 +1,9 @@
 package org.smas.tests.launch;
 
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
@@ -38,6 +40,9 @@ public final class ProcessSupervisor implements AutoCloseable {
         }
         ChildProcess child = ChildProcess.start(name, command, workDir, log, echo);
         children.add(child);
+        // what was started, for whoever reads the logs of a failed match
+        Files.writeString(workDir.resolve("commands.txt"), name + " (pid " + child.pid() + "): "
+                + String.join(" ", command) + "\n", StandardOpenOption.CREATE, StandardOpenOption.APPEND);
         child.onExit().thenAccept(exits::add);
         return child;
     }

@@ -8,7 +8,7 @@ import java.util.List;
 
 /**
  * What a regression match must reproduce exactly: the match set-up, the score and goals, the ticks, the
- * pass counts, the frame and action counts, and the digest of the match log. Timing figures are left out:
+ * pass counts, the applied and late actions, and the digest of the match log. Timing figures are left out:
  * they differ from run to run by nature.
  */
 public final class RegressionRecord {
@@ -30,7 +30,9 @@ public final class RegressionRecord {
         for (String k : PASS_FIELDS) {
             passes.set(k, summary.path("passes").path(k));
         }
-        for (String k : List.of("frames_sent", "actions_applied", "actions_dropped", "late_or_missing_actions")) {
+        // frames sent and actions dropped also count the waiting frames before the start, whose number depends
+        // on how fast the processes start: they are no part of the match
+        for (String k : List.of("actions_applied", "late_or_missing_actions")) {
             r.set(k, summary.get(k));
         }
         r.put("log_sha256", logSha256);

@@ -91,8 +91,12 @@ class RegressionMatchesTest {
         return RegressionRecord.of(r.summary(), MatchLogDigest.sha256(log));
     }
 
+    /** The stored summary in the source tree (where a re-record writes). */
     static Path storedFile(long seed) {
-        return SystemMatches.INSTALL.root().resolve("tests/src/test/resources/regression/seed-" + seed + ".json");
+        String dir = System.getProperty("smas.regression.dir");
+        Path base = dir != null && !dir.isBlank() ? Path.of(dir)
+                : SystemMatches.INSTALL.root().resolve("tests/src/test/resources/regression");
+        return base.resolve("seed-" + seed + ".json");
     }
 
     private static JsonNode expected(long seed) throws Exception {

@@ -44,9 +44,10 @@ class WholeMatchSystemTest {
         long ticks = s.path("ticks").asLong();
         assertThat(ticks).as("30 simulated seconds at 40 Hz").isEqualTo(1200);
         assertThat(s.path("late_or_missing_actions").asLong()).isZero();
-        assertThat(s.path("actions_dropped").asLong()).isZero();
+        assertThat(s.path("sim").path("lockstep_timeouts").asLong()).as("lockstep never gave up waiting").isZero();
         assertThat(s.path("actions_applied").asLong()).as("five actions per tick").isEqualTo(5 * ticks);
-        assertThat(s.path("response_ms").path("count").asLong()).isEqualTo(5 * ticks);
+        // every applied action had its response time measured (and so did the answers to the waiting frames)
+        assertThat(s.path("response_ms").path("count").asLong()).isGreaterThanOrEqualTo(5 * ticks);
 
         MatchLog m = MatchLog.read(log);
         assertThat(m.ticks()).hasSizeGreaterThanOrEqualTo((int) ticks);

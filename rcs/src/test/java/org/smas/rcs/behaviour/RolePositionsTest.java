@@ -1,0 +1,87 @@
+package org.smas.rcs.behaviour;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+import org.smas.geom.Field;
+import org.smas.protocol.Strategy;
+
+/** Where the positional roles go, checked by moving the robot with the simulator's kinematics. */
+class RolePositionsTest {
+
+    /** Runs a brain for {@code ticks} on a fixed situation, moving only its own robot. */
+    private static Kinematics run(PlayerBrain brain, Situation s, Kinematics robot, int ticks) {
+        for (int t = 0; t < ticks; t++) {
+            if (brain.assisting() != 0 && t % 40 == 0) {
+                // the coach renews the team strategy while its pass is on
+                brain.instruct(Instructions.team(Strategy.TEAM_ASSIST, brain.assisting()));
+            }
+            robot.step(brain.decide(s.tick(t).robot(brain.robotId(), robot.x, robot.y, robot.heading).frame()));
+        }
+        return robot;
+    }
+
+    @Test
+    void backupHoldsBehindTheBallOnTheLineFromTheirGoal() {
+        PlayerBrain backup = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
+        // a teammate (8) is nearer the ball, so the backup holds
+        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0);
+        Kinematics r = run(backup, s, new Kinematics(-0.6, -0.2, 0), 160);
+        double dx = 0.2 - Field.HALF_LENGTH;
+        double len = Math.hypot(dx, 0.2);
+        double hx = 0.2 + dx / len * Backup.HOLD_BEHIND;
+        double hy = 0.2 + 0.2 / len * Backup.HOLD_BEHIND;
+        assertThat(Math.hypot(r.x - hx, r.y - hy)).isLessThan(0.03);
+    }
+
+    @Test
+    void offsideParksBesideTheirGoalieOnTheBallSide() {
+        PlayerBrain blocker = new PlayerBrain(7, TeamStyle.SMAS, FuzzyRules.bundled());
+        Situation s = Situation.of().ball(0.3, 0.4).robot(15, 1.28, 0.0, Math.PI);
+        Kinematics r = run(blocker, s, new Kinematics(0.15, 0.5, 0), 240);
+        assertThat(r.x).isGreaterThan(1.2);
+        assertThat(r.y).isBetween(Offside.BESIDE - 0.03, Offside.BESIDE + 0.03);
+    }
+
+    @Test
+    void centerWaitsOnTheFarSideOfTheBall() {
+        PlayerBrain center = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        Situation s = Situation.of().ball(0.2, 0.4).robot(8, 0.15, 0.4, 0);
+        Kinematics r = run(center, s, new Kinematics(-0.15, -0.5, 0), 200);
+        assertThat(r.y).isCloseTo(-0.2, org.assertj.core.api.Assertions.within(0.03));
+        assertThat(r.x).isCloseTo(0.2 - Center.BEHIND_BALL, org.assertj.core.api.Assertions.within(0.03));
+    }
+
+    @Test
+    void assistScreensTheThreatOrGetsOpenAhead() {
+        // receiver 7 at (0.6, 0.3), its nearest opponent 12 at (0.9, 0.5); carrier 8 on the ball
+        Situation s = Situation.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
+                .robot(12, 0.9, 0.5, Math.PI).robot(10, -1.3, 0, 0).robot(6, -0.8, 0, 0);
+        PlayerBrain near = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        near.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
+        Kinematics screen = run(near, s.robot(11, 1.3, -0.6, 0), new Kinematics(0.9, 0.1, 0), 120);
+        // between the threat and the receiver, just off the threat
+        double gap = Math.hypot(screen.x - 0.9, screen.y - 0.5);
+        assertThat(gap).isBetween(2 * Field.ROBOT_RADIUS, Assist.SCREEN_GAP + 0.03);
+        assertThat(screen.x).isLessThan(0.9);
+        assertThat(screen.y).isLessThan(0.5);
+
+        PlayerBrain far = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        far.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
+        // now teammate 6 is nearer the threat, so 9 supports: ahead of the receiver on the far side
+        Situation s2 = Situation.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
+                .robot(12, 0.9, 0.5, Math.PI).robot(10, -1.3, 0, 0).robot(6, 0.8, 0.7, 0).robot(11, 1.3, -0.6, 0);
+        Kinematics support = run(far, s2, new Kinematics(0.0, -0.3, 0), 200);
+        assertThat(support.x).isCloseTo(0.6 + Assist.SUPPORT_AHEAD, org.assertj.core.api.Assertions.within(0.04));
+        assertThat(support.y).isCloseTo(-Assist.SUPPORT_Y, org.assertj.core.api.Assertions.within(0.04));
+    }
+
+    @Test
+    void backupAndGoalieStayHomeWhenAssistIsCalled() {
+        PlayerBrain backup = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
+        PlayerBrain told = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
+        told.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
+        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0).robot(6, -0.5, 0, 0);
+        assertThat(told.decide(s.frame())).isEqualTo(backup.decide(s.frame()));
+    }
+}
