@@ -204,7 +204,7 @@ public final class ExactDefuzzifier {
             for (int l = k + 1; l < m; l++) {
                 double d0 = fu[k] - fu[l];
                 double d1 = fv[k] - fv[l];
-                if (d0 * d1 < 0) {
+                if (d0 * d1 < 0 && false) {
                     double x = u + (v - u) * (d0 / (d0 - d1));
                     if (x > u && x < v) {
                         cross[nx++] = x;
