@@ -52,9 +52,9 @@ public final class FuzzyEvaluator {
             outputVariables[o] = v;
             sets[o] = new ActivatedSet(v.terms().size(), v.accumulation(), program.consequentsOf(o));
             if (mode == CogMode.EXACT) {
-                exact[o] = new ExactDefuzzifier(model);
+                exact[o] = new ExactDefuzzifier(model, sets[o].capacity());
             } else {
-                sampled[o] = new SampledDefuzzifier(model);
+                sampled[o] = new SampledDefuzzifier(model, sets[o].capacity());
             }
         }
         this.consRule = program.consequentRules();

@@ -3,6 +3,8 @@ package org.smas.fcl;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
+import java.util.List;
+
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -347,5 +349,41 @@ class SemanticsTest {
         s.setInput(0, 1);
         s.evaluate();
         assertThat(s.output(0)).isCloseTo(num / 4.5, within(1e-4));
+    }
+
+    @Test
+    void unmergedSumsOfManyRulesOnOneTerm() {
+        StringBuilder rules = new StringBuilder();
+        for (int k = 1; k <= 14; k++) {
+            rules.append("RULE ").append(k).append(" : IF x IS lo THEN y IS down;\n");
+        }
+        rules.append("RULE 15 : IF x IS hi THEN y IS up;\n");
+        for (String accu : List.of("SUM", "BSUM", "MAX")) {
+            for (CogMode mode : CogMode.values()) {
+                FuzzyEvaluator e = FuzzySystem.parse("""
+                        FUNCTION_BLOCK many
+                        VAR_INPUT x : REAL; END_VAR
+                        VAR_OUTPUT y : REAL; END_VAR
+                        FUZZIFY x TERM lo := (0, 1) (1, 0); TERM hi := (0, 0) (1, 1); END_FUZZIFY
+                        DEFUZZIFY y TERM down := (0, 1) (10, 0); TERM up := (10, 0) (20, 1); METHOD : COG; END_DEFUZZIFY
+                        RULEBLOCK b ACCU : %s;
+                        %s
+                        END_RULEBLOCK
+                        END_FUNCTION_BLOCK
+                        """.formatted(accu, rules), "many.fcl").firstBlock().newEvaluator(mode);
+                e.setInput(0, 0); // only lo fires, 14 times on the same term
+                e.evaluate();
+                double tol = mode == CogMode.EXACT ? 1e-12 : 0.03;
+                // SUM: 14·down keeps down's centroid; BSUM: min(1, 14·down) is 1 until down = 1/14 at x = 130/14
+                double expected = 10.0 / 3;
+                if (accu.equals("BSUM")) {
+                    double c = 130.0 / 14; // flat 1 on [0, c], then 14·(1 − x/10) down to 0 at 10
+                    double area = c + (10 - c) / 2;
+                    double moment = c * c / 2 + (10 - c) / 2 * (c + (10 - c) / 3);
+                    expected = moment / area;
+                }
+                assertThat(e.output(0)).as(accu + " " + mode).isCloseTo(expected, within(tol));
+            }
+        }
     }
 }

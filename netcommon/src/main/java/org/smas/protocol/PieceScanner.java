@@ -318,8 +318,11 @@ final class PieceScanner {
         }
     }
 
+    /** Bits 9 (tab), 10 (LF), 13 (CR) and 32 (space). */
+    private static final long SPACE_BITS = (1L << '\t') | (1L << '\n') | (1L << '\r') | (1L << ' ');
+
     private static boolean isSpace(char c) {
-        return c == ' ' || c == '\t' || c == '\r' || c == '\n';
+        return c <= ' ' && (SPACE_BITS & (1L << c)) != 0;
     }
 
     private static boolean isDelimiter(char c) {

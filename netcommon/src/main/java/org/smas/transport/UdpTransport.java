@@ -69,7 +69,7 @@ public final class UdpTransport implements AutoCloseable {
                     .option(ChannelOption.SO_BROADCAST, options.broadcast())
                     .option(ChannelOption.SO_RCVBUF, options.receiveBuffer())
                     // one byte more than allowed, so that a longer datagram shows as oversized, not truncated
-                    .option(ChannelOption.RCVBUF_ALLOCATOR,
+                    .option(ChannelOption.RECVBUF_ALLOCATOR,
                             new FixedRecvByteBufAllocator(options.maxDatagramSize() + 1))
                     .option(ChannelOption.WRITE_BUFFER_WATER_MARK,
                             new WriteBufferWaterMark(options.writeLowWater(), options.writeHighWater()))
@@ -140,7 +140,7 @@ public final class UdpTransport implements AutoCloseable {
     }
 
     public InetSocketAddress localAddress() {
-        return (InetSocketAddress) channel.localAddress();
+        return channel.localAddress();
     }
 
     public int localPort() {

@@ -26,10 +26,11 @@ import java.util.stream.Stream;
 /** {@code smas match}: a whole local match — simulator, coach and five RCS processes on loopback. */
 @Command(name = "smas match", mixinStandardHelpOptions = true, version = "smas match 0.1.0",
         sortOptions = false,
-        description = {
-                "Plays one local match: starts the simulator (its control panel when a display is present,",
-                "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops",
-                "every process it started (also on Ctrl-C or when one of them fails) and prints a summary."},
+        description = {"Plays one local match: starts the simulator (its control panel when a display is present, "
+                + "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops "
+                + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary.",
+                "In lockstep the match does not depend on timing: the waits for answers default to 20 s and the "
+                + "simulator's failsafe to 60 s, so only a hung process ends one early."},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:the match was played to its end", "1:a process failed or the match timed out",
                 "2:bad command line"})
@@ -85,13 +86,16 @@ public final class MatchMain implements Callable<Integer> {
             + "ended by then (default: the match length plus start-up; none with the control panel)")
     Long timeoutSeconds;
 
-    @Option(names = "--lockstep-timeout-ms", paramLabel = "MS", description = "passed to the simulator")
+    @Option(names = "--lockstep-timeout-ms", paramLabel = "MS", description = "simulator: longest lockstep wait for "
+            + "the robots' answers (lockstep default 20000)")
     Integer lockstepTimeoutMs;
 
-    @Option(names = "--failsafe-ms", paramLabel = "MS", description = "passed to the simulator")
+    @Option(names = "--failsafe-ms", paramLabel = "MS", description = "simulator: a robot whose actions stopped this "
+            + "long is stopped (lockstep default 60000)")
     Integer failsafeMs;
 
-    @Option(names = "--answer-timeout-ms", paramLabel = "MS", description = "passed to the RCS processes")
+    @Option(names = "--answer-timeout-ms", paramLabel = "MS", description = "RCS: longest lockstep wait for the "
+            + "coach's answer to a frame (lockstep default 20000)")
     Integer answerTimeoutMs;
 
     @Option(names = "--fcl-dir", paramLabel = "DIR", description = "fuzzy rule files for the simulator and the RCSs "
@@ -110,9 +114,12 @@ public final class MatchMain implements Callable<Integer> {
                 : noDisplay ? MatchConfig.defaultTimeout(clock, minutes) : null;
         MatchConfig config;
         try {
+            boolean lockstep = clock.equals("lockstep");
             config = new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir,
-                    noDisplay, echo, split(javaOpts), split(rcsJavaOpts), timeout, lockstepTimeoutMs, failsafeMs,
-                    answerTimeoutMs, fclDir);
+                    noDisplay, echo, split(javaOpts), split(rcsJavaOpts), timeout,
+                    orDeterministic(lockstepTimeoutMs, lockstep, MatchConfig.DETERMINISTIC_LOCKSTEP_TIMEOUT_MS),
+                    orDeterministic(failsafeMs, lockstep, MatchConfig.DETERMINISTIC_FAILSAFE_MS),
+                    orDeterministic(answerTimeoutMs, lockstep, MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS), fclDir);
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());
             return 2;
@@ -146,6 +153,11 @@ public final class MatchMain implements Callable<Integer> {
             deleteTree(logDir);
         }
         return 0;
+    }
+
+    /** A value given on the command line; else, in lockstep, the one that keeps the match deterministic. */
+    static Integer orDeterministic(Integer given, boolean lockstep, int deterministic) {
+        return given != null ? given : lockstep ? Integer.valueOf(deterministic) : null;
     }
 
     static List<String> split(String opts) {

@@ -3,7 +3,6 @@ package org.smas.fcl.cli;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import org.smas.fcl.FclException;
 import org.smas.fcl.FunctionBlock;
 import org.smas.fcl.FuzzySystem;
 
@@ -28,9 +27,5 @@ final class LoadedBlock {
         return system.findBlock(name).orElseThrow(() -> new CommandLine.ParameterException(cmd,
                 "no function block '" + name + "' in " + system.fileName() + " (blocks: "
                         + String.join(", ", system.blocks().stream().map(FunctionBlock::name).toList()) + ")"));
-    }
-
-    static String message(FclException e) {
-        return e.getMessage();
     }
 }

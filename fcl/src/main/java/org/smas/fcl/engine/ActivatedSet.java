@@ -25,6 +25,11 @@ public final class ActivatedSet {
         level = new double[cap];
     }
 
+    /** The most entries one evaluation can hold. */
+    public int capacity() {
+        return term.length;
+    }
+
     public void clear() {
         count = 0;
         invalid = false;

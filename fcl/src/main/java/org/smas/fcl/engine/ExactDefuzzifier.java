@@ -35,11 +35,12 @@ public final class ExactDefuzzifier {
     private double area;
     private double moment;
 
-    public ExactDefuzzifier(OutputModel model) {
+    /** {@code maxEntries}: the most activated terms one evaluation can produce (see {@link ActivatedSet#capacity()}). */
+    public ExactDefuzzifier(OutputModel model, int maxEntries) {
         this.model = model;
         this.accumulation = model.variable.accumulation();
         this.method = model.variable.method();
-        int n = Math.max(1, model.termCount * 2);
+        int n = Math.max(1, maxEntries);
         ya = new double[n];
         yb = new double[n];
         lev = new double[n];
@@ -204,7 +205,7 @@ public final class ExactDefuzzifier {
             for (int l = k + 1; l < m; l++) {
                 double d0 = fu[k] - fu[l];
                 double d1 = fv[k] - fv[l];
-                if (d0 * d1 < 0 && false) {
+                if (d0 * d1 < 0) {
                     double x = u + (v - u) * (d0 / (d0 - d1));
                     if (x > u && x < v) {
                         cross[nx++] = x;

@@ -21,11 +21,12 @@ public final class SampledDefuzzifier {
     private final int[] rangeTo;
     private int ranges;
 
-    public SampledDefuzzifier(OutputModel model) {
+    /** {@code maxEntries}: the most activated terms one evaluation can produce (see {@link ActivatedSet#capacity()}). */
+    public SampledDefuzzifier(OutputModel model, int maxEntries) {
         this.model = model;
         this.accumulation = model.variable.accumulation();
         this.method = model.variable.method();
-        int n = Math.max(1, model.termCount * 2);
+        int n = Math.max(1, maxEntries);
         this.rangeFrom = new int[n];
         this.rangeTo = new int[n];
     }

@@ -5,9 +5,10 @@ import org.smas.geom.Vec2;
 
 /**
  * Pass to a teammate (instruction {@code ID me 3 r}). The bearing is the ball→receiver bearing corrected by
- * {@link PassAngleControl} (Equation 3); the aim point lies on it at 0.66 of the ball–receiver distance. Lined
- * up behind the ball on that bearing → run through the ball and kick once my heading is within the pass
- * tolerance; else move to the point behind the ball on the line from the aim point.
+ * {@link PassAngleControl} (Equation 3); the aim point lies on it at 0.66 of the ball–receiver distance. Close
+ * to the ball and behind it within {@link #PASS_WINDOW} of that bearing: line up (the point behind the ball on
+ * the line from the aim point), run through the ball and kick once my heading is within the pass tolerance.
+ * Otherwise keep driving the ball until the pass lines up.
  */
 final class Pass {
     /** Largest heading error for the pass kick (the ball leaves along my heading). */
@@ -19,14 +20,23 @@ final class Pass {
     /** An opponent this close to the ball, and nearer than any of us, has taken it: the pass is off. */
     static final double LOST_REACH = 2 * org.smas.geom.Field.ROBOT_RADIUS;
 
+    /**
+     * The pass is taken only from behind the ball: when my bearing to the ball is within this of the pass
+     * bearing. Otherwise I keep driving the ball (the attack goes on) until the pass lines up or the order
+     * runs out — stopping to walk round the ball under pressure loses it.
+     */
+    static final double PASS_WINDOW = Math.PI / 5;
+
     private final BallControl ballControl;
     private final PassAngleControl passAngle;
+    private final DriveBall driveBall;
     private boolean kickSent;
     private boolean kicked;
 
-    Pass(BallControl ballControl, PassAngleControl passAngle) {
+    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall) {
         this.ballControl = ballControl;
         this.passAngle = passAngle;
+        this.driveBall = driveBall;
     }
 
     /** Whether the ball left after my kick (the pass was made, not abandoned). */
@@ -55,6 +65,11 @@ final class Pass {
         }
         Vec2 aim = passAngle.aimPoint(w, w.ballAbs(), w.teammateAbs(i));
         double bearing = aim.minus(w.ballAbs()).t();
+        if (!kickSent && (w.ball().r() > BallControl.CLOSE
+                || Math.abs(Angles.normalize(bearing - w.ball().t())) > PASS_WINDOW)) {
+            driveBall.act(w, out);
+            return false;
+        }
         boolean pushing = ballControl.dribble(w, bearing, LINED_UP, out);
         out.kick = pushing && BallControl.ballAtKicker(w)
                 && Math.abs(Angles.normalize(w.heading() + BallControl.KICK_BIAS - bearing)) < KICK_TOLERANCE;

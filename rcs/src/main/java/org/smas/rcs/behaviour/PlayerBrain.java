@@ -58,7 +58,7 @@ public final class PlayerBrain {
         this.backup = new Backup(driveBall, avoidance);
         this.offside = new Offside(avoidance);
         this.center = new Center(driveBall, avoidance);
-        this.pass = new Pass(ballControl, passAngle);
+        this.pass = new Pass(ballControl, passAngle, driveBall);
         this.catchPass = new CatchPass(avoidance, passAngle);
         this.assist = new Assist(avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;

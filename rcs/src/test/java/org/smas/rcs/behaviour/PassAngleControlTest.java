@@ -64,16 +64,28 @@ class PassAngleControlTest {
     }
 
     @Test
-    void passerHeadsForThePointBehindTheBallOnTheCorrectedLine() {
+    void passerLinesUpOnThePointBehindTheBallOnTheCorrectedLine() {
         PlayerBrain passer = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         passer.instruct(Instructions.pass(9, 7));
-        // passer away from the ball, up and behind: it goes to the point 1.8 R behind the ball on the corrected line
-        Command c = passer.decide(worked().robot(9, -0.5, 0.25, 0).frame());
+        // close behind the ball, 20° off the corrected line: it goes to the point 1.8 R behind the ball on it
+        Vec2 me = Vec2.polar(-0.2, -0.1584 + Math.toRadians(20));
+        Command c = passer.decide(worked().robot(9, me.x(), me.y(), 0).frame());
         Vec2 behind = Vec2.polar(-BallControl.BEHIND, -0.1584);
-        Vec2 wanted = behind.minus(new Vec2(-0.5, 0.25));
         assertThat(passer.currentRole()).isEqualTo(org.smas.protocol.Strategy.PASS);
         assertThat(c.kick()).isFalse();
-        assertThat(org.smas.geom.Angles.difference(c.heading(), wanted.t())).isCloseTo(0, within(1e-3));
+        assertThat(org.smas.geom.Angles.difference(c.heading(), behind.minus(me).t())).isCloseTo(0, within(1e-3));
+    }
+
+    @Test
+    void passerFarFromTheBallKeepsDrivingItUntilThePassLinesUp() {
+        PlayerBrain passer = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        passer.instruct(Instructions.pass(9, 7));
+        PlayerBrain driver = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        // a driver's approach: the same command as a brain told to drive the ball
+        driver.instruct(Instructions.player(9, org.smas.protocol.Strategy.DRIVE_BALL, 0));
+        Situation s = worked().robot(9, -0.5, 0.25, 0);
+        assertThat(passer.decide(s.frame())).isEqualTo(driver.decide(s.frame()));
+        assertThat(passer.currentRole()).isEqualTo(org.smas.protocol.Strategy.PASS);
     }
 
     @Test

@@ -8,7 +8,7 @@ import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 
 /** The machine, JDK and commit an experiment ran on, for the top of RESULTS.md. */
-public record MachineInfo(int cores, String cpu, String memory, String os, String jdk, String commit) {
+public record MachineInfo(int cores, String cpu, String memory, String os, String jdk, String commit, String load) {
 
     public static MachineInfo probe(Path root) {
         return new MachineInfo(Runtime.getRuntime().availableProcessors(),
@@ -17,7 +17,17 @@ public record MachineInfo(int cores, String cpu, String memory, String os, Strin
                 System.getProperty("os.name") + " " + System.getProperty("os.version"),
                 System.getProperty("java.vm.name") + " " + System.getProperty("java.version") + " ("
                         + System.getProperty("java.vendor") + ")",
-                commit(root));
+                commit(root), loadAverage().orElse("unknown"));
+    }
+
+    /** The 1-, 5- and 15-minute load averages: other work on the machine skews every timing figure. */
+    static Optional<String> loadAverage() {
+        try {
+            String[] f = Files.readString(Path.of("/proc/loadavg")).trim().split("\\s+");
+            return Optional.of(f[0] + " / " + f[1] + " / " + f[2]);
+        } catch (IOException | ArrayIndexOutOfBoundsException e) {
+            return Optional.empty();
+        }
     }
 
     static Optional<String> cpuModel() {

@@ -23,7 +23,8 @@ public final class ResultsReport {
         b.append("| machine | ").append(m.cores()).append(" cores, ").append(m.cpu()).append(", ").append(m.memory())
                 .append(" memory, ").append(m.os()).append(" |\n");
         b.append("| JDK | ").append(m.jdk()).append(" |\n");
-        b.append("| commit | `").append(m.commit()).append("` |\n\n");
+        b.append("| commit | `").append(m.commit()).append("` |\n");
+        b.append("| load average when written (1 / 5 / 15 min) | ").append(m.load()).append(" |\n\n");
         b.append("Every match runs the real processes on loopback: the simulator (headless), the coach and five RCS\n")
                 .append("JVMs, all on this one machine. Pass outcomes are judged by the simulator from ground truth\n")
                 .append("(docs/PASSES.md).\n\n");

@@ -51,11 +51,11 @@ class ExperimentsReportTest {
         d.coached.add(match(1, 3, 1, 10, 9));
         d.baseline.add(match(1, 1, 1, 0, 0));
         d.failures.add("remote lockstep seed 2: rcs-3 exited with code 1");
-        MachineInfo m = new MachineInfo(2, "Some CPU", "8.0 GiB", "Linux", "OpenJDK 17", "abc123");
+        MachineInfo m = new MachineInfo(2, "Some CPU", "8.0 GiB", "Linux", "OpenJDK 17", "abc123", "0.5 / 0.4 / 0.3");
 
         String md = ResultsReport.markdown(m, d);
 
-        assertThat(md).contains("2 cores, Some CPU, 8.0 GiB", "OpenJDK 17", "`abc123`",
+        assertThat(md).contains("2 cores, Some CPU, 8.0 GiB", "OpenJDK 17", "`abc123`", "0.5 / 0.4 / 0.3",
                 "## 1. Response time", "## 2. Pass success", "## 3. Against the DMod-style team",
                 "| 11 | 10 | 9 | 0 | 1 | 0 | 90.0 % |", "seed 2: rcs-3 exited");
 
