@@ -6,6 +6,7 @@ import org.smas.protocol.Message;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.transport.TcpConnection;
+import org.smas.transport.fault.FaultInjector;
 
 /**
  * The instruction channels to the permitted robots (the design's "broadcaster"): one TCP connection per
@@ -21,8 +22,18 @@ public final class Broadcaster {
     private final AtomicLongArray dropped = new AtomicLongArray(ObjectIds.TEAM_SIZE);
     private final AtomicLongArray lastSeen = new AtomicLongArray(ObjectIds.TEAM_SIZE);
 
+    private volatile FaultInjector faults;
+
     public Broadcaster(Side side) {
         this.firstId = ObjectIds.firstId(side);
+    }
+
+    /**
+     * Instructions go through this fault layer from now on ({@code --faults}): TCP loses no bytes, so a lost
+     * instruction is dropped before it is written and a delayed one is written later, in order unless reordered.
+     */
+    public void injectFaults(FaultInjector f) {
+        this.faults = f;
     }
 
     /** Robot {@code robotId} now listens on {@code connection}. */
@@ -47,7 +58,15 @@ public final class Broadcaster {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             TcpConnection c = channels.get(s);
             if (c != null) {
-                if (c.send(m)) {
+                FaultInjector f = faults;
+                if (f != null) {
+                    if (c.isOpen()) {
+                        f.submit(() -> c.send(m));
+                        sent.incrementAndGet(s);
+                    } else {
+                        dropped.incrementAndGet(s);
+                    }
+                } else if (c.send(m)) {
                     sent.incrementAndGet(s);
                 } else {
                     dropped.incrementAndGet(s);

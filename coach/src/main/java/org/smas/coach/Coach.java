@@ -25,6 +25,10 @@ import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.VisionFrame;
 import org.smas.transport.TcpOptions;
 import org.smas.transport.TcpServerTransport;
+import org.smas.transport.TransportStats;
+import org.smas.transport.fault.FaultInjector;
+import org.smas.transport.fault.FaultSpec;
+import org.smas.transport.fault.FaultStats;
 import org.smas.vision.VisionClient;
 import org.smas.vision.VisionClientOptions;
 
@@ -66,6 +70,7 @@ public final class Coach implements AutoCloseable {
     private final ScheduledExecutorService housekeeping;
     private final TcpServerTransport server;
     private final VisionClient vision;
+    private final FaultInjector instructionFaults;
 
     private Coach(CoachConfig config) throws IOException {
         this.config = config;
@@ -87,7 +92,8 @@ public final class Coach implements AutoCloseable {
         try {
             try {
                 tcp = TcpServerTransport.start(config.bindHost(), config.port(), desk,
-                        TcpOptions.defaults().withHeartbeat(HEARTBEAT, Channel.COACH));
+                        TcpOptions.defaults().withHeartbeat(HEARTBEAT, Channel.COACH)
+                                .withIdleTimeout(Duration.ofMillis(config.idleMillis())));
             } catch (IOException e) {
                 throw new IOException("permit server on " + config.bindHost() + ":" + config.port() + ": "
                         + e.getMessage(), e);
@@ -104,6 +110,14 @@ public final class Coach implements AutoCloseable {
             }
             housekeeping.shutdownNow();
             throw e;
+        }
+        if (!config.faults().isNone()) {
+            instructionFaults = new FaultInjector(config.faults(), FaultSpec.streamSeed(config.faultsSeed(),
+                    "instructions"), housekeeping);
+            broadcaster.injectFaults(instructionFaults);
+            LOG.info("injecting faults {} (seed {}) into instructions", config.faults(), config.faultsSeed());
+        } else {
+            instructionFaults = null;
         }
         decisionThread.start();
         // frees lapsed reservations on time (and logs it) even when nobody asks for a permit
@@ -210,6 +224,28 @@ public final class Coach implements AutoCloseable {
                 broadcaster.totalDropped(), any ? h.getMean() / 1000 : 0,
                 any ? h.getValueAtPercentile(50) / 1000.0 : 0, any ? h.getValueAtPercentile(99) / 1000.0 : 0,
                 any ? h.getMaxValue() / 1000.0 : 0);
+    }
+
+    /** Counters of the permit server's connections (refused lines by cause, idle connections closed). */
+    public TransportStats permitTraffic() {
+        return server.stats();
+    }
+
+    /** What the instruction fault layer did ({@link FaultStats#ZERO} without {@code --faults}). */
+    public FaultStats instructionFaults() {
+        return instructionFaults == null ? FaultStats.ZERO : instructionFaults.stats();
+    }
+
+    /** One line about refused input and injected faults, printed on exit after {@link CoachStats#summary()}. */
+    public String inputSummary() {
+        TransportStats t = server.stats();
+        FaultStats f = instructionFaults();
+        return String.format(java.util.Locale.ROOT,
+                "coach: refused input %d malformed, %d oversized, %d non-ASCII, %d unknown-channel lines; %d idle "
+                        + "connections closed; permits declined %d; faults %s: %d lost, %d duplicated, %d delayed, "
+                        + "%d reordered",
+                t.malformed(), t.oversized(), t.nonAscii(), t.unknownChannel(), t.idleClosed(), registry.declined(),
+                config.faults(), f.lost(), f.duplicated(), f.delayed(), f.reordered());
     }
 
     /** Stops everything; safe to call more than once. */

@@ -4,6 +4,7 @@ import java.util.Objects;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
+import org.smas.transport.fault.FaultSpec;
 
 /**
  * Everything a {@link Coach} needs to start. Build with {@link #builder()}; every value has a default
@@ -23,10 +24,15 @@ import org.smas.protocol.Side;
  * @param secret             team secret robots must present, or {@code null} for none
  * @param passTimeoutFrames  frames after which a planned pass is given up
  * @param passCooldownFrames frames after a pass ends before another is planned
+ * @param faults             faults injected into the instructions sent to robots ({@code --faults})
+ * @param faultsSeed         seed of the injected faults
+ * @param idleMillis         close a robot connection that sent nothing (no request, no heartbeat) this long;
+ *                           0 = never
  */
 public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint sim, String advertiseHost,
                           Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
-                          String secret, int passTimeoutFrames, int passCooldownFrames) {
+                          String secret, int passTimeoutFrames, int passCooldownFrames, FaultSpec faults,
+                          long faultsSeed, long idleMillis) {
 
     public static final int DEFAULT_PORT = 40000;
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
@@ -35,6 +41,8 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
     /** 4 s at 40 frames/s: time to line up behind the ball and roll it 0.5 m/s across half the field. */
     public static final int DEFAULT_PASS_TIMEOUT_FRAMES = 160;
     public static final int DEFAULT_PASS_COOLDOWN_FRAMES = 20;
+    /** Robots write a heartbeat every second of silence: five missed ones mean the peer is gone or is no robot. */
+    public static final long DEFAULT_IDLE_MILLIS = 5000;
 
     public CoachConfig {
         Objects.requireNonNull(bindHost, "bindHost");
@@ -59,6 +67,12 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         }
         if (secret != null && secret.isEmpty()) {
             secret = null;
+        }
+        if (faults == null) {
+            faults = FaultSpec.NONE;
+        }
+        if (idleMillis < 0) {
+            throw new IllegalArgumentException("idle timeout must be ≥ 0 ms, got " + idleMillis);
         }
     }
 
@@ -102,6 +116,9 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private String secret;
         private int passTimeoutFrames = DEFAULT_PASS_TIMEOUT_FRAMES;
         private int passCooldownFrames = DEFAULT_PASS_COOLDOWN_FRAMES;
+        private FaultSpec faults = FaultSpec.NONE;
+        private long faultsSeed = 1;
+        private long idleMillis = DEFAULT_IDLE_MILLIS;
 
         private Builder() {
         }
@@ -166,9 +183,20 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder faults(FaultSpec v, long seed) {
+            faults = v;
+            faultsSeed = seed;
+            return this;
+        }
+
+        public Builder idleMillis(long v) {
+            idleMillis = v;
+            return this;
+        }
+
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
-                    graceMillis, secret, passTimeoutFrames, passCooldownFrames);
+                    graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis);
         }
     }
 }

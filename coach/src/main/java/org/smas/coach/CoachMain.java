@@ -6,6 +6,7 @@ import java.util.concurrent.CountDownLatch;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
+import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -74,6 +75,19 @@ public final class CoachMain implements Callable<Integer> {
             description = "frames after a pass before the next is planned (default ${DEFAULT-VALUE})")
     int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
 
+    @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,
+            description = "inject faults into the instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,"
+                    + "reorder=0.01 (default: none)")
+    FaultSpec faults = FaultSpec.NONE;
+
+    @Option(names = "--faults-seed", paramLabel = "N", description = "seed of the injected faults (default ${DEFAULT-VALUE})")
+    long faultsSeed = 1;
+
+    @Option(names = "--idle-ms", paramLabel = "MS",
+            description = "close a connection silent this long: no permit request, no heartbeat (default "
+                    + "${DEFAULT-VALUE}; 0 = never)")
+    long idleMs = CoachConfig.DEFAULT_IDLE_MILLIS;
+
     public static void main(String[] args) {
         System.exit(commandLine().execute(args));
     }
@@ -94,7 +108,7 @@ public final class CoachMain implements Callable<Integer> {
             return CoachConfig.builder().port(port).bindHost(bind).vision(vision).sim(sim)
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(secret).passTimeoutFrames(passTimeoutFrames)
-                    .passCooldownFrames(passCooldownFrames).build();
+                    .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
@@ -114,6 +128,7 @@ public final class CoachMain implements Callable<Integer> {
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             coach.close();
             System.out.println(coach.stats().summary());
+            System.out.println(coach.inputSummary());
             System.out.flush();
             stopped.countDown();
         }, "coach-shutdown"));
@@ -127,6 +142,17 @@ public final class CoachMain implements Callable<Integer> {
             Thread.currentThread().interrupt();
         }
         return 0;
+    }
+
+    static final class FaultSpecConverter implements CommandLine.ITypeConverter<FaultSpec> {
+        @Override
+        public FaultSpec convert(String value) {
+            try {
+                return FaultSpec.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
     }
 
     static final class EndpointConverter implements CommandLine.ITypeConverter<Endpoint> {

@@ -85,7 +85,7 @@ public final class PermitRegistry {
     }
 
     private Outcome decide(Object connection, String host, String remote, PermitRequest req, long now) {
-        if (secret != null && !secret.equals(req.secret())) {
+        if (secret != null && !sameSecret(secret, req.secret())) {
             return new Declined(DeclineReason.BAD_SECRET, "wrong or missing team secret");
         }
         for (ControlPermit p : slots) {
@@ -120,6 +120,13 @@ public final class PermitRegistry {
         }
         return new Declined(DeclineReason.TEAM_FULL, "all five robots of the " + side.name().toLowerCase()
                 + " team are taken");
+    }
+
+    /** Constant-time comparison, so the answer's timing tells nothing about how much of a guess was right. */
+    private static boolean sameSecret(String expected, String given) {
+        return given != null && java.security.MessageDigest.isEqual(
+                expected.getBytes(java.nio.charset.StandardCharsets.UTF_8),
+                given.getBytes(java.nio.charset.StandardCharsets.UTF_8));
     }
 
     private Granted grant(int s, Object connection, String host, String remote, String name, long now,

@@ -29,6 +29,9 @@ public record UdpOptions(int maxDatagramSize, int receiveBuffer, boolean broadca
         if (writeLowWater <= 0 || writeHighWater < writeLowWater) {
             throw new IllegalArgumentException("water marks must satisfy 0 < low <= high");
         }
+        if (receiveBuffer < 1024) {
+            throw new IllegalArgumentException("receive buffer too small: " + receiveBuffer);
+        }
         if (ioThreads < 1) {
             throw new IllegalArgumentException("io threads must be >= 1");
         }
@@ -69,5 +72,15 @@ public record UdpOptions(int maxDatagramSize, int receiveBuffer, boolean broadca
     public UdpOptions withDropLogInterval(Duration interval) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface,
                 writeLowWater, writeHighWater, interval, ioThreads);
+    }
+
+    public UdpOptions withReceiveBuffer(int bytes) {
+        return new UdpOptions(maxDatagramSize, bytes, broadcast, multicastGroup, networkInterface, writeLowWater,
+                writeHighWater, dropLogInterval, ioThreads);
+    }
+
+    public UdpOptions withIoThreads(int n) {
+        return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface,
+                writeLowWater, writeHighWater, dropLogInterval, n);
     }
 }

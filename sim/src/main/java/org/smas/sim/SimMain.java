@@ -5,6 +5,7 @@ import java.util.concurrent.Callable;
 import org.smas.protocol.Endpoint;
 import org.smas.sim.match.MatchSetup;
 import org.smas.sim.match.TeamKind;
+import org.smas.transport.fault.FaultSpec;
 import org.smas.vision.VisionOptions;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -86,6 +87,19 @@ public final class SimMain implements Callable<Integer> {
             description = "headless: start once N remote robots subscribed (default: all remote robots)")
     int startWhen;
 
+    @Option(names = "--faults", paramLabel = "SPEC",
+            description = "inject network faults into vision frames out and robot actions in, e.g. "
+                    + "loss=0.2,delay=5ms,jitter=3ms,dup=0.01,reorder=0.01 (default: none)")
+    String faults;
+
+    @Option(names = "--faults-seed", defaultValue = "1", description = "seed of the injected faults (default ${DEFAULT-VALUE})")
+    long faultsSeed;
+
+    @Option(names = "--control-hold-ms", defaultValue = "" + NetworkSettings.DEFAULT_CONTROL_HOLD_MS,
+            description = "a robot takes actions only from the source that commanded it last, until that source "
+                    + "has been silent this long (default ${DEFAULT-VALUE})")
+    long controlHoldMs;
+
     public static void main(String[] args) {
         System.exit(new CommandLine(new SimMain()).execute(args));
     }
@@ -93,8 +107,10 @@ public final class SimMain implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         SimConfig config;
+        NetworkSettings network;
         try {
             config = config();
+            network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs);
         } catch (IllegalArgumentException e) {
             System.err.println("smas sim: " + e.getMessage());
             return 2;
@@ -109,7 +125,7 @@ public final class SimMain implements Callable<Integer> {
         }
         Simulator sim;
         try {
-            sim = Simulator.open(config);
+            sim = Simulator.open(config, network);
         } catch (java.io.IOException e) {
             System.err.println("smas sim: cannot open ports or files: " + e.getMessage());
             return 2;

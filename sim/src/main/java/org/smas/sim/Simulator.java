@@ -2,16 +2,28 @@ package org.smas.sim;
 
 import java.io.IOException;
 import java.time.Duration;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicReference;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.protocol.ProtocolCodec;
+import org.smas.sim.net.ControlGuard;
+import org.smas.sim.net.FaultyVisionPublisher;
 import org.smas.sim.net.VisionPublisher;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.sim.stats.MatchSummary;
 import org.smas.sim.team.TeamRoster;
+import org.smas.transport.MessageHandler;
+import org.smas.transport.TransportStats;
 import org.smas.transport.UdpTransport;
+import org.smas.transport.fault.FaultInjector;
+import org.smas.transport.fault.FaultSpec;
+import org.smas.transport.fault.FaultStats;
+import org.smas.transport.fault.FaultyMessageHandler;
+import org.smas.transport.fault.FaultyUdpSender;
 import org.smas.vision.VisionOptions;
 import org.smas.vision.VisionSystem;
 
@@ -27,18 +39,34 @@ public final class Simulator implements AutoCloseable {
     private final MatchEngine engine;
     private final VisionSystem vision;
     private final UdpTransport actions;
+    private final NetworkSettings network;
+    /** Sends the frames when faults are injected (else the vision system does), or {@code null}. */
+    private final UdpTransport faultyFrames;
+    private final FaultyVisionPublisher faultyPublisher;
+    private final FaultInjector actionFaults;
     private final AtomicBoolean closed = new AtomicBoolean();
     private boolean summaryWritten;
 
-    private Simulator(SimConfig config, MatchEngine engine, VisionSystem vision, UdpTransport actions) {
+    private Simulator(SimConfig config, MatchEngine engine, VisionSystem vision, UdpTransport actions,
+                      NetworkSettings network, UdpTransport faultyFrames, FaultyVisionPublisher faultyPublisher,
+                      FaultInjector actionFaults) {
         this.config = config;
         this.engine = engine;
         this.vision = vision;
         this.actions = actions;
+        this.network = network;
+        this.faultyFrames = faultyFrames;
+        this.faultyPublisher = faultyPublisher;
+        this.actionFaults = actionFaults;
     }
 
-    /** Opens sockets and the log; the match does not run yet. */
+    /** Opens sockets and the log; the match does not run yet. No faults, permit holders guarded. */
     public static Simulator open(SimConfig config) throws IOException {
+        return open(config, NetworkSettings.defaults());
+    }
+
+    /** Opens sockets and the log with these network settings; the match does not run yet. */
+    public static Simulator open(SimConfig config, NetworkSettings network) throws IOException {
         EngineSettings settings = config.engineSettings();
         MatchEngine engine = new MatchEngine(settings, TeamRoster.of(settings.setup(), config.fclDir()));
         VisionOptions vo = VisionOptions.defaults().withBind(config.bind(), config.visionPort());
@@ -47,19 +75,38 @@ public final class Simulator implements AutoCloseable {
         }
         VisionSystem vision = VisionSystem.start(vo);
         UdpTransport actions;
+        UdpTransport faultyFrames = null;
+        FaultyVisionPublisher faultyPublisher = null;
+        FaultInjector actionFaults = null;
+        FaultSpec faults = network.faults();
+        // the action port hands over to the fault layer, once it exists, without re-binding
+        AtomicReference<MessageHandler> actionTarget = new AtomicReference<>(engine.intake());
         try {
-            actions = UdpTransport.bind(config.bind(), config.actionPort(), engine.intake());
+            actions = UdpTransport.bind(config.bind(), config.actionPort(),
+                    (m, sender) -> actionTarget.get().onMessage(m, sender));
+            if (!faults.isNone()) {
+                actionFaults = new FaultInjector(faults, FaultSpec.streamSeed(network.faultsSeed(), "actions"),
+                        actions.executor());
+                actionTarget.set(new FaultyMessageHandler(engine.intake(), actionFaults));
+                faultyFrames = UdpTransport.bind(config.bind(), 0, null);
+                faultyPublisher = new FaultyVisionPublisher(vision, FaultyUdpSender.over(faultyFrames, faults,
+                        FaultSpec.streamSeed(network.faultsSeed(), "vision")));
+                LOG.info("injecting faults {} (seed {}) into vision frames and robot actions", faults,
+                        network.faultsSeed());
+            }
         } catch (IOException | RuntimeException e) {
             vision.close();
             throw e;
         }
-        engine.publishTo(new VisionPublisher(vision));
+        engine.intake().guardWith(new ControlGuard(vision::subscribers, network.controlHoldMs(),
+                NetworkSettings.SUBSCRIBER_LIVE_MS, System::nanoTime));
+        engine.publishTo(faultyPublisher != null ? faultyPublisher : new VisionPublisher(vision));
         if (config.record() != null) {
             LogHeader header = new LogHeader(settings.setup(),
                     config.fclDir() == null ? null : config.fclDir().toAbsolutePath().toString(), version());
             engine.recordTo(MatchRecorder.open(config.record(), new ProtocolCodec(), header));
         }
-        return new Simulator(config, engine, vision, actions);
+        return new Simulator(config, engine, vision, actions, network, faultyFrames, faultyPublisher, actionFaults);
     }
 
     public static String version() {
@@ -76,7 +123,7 @@ public final class Simulator implements AutoCloseable {
     }
 
     /** Counters of the action port (malformed and refused datagrams among them). */
-    public org.smas.transport.TransportStats actionTraffic() {
+    public TransportStats actionTraffic() {
         return actions.stats();
     }
 
@@ -99,10 +146,64 @@ public final class Simulator implements AutoCloseable {
         }
         summaryWritten = true;
         try {
-            MatchSummary.write(config.summary(), MatchSummary.of(engine));
+            Map<String, Object> summary = MatchSummary.of(engine);
+            summary.put("input_rejected", rejectedInput());
+            summary.put("control", control());
+            summary.put("faults", faults());
+            MatchSummary.write(config.summary(), summary);
         } catch (IOException e) {
             LOG.error("cannot write the summary {}: {}", config.summary(), e.getMessage());
         }
+    }
+
+    /** Datagrams refused by the action and vision ports, by cause (each is also logged with its source). */
+    public Map<String, Object> rejectedInput() {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("action_port", dropCounts(actions.stats()));
+        m.put("vision_port", dropCounts(vision.stats().transport()));
+        return m;
+    }
+
+    private static Map<String, Object> dropCounts(TransportStats t) {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("malformed", t.malformed());
+        m.put("oversized", t.oversized());
+        m.put("non_ascii", t.nonAscii());
+        m.put("unknown_channel", t.unknownChannel());
+        m.put("handler_errors", t.handlerErrors());
+        return m;
+    }
+
+    /** Who was refused control of a robot. */
+    public Map<String, Object> control() {
+        Map<String, Object> m = new LinkedHashMap<>();
+        ControlGuard g = engine.intake().guard();
+        m.put("hold_ms", network.controlHoldMs());
+        m.put("refused_not_subscriber", g == null ? 0 : g.refusedNotSubscriber());
+        m.put("refused_held_by_other_source", g == null ? 0 : g.refusedHeldByOther());
+        m.put("claims_refused", g == null ? 0 : g.claimsRefused());
+        return m;
+    }
+
+    /** What the fault layer did, when on. */
+    public Map<String, Object> faults() {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("spec", network.faults().toString());
+        m.put("seed", network.faultsSeed());
+        m.put("vision_frames", faultCounts(faultyPublisher == null ? FaultStats.ZERO : faultyPublisher.faultStats()));
+        m.put("actions", faultCounts(actionFaults == null ? FaultStats.ZERO : actionFaults.stats()));
+        return m;
+    }
+
+    private static Map<String, Object> faultCounts(FaultStats f) {
+        Map<String, Object> m = new LinkedHashMap<>();
+        m.put("offered", f.offered());
+        m.put("lost", f.lost());
+        m.put("duplicated", f.duplicated());
+        m.put("delayed", f.delayed());
+        m.put("reordered", f.reordered());
+        m.put("failed", f.failed());
+        return m;
     }
 
     /** Ends the match, waits for the log to complete, writes the summary (once), closes the sockets. */
@@ -119,6 +220,9 @@ public final class Simulator implements AutoCloseable {
         }
         writeSummary();
         actions.close();
+        if (faultyFrames != null) {
+            faultyFrames.close();
+        }
         vision.close();
     }
 }

@@ -15,8 +15,9 @@ import org.smas.protocol.ProtocolException;
  * {@link ProtocolException}. Anything else (another exception, an error, a round trip that changes the
  * message) is a finding.
  *
- * <p>{@code java -cp sim/target/smas-sim.jar org.smas.transport.fault.DecoderFuzzer [COUNT] [SEED]}
- * (the {@code scripts/fuzz} script); exits 1 when there was any finding.
+ * <p>{@code java -cp sim/target/smas-sim.jar org.smas.transport.fault.DecoderFuzzer [COUNT] [SEED] [THREADS]}
+ * (the {@code scripts/fuzz} script); exits 1 when there was any finding. Threads share the count, each with
+ * its own seed derived from SEED, so a run is reproducible for a given thread count.
  */
 public final class DecoderFuzzer {
     /** Characters the protocol uses, so random texts get past the first checks more often. */
@@ -58,15 +59,48 @@ public final class DecoderFuzzer {
     public static void main(String[] args) {
         long count = args.length > 0 ? parseCount(args[0]) : 1_000_000;
         long seed = args.length > 1 ? Long.parseLong(args[1]) : 1;
+        int threads = args.length > 2 ? Integer.parseInt(args[2])
+                : Math.max(1, Runtime.getRuntime().availableProcessors());
         long t0 = System.nanoTime();
-        Result r = new DecoderFuzzer(seed).run(count);
+        Result r = runParallel(count, seed, threads);
         double s = (System.nanoTime() - t0) / 1e9;
-        System.out.printf(Locale.ROOT, "fuzz: %d inputs (seed %d) in %.1f s: %d decoded, %d refused with a protocol "
-                + "error, %d unexpected%n", r.inputs(), seed, s, r.decoded(), r.refused(), r.unexpected());
+        System.out.printf(Locale.ROOT, "fuzz: %d inputs (seed %d, %d threads) in %.1f s: %d decoded, %d refused with a"
+                + " protocol error, %d unexpected%n", r.inputs(), seed, threads, s, r.decoded(), r.refused(),
+                r.unexpected());
         for (String f : r.findings()) {
             System.out.println("  " + f);
         }
         System.exit(r.unexpected() == 0 ? 0 : 1);
+    }
+
+    /** Splits {@code count} over {@code threads} fuzzers (seeds derived from {@code seed}) and adds up. */
+    public static Result runParallel(long count, long seed, int threads) {
+        Result[] parts = new Result[threads];
+        Thread[] workers = new Thread[threads];
+        for (int t = 0; t < threads; t++) {
+            int k = t;
+            long share = count / threads + (t < count % threads ? 1 : 0);
+            workers[t] = new Thread(() -> parts[k] = new DecoderFuzzer(FaultSpec.streamSeed(seed, "fuzz-" + k))
+                    .run(share), "fuzz-" + t);
+            workers[t].start();
+        }
+        long decoded = 0;
+        long refused = 0;
+        long unexpected = 0;
+        List<String> findings = new ArrayList<>();
+        for (int t = 0; t < threads; t++) {
+            try {
+                workers[t].join();
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("fuzzing interrupted", e);
+            }
+            decoded += parts[t].decoded();
+            refused += parts[t].refused();
+            unexpected += parts[t].unexpected();
+            findings.addAll(parts[t].findings());
+        }
+        return new Result(count, decoded, refused, unexpected, findings);
     }
 
     private static long parseCount(String s) {
@@ -163,7 +197,7 @@ public final class DecoderFuzzer {
         int edits = 1 + random.nextInt(4);
         for (int e = 0; e < edits; e++) {
             int at = sb.length() == 0 ? 0 : random.nextInt(sb.length());
-            switch (random.nextInt(10)) {
+            switch (random.nextInt(20)) {
                 case 0 -> { // replace a character by anything
                     if (sb.length() > 0) {
                         sb.setCharAt(at, (char) random.nextInt(256));
@@ -192,8 +226,15 @@ public final class DecoderFuzzer {
                         sb.insert(at, (char) ('0' + random.nextInt(10)));
                     }
                 }
-                default -> { // very long input
-                    sb.append(" 9".repeat(random.nextInt(1, 3000)));
+                case 9 -> sb.append(" 9".repeat(random.nextInt(1, 3000))); // very long input
+                default -> { // swap two pieces
+                    int a = sb.indexOf(";");
+                    int b = a < 0 ? -1 : sb.indexOf(";", a + 1);
+                    if (b > a + 1) {
+                        String first = sb.substring(0, a + 1);
+                        String second = sb.substring(a + 1, b + 1);
+                        sb.replace(0, b + 1, second + first);
+                    }
                 }
             }
         }

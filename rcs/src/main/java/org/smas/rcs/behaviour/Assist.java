@@ -5,8 +5,8 @@ import org.smas.geom.Vec2;
 import org.smas.protocol.Strategy;
 
 /**
- * Assist (team strategy {@code GS 5 x}; the design left it unfinished). Every field player other than the
- * receiver x and the ball carrier helps the pass to x in one of two ways, decided by each robot alone from the
+ * Assist (team strategy {@code GS 5 x}; the design left it unfinished). The offside and center players (not
+ * the receiver x, not the ball carrier) help the pass to x in one of two ways, decided by each robot alone from the
  * same frame so the team agrees without talking:
  * <ul>
  *   <li><b>screen</b>: the assistant nearest the opponent that threatens x (the opponent nearest x) stands
@@ -14,8 +14,8 @@ import org.smas.protocol.Strategy;
  *   <li><b>support</b>: the others get open ahead of x on the far side of the field (0.4 further up, at the
  *       opposite y), ready for the next pass or a rebound.</li>
  * </ul>
- * The goalie and the backup never assist (they stay home in case the pass fails). Returns false when this robot
- * is not able to assist, so it plays its role.
+ * The goalie and the backup never assist (they stay home in case the pass fails), nor does the ball driver (it
+ * keeps after the ball). Returns false when this robot is not able to assist, so it plays its role.
  */
 final class Assist {
     private static final double R = Field.ROBOT_RADIUS;
@@ -33,8 +33,10 @@ final class Assist {
 
     boolean act(WorldView w, int receiverId, int role, Move out) {
         int r = w.teammateIndex(receiverId);
-        // the goalie and the backup stay home: a pass can fail, and then the counter-attack comes
-        if (role == Strategy.GOALIE || role == Strategy.BACKUP || r < 0 || w.nearestTeammateToBall()) {
+        // the goalie and the backup stay home (a pass can fail, and then the counter-attack comes); the ball
+        // driver keeps after the ball
+        if (role == Strategy.GOALIE || role == Strategy.BACKUP || role == Strategy.DRIVE_BALL || r < 0
+                || w.nearestTeammateToBall()) {
             return false;
         }
         Vec2 receiver = w.teammateAbs(r);

@@ -8,7 +8,7 @@ import org.smas.geom.Vec2;
  * {@link PassAngleControl} (Equation 3); the aim point lies on it at 0.66 of the ball–receiver distance. Close
  * to the ball and behind it within {@link #PASS_WINDOW} of that bearing: line up (the point behind the ball on
  * the line from the aim point), run through the ball and kick once my heading is within the pass tolerance.
- * Otherwise keep driving the ball until the pass lines up.
+ * Otherwise keep driving the ball until the pass lines up (a goalie keeps guarding instead).
  */
 final class Pass {
     /** Largest heading error for the pass kick (the ball leaves along my heading). */
@@ -30,13 +30,15 @@ final class Pass {
     private final BallControl ballControl;
     private final PassAngleControl passAngle;
     private final DriveBall driveBall;
+    private final Goalie goalie;
     private boolean kickSent;
     private boolean kicked;
 
-    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall) {
+    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie) {
         this.ballControl = ballControl;
         this.passAngle = passAngle;
         this.driveBall = driveBall;
+        this.goalie = goalie;
     }
 
     /** Whether the ball left after my kick (the pass was made, not abandoned). */
@@ -54,7 +56,7 @@ final class Pass {
      * One frame of the pass to {@code receiverId}. Returns true when the pass is over (kicked, the receiver is not
      * in view, or an opponent took the ball) and the robot should go back to its role.
      */
-    boolean act(WorldView w, int receiverId, Move out) {
+    boolean act(WorldView w, int receiverId, boolean isGoalie, Move out) {
         if (kickSent && w.ballVelocity().r() > KICKED_SPEED) {
             kicked = true;
             return true;
@@ -67,7 +69,12 @@ final class Pass {
         double bearing = aim.minus(w.ballAbs()).t();
         if (!kickSent && (w.ball().r() > BallControl.CLOSE
                 || Math.abs(Angles.normalize(bearing - w.ball().t())) > PASS_WINDOW)) {
-            driveBall.act(w, out);
+            // not lined up yet: the goalie guards its goal, anyone else keeps the attack going
+            if (isGoalie) {
+                goalie.act(w, out);
+            } else {
+                driveBall.act(w, out);
+            }
             return false;
         }
         boolean pushing = ballControl.dribble(w, bearing, LINED_UP, out);

@@ -58,7 +58,7 @@ public final class PlayerBrain {
         this.backup = new Backup(driveBall, avoidance);
         this.offside = new Offside(avoidance);
         this.center = new Center(driveBall, avoidance);
-        this.pass = new Pass(ballControl, passAngle, driveBall);
+        this.pass = new Pass(ballControl, passAngle, driveBall, goalie);
         this.catchPass = new CatchPass(avoidance, passAngle);
         this.assist = new Assist(avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
@@ -110,7 +110,7 @@ public final class PlayerBrain {
 
     private void playCoached() {
         if (orders.passing()) {
-            if (!pass.act(view, orders.passTo(), move)) {
+            if (!pass.act(view, orders.passTo(), orders.role() == Strategy.GOALIE, move)) {
                 passKickTo = move.kick ? orders.passTo() : 0;
                 return;
             }

@@ -58,6 +58,7 @@ public final class ActionIntake implements MessageHandler {
     private final LongAdder clamped = new LongAdder();
     private final LongAdder failsafeStops = new LongAdder();
     private volatile Runnable onAction = () -> { };
+    private volatile ControlGuard guard;
 
     /**
      * @param isRemote      which robot ids are remote-controlled
@@ -85,6 +86,16 @@ public final class ActionIntake implements MessageHandler {
         }
     }
 
+    /** Admits only actions from each robot's permit holder (default: from anyone). */
+    public void guardWith(ControlGuard g) {
+        this.guard = g;
+    }
+
+    /** The guard in use, or {@code null}. */
+    public ControlGuard guard() {
+        return guard;
+    }
+
     /** Called after every accepted action (the lockstep clock wakes up on it). */
     public void onAction(Runnable r) {
         this.onAction = r;
@@ -94,7 +105,7 @@ public final class ActionIntake implements MessageHandler {
     public void onMessage(Message m, InetSocketAddress sender) {
         long now = nanoClock.getAsLong();
         if (m instanceof RobotAction a) {
-            if (!admissible(a.robotId())) {
+            if (!admissible(a.robotId()) || !permitted(a.robotId(), sender)) {
                 return;
             }
             if (!Double.isFinite(a.steer()) || !Double.isFinite(a.speed())) {
@@ -113,7 +124,7 @@ public final class ActionIntake implements MessageHandler {
             accept(a.robotId(), a.tag(), LONG_FORM, a.steer(), speed, a.kick(), now, a.decisionMicros(),
                     a.kick() ? a.passTo() : 0);
         } else if (m instanceof CodedAction c) {
-            if (!admissible(c.robotId())) {
+            if (!admissible(c.robotId()) || !permitted(c.robotId(), sender)) {
                 return;
             }
             if (!ActionOp.isShortCode(c.code())) {
@@ -133,6 +144,15 @@ public final class ActionIntake implements MessageHandler {
         }
         if (!isRemote.test(robotId)) {
             drop(DropReason.NOT_REMOTE, robotId);
+            return false;
+        }
+        return true;
+    }
+
+    private boolean permitted(int robotId, InetSocketAddress sender) {
+        ControlGuard g = guard;
+        if (g != null && !g.admits(robotId, sender)) {
+            drop(DropReason.NOT_PERMITTED, robotId);
             return false;
         }
         return true;

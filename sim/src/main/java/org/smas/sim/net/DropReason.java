@@ -18,6 +18,8 @@ public enum DropReason {
     STALE,
     /** A newer action of the same robot arrived before the tick could apply this one. */
     SUPERSEDED,
+    /** The sender does not hold the robot's control permit ({@link ControlGuard}). */
+    NOT_PERMITTED,
     /** Some other message arrived on the action port. */
     NOT_AN_ACTION;
 

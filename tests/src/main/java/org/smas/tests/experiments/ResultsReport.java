@@ -74,7 +74,7 @@ public final class ResultsReport {
     private static void passes(StringBuilder b, ExperimentData d) {
         PassTotals t = PassTotals.of(d.coached);
         b.append("## 2. Pass success\n\n");
-        b.append(fmt("All passes of the coached team in %d lockstep matches of %s minutes against DMod.\n\n",
+        b.append(fmt("All passes of the coached team in %d lockstep matches of %s minute(s) against DMod.\n\n",
                 d.coached.size(), num(d.minutes)));
         b.append("| planned by the coach | kicked | completed | to another teammate | intercepted | lost | success |\n");
         b.append("|---|---|---|---|---|---|---|\n");

@@ -55,7 +55,10 @@ public final class MatchSummary {
             out.set("coach", coach);
         }
         out.put("wall_s", round(wallSeconds, 3));
-        out.put("speed_x", wallSeconds > 0 ? round(ticks * TICK_SECONDS / wallSeconds, 2) : 0);
+        // the match itself, without the processes' start-up: the simulator's own clock when it reports one
+        double playing = sim.path("wall_seconds").asDouble(wallSeconds);
+        out.put("match_wall_s", round(playing, 3));
+        out.put("speed_x", playing > 0 ? round(ticks * TICK_SECONDS / playing, 2) : 0);
         // whatever else the simulator reported, kept under its own name
         ObjectNode rest = f.objectNode();
         for (Iterator<Map.Entry<String, JsonNode>> it = sim.fields(); it.hasNext(); ) {

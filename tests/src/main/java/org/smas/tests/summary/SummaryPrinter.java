@@ -16,9 +16,10 @@ public final class SummaryPrinter {
                 s.path("seed").asLong(), s.path("minutes").asText(), s.path("clock").asText(),
                 s.path("mode").asText(), s.path("west").asText(), score.path("west").asInt(),
                 score.path("east").asInt(), s.path("east").asText()));
-        b.append(String.format(Locale.ROOT, "  %d ticks (%.1f s simulated) in %.1f s wall: %.1f× real time%n",
+        b.append(String.format(Locale.ROOT,
+                "  %d ticks (%.1f s simulated) in %.1f s of play: %.1f× real time (%.1f s with start-up)%n",
                 s.path("ticks").asLong(), s.path("ticks").asLong() * MatchSummary.TICK_SECONDS,
-                s.path("wall_s").asDouble(), s.path("speed_x").asDouble()));
+                s.path("match_wall_s").asDouble(), s.path("speed_x").asDouble(), s.path("wall_s").asDouble()));
         JsonNode p = s.path("passes");
         b.append(String.format(Locale.ROOT,
                 "  passes: %d planned, %d kicked, %d completed (%s), %d to another teammate, %d intercepted, %d lost%n",

@@ -73,6 +73,15 @@ class MatchSummaryTest {
     }
 
     @Test
+    void speedComesFromTheSimulatorsOwnPlayingTimeWhenReported() throws Exception {
+        ObjectNode s = MatchSummary.merge(CFG, json("{\"ticks\":4000,\"wall_seconds\":4.0}"), null, 9.0);
+
+        // 4000 ticks × 25 ms = 100 s simulated in 4 s of play; the 9 s include the processes' start-up
+        assertThat(s.path("speed_x").asDouble()).isEqualTo(25.0);
+        assertThat(s.path("wall_s").asDouble()).isEqualTo(9.0);
+    }
+
+    @Test
     void plannedPassesMayBeNested() throws Exception {
         assertThat(MatchSummary.plannedPasses(json("{\"passes\":{\"planned\":4}}"))).isEqualTo(4);
         assertThat(MatchSummary.plannedPasses(json("{\"passes\":9}"))).isEqualTo(9);

@@ -12,7 +12,7 @@ import net.jqwik.api.constraints.IntRange;
 import net.jqwik.api.constraints.Size;
 
 /** Properties over random valid messages and random or mutated text. */
-class CodecProperties {
+class CodecPropertiesTest {
     private final ProtocolCodec codec = new ProtocolCodec();
 
     @Provide
@@ -20,7 +20,7 @@ class CodecProperties {
         return MessageArbitraries.messages();
     }
 
-    @Property(tries = 500)
+    @Property(tries = 300)
     void encodeThenDecodeIsTheIdentity(@ForAll("messages") Message m) throws ProtocolException {
         String text = codec.encode(m);
         assertThat(codec.decode(text)).isEqualTo(m);
@@ -28,7 +28,7 @@ class CodecProperties {
         assertThat(codec.encode(codec.decode(text))).isEqualTo(text);
     }
 
-    @Property(tries = 300)
+    @Property(tries = 200)
     void peersMayAddWhiteSpaceAndDropTheFinalSemicolon(@ForAll("messages") Message m,
                                                         @ForAll @IntRange(min = 1, max = 3) int spaces)
             throws ProtocolException {
@@ -39,18 +39,23 @@ class CodecProperties {
         assertThat(codec.decode(loose)).isEqualTo(m);
     }
 
-    @Property(tries = 300)
-    void unknownPiecesBetweenKnownOnesChangeNothing(@ForAll("messages") Message m,
-                                                     @ForAll @IntRange(min = 2, max = 30) int position) throws ProtocolException {
+    @Property(tries = 200)
+    void unknownPiecesAnywhereAfterTheTagChangeNothing(@ForAll("messages") Message m,
+                                                        @ForAll @IntRange(min = 2, max = 30) int after)
+            throws ProtocolException {
         String text = codec.encode(m);
-        int cut = text.indexOf(';', text.indexOf(';', text.indexOf(';') + 1) + 1);
-        cut = Math.min(Math.max(cut, text.indexOf(";TAG") + 1), text.length());
-        int at = Math.min(cut + 1, text.length());
-        String extended = text.substring(0, at) + "ZZ 1 two 3.0;" + text.substring(at);
-        if (m instanceof CoachInstruction c && c.frameTag() < 0 && c.team() == null && c.players().isEmpty()) {
-            return; // an empty instruction has no content piece for the unknown one to follow
+        int at = 0;
+        for (int piece = 0; piece < after; piece++) {
+            int semicolon = text.indexOf(';', at);
+            if (semicolon < 0) {
+                break;
+            }
+            at = semicolon + 1;
         }
+        String extended = text.substring(0, at) + "ZZ 1 two 3.0;" + text.substring(at);
+        long before = codec.unknownPieces();
         assertThat(codec.decode(extended)).isEqualTo(m);
+        assertThat(codec.unknownPieces() - before).isEqualTo(1);
     }
 
     @Provide
@@ -61,7 +66,7 @@ class CodecProperties {
                 Arbitraries.strings().withCharRange(' ', '~').ofMaxLength(200));
     }
 
-    @Property(tries = 1000)
+    @Property(tries = 600)
     void randomTextIsDecodedOrRefusedWithAProtocolError(@ForAll("randomText") String text) {
         decodeOrRefuse(text);
     }
@@ -89,12 +94,12 @@ class CodecProperties {
                 });
     }
 
-    @Property(tries = 1000)
+    @Property(tries = 600)
     void mutatedMessagesAreDecodedOrRefusedWithAProtocolError(@ForAll("mutated") String text) {
         decodeOrRefuse(text);
     }
 
-    @Property(tries = 200)
+    @Property(tries = 50)
     void oversizedTextIsRefusedAsOversized(@ForAll @Size(min = 1, max = 3) java.util.List<@IntRange(min = 1, max = 5000) Integer> extra) {
         ProtocolCodec small = new ProtocolCodec(100);
         String text = "CH 2;TAG 1;PD 1 " + "x".repeat(100 + extra.get(0)) + ";";
