@@ -84,12 +84,14 @@
           <excludedGroups>${tests.excludedGroups}</excludedGroups>
           <!-- a hung process never hangs CI: each test has its own @Timeout, this is the last resort -->
           <forkedProcessTimeoutInSeconds>900</forkedProcessTimeoutInSeconds>
-          <systemPropertyValues>
+          <!-- systemPropertyVariables: surefire has no "systemPropertyValues" parameter -->
+          <systemPropertyVariables>
+            <smas.shared>${maven.multiModuleProjectDirectory}/../shared</smas.shared>
             <smas.rerecord>${smas.rerecord}</smas.rerecord>
             <smas.root>${smas.jars.root}</smas.root>
             <smas.regression.dir>${project.basedir}/src/test/resources/regression</smas.regression.dir>
             <smas.logs>${project.build.directory}/system-logs</smas.logs>
-          </systemPropertyValues>
+          </systemPropertyVariables>
         </configuration>
       </plugin>
     </plugins>

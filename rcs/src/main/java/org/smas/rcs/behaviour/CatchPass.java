@@ -22,9 +22,11 @@ final class CatchPass {
     private final PassAngleControl passAngle;
     /** Where the predicted path is met, fixed when the order comes: chasing a path that moves with me never ends. */
     private Vec2 meetingPoint;
+    private final double shootRange;
     private boolean caught;
 
-    CatchPass(ObstacleAvoidance avoidance, PassAngleControl passAngle) {
+    CatchPass(ObstacleAvoidance avoidance, PassAngleControl passAngle, TeamStyle style) {
+        this.shootRange = style.shootRange();
         this.avoidance = avoidance;
         this.passAngle = passAngle;
     }
@@ -38,6 +40,18 @@ final class CatchPass {
     /** Whether the last catch ended with the ball at my feet. */
     boolean caught() {
         return caught;
+    }
+
+    /**
+     * Whether the pass cannot come yet: the ball is not rolling my way, and I am out of pass range or the ball is
+     * within shooting range of their goal. Then I keep playing my role (a blocker keeps blocking) — the passer
+     * applies the same tests to the same frame.
+     */
+    boolean waiting(WorldView w) {
+        Vec2 v = w.ballVelocity();
+        boolean coming = v.r() > ROLLING && v.dot(w.me().minus(w.ballAbs())) > 0;
+        return !coming && (!PassAngleControl.inRange(w.ballAbs(), w.me())
+                || w.ballAbs().distance(Field.EAST_GOAL) < shootRange);
     }
 
     /** One frame of catching. Returns true once the catch is over: ball caught, or taken by an opponent. */

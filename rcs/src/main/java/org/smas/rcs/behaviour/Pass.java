@@ -8,7 +8,9 @@ import org.smas.geom.Vec2;
  * {@link PassAngleControl} (Equation 3); the aim point lies on it at 0.66 of the ball–receiver distance. Close
  * to the ball and behind it within {@link #PASS_WINDOW} of that bearing: line up (the point behind the ball on
  * the line from the aim point), run through the ball and kick once my heading is within the pass tolerance.
- * Otherwise keep driving the ball until the pass lines up (a goalie keeps guarding instead).
+ * Otherwise — or while the receiver is farther than {@link PassAngleControl#MAX_PASS} from the ball, or the ball
+ * is within shooting range of their goal (a shot beats a pass there) — keep driving the ball until the pass
+ * lines up (a goalie keeps guarding instead).
  */
 final class Pass {
     /** Largest heading error for the pass kick (the ball leaves along my heading). */
@@ -31,10 +33,12 @@ final class Pass {
     private final PassAngleControl passAngle;
     private final DriveBall driveBall;
     private final Goalie goalie;
+    private final double shootRange;
     private boolean kickSent;
     private boolean kicked;
 
-    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie) {
+    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie, TeamStyle style) {
+        this.shootRange = style.shootRange();
         this.ballControl = ballControl;
         this.passAngle = passAngle;
         this.driveBall = driveBall;
@@ -67,9 +71,10 @@ final class Pass {
         }
         Vec2 aim = passAngle.aimPoint(w, w.ballAbs(), w.teammateAbs(i));
         double bearing = aim.minus(w.ballAbs()).t();
-        if (!kickSent && (w.ball().r() > BallControl.CLOSE
+        if (!kickSent && (w.ball().r() > BallControl.CLOSE || !PassAngleControl.inRange(w.ballAbs(), w.teammateAbs(i))
+                || w.ballAbs().distance(org.smas.geom.Field.EAST_GOAL) < shootRange
                 || Math.abs(Angles.normalize(bearing - w.ball().t())) > PASS_WINDOW)) {
-            // not lined up yet: the goalie guards its goal, anyone else keeps the attack going
+            // not lined up yet, or too far: the goalie guards its goal, anyone else keeps the attack going
             if (isGoalie) {
                 goalie.act(w, out);
             } else {

@@ -18,6 +18,11 @@ import org.smas.geom.Vec2;
 final class PassAngleControl {
     /** The passer aims at this fraction of the ball–receiver distance along the corrected bearing. */
     static final double AIM_FRACTION = 0.66;
+    /**
+     * Longest pass worth kicking: a 0.5 units/s kick slowed by 0.1 units/s² still arrives at about 0.3 units/s
+     * from 1.0 away (catchable); longer balls die on the way or are the goalie's.
+     */
+    static final double MAX_PASS = 1.0;
     private static final double R = Field.ROBOT_RADIUS;
 
     private final FuzzyEvaluator fis;
@@ -54,6 +59,11 @@ final class PassAngleControl {
             }
         }
         return maxPositive + minNegative;
+    }
+
+    /** Whether a pass from the ball to the receiver is short enough to be made now. */
+    static boolean inRange(Vec2 ball, Vec2 receiver) {
+        return ball.distance(receiver) <= MAX_PASS;
     }
 
     /** The corrected bearing of the pass from the ball to the receiver. */

@@ -58,8 +58,8 @@ public final class PlayerBrain {
         this.backup = new Backup(driveBall, avoidance);
         this.offside = new Offside(avoidance);
         this.center = new Center(driveBall, avoidance);
-        this.pass = new Pass(ballControl, passAngle, driveBall, goalie);
-        this.catchPass = new CatchPass(avoidance, passAngle);
+        this.pass = new Pass(ballControl, passAngle, driveBall, goalie, style);
+        this.catchPass = new CatchPass(avoidance, passAngle, style);
         this.assist = new Assist(avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
     }
@@ -119,7 +119,7 @@ public final class PlayerBrain {
             }
             orders.passDone();
         }
-        if (orders.catching()) {
+        if (orders.catching() && !catchPass.waiting(view)) {
             if (catchPass.act(view, move)) {
                 if (catchPass.caught()) {
                     catches++;

@@ -59,8 +59,19 @@ class PlayerBrainTest {
     void caughtBallEndsTheCatch() {
         PlayerBrain b = brain(7, TeamStyle.SMAS);
         b.instruct(Instructions.pass(9, 7));
-        b.decide(Situation.of().ball(0.75, 0.3).robot(9, -0.1, 0, 0).robot(7, 0.8, 0.3, Math.PI).frame());
+        b.decide(Situation.of().ball(-0.05, 0.3).robot(9, -0.4, 0, 0).robot(7, 0.0, 0.3, Math.PI).frame());
         assertThat(b.currentRole()).isEqualTo(Strategy.OFFSIDE);
+    }
+
+    @Test
+    void nearTheirGoalTheReceiverKeepsItsRole() {
+        // a shot beats a pass there: the blocker keeps blocking until a ball actually rolls its way
+        PlayerBrain told = brain(7, TeamStyle.SMAS);
+        told.instruct(Instructions.pass(9, 7));
+        PlayerBrain untold = brain(7, TeamStyle.SMAS);
+        Situation s = Situation.of().ball(0.7, 0.2).robot(9, 0.6, 0.2, 0).robot(7, 1.0, 0.3, 0).robot(15, 1.28, 0, Math.PI);
+        assertThat(told.decide(s.frame())).isEqualTo(untold.decide(s.frame()));
+        assertThat(told.currentRole()).isEqualTo(Strategy.CATCH_PASS);
     }
 
     @Test

@@ -22,17 +22,21 @@ import org.smas.vision.Subscriber;
  *   <li>it comes from the address of the robot's vision subscriber — the oldest live one; a later subscriber
  *       claiming the same robot from another address is refused (counted once per claimant) until the
  *       holder stops renewing — and</li>
- *   <li>no other source (address and port) commanded that robot within the hold time: the first source
- *       is pinned while it keeps sending, so a second process on the holder's machine cannot take over a
- *       live robot; a restarted RCS (new port) is admitted once the old one has been silent that long.</li>
+ *   <li>it comes from the source (address and port) that commands the robot: the first source is pinned.
+ *       Another source takes over only when the pinned one has been silent for the hold time <em>and</em> the
+ *       robot's subscriber subscribed anew since the pin was set — what a restarted RCS does before its first
+ *       action. So neither a second process on the holder's machine nor a stranger can take over a live
+ *       robot, nor one whose controller merely stalled.</li>
  * </ol>
- * A robot nobody subscribed for is guarded by the pin alone. Refusals are counted and logged, at most once
+ * A robot nobody subscribed for is guarded by the pin and the hold time alone. Refusals are counted and logged, at most once
  * per robot every few seconds, with the source. Used on the action socket's thread; thread-safe.
  */
 public final class ControlGuard {
     private static final Logger LOG = LoggerFactory.getLogger(ControlGuard.class);
     private static final int SLOTS = ObjectIds.EAST_LAST + 1;
     private static final long REFRESH_NANOS = 200_000_000L;
+    /** A takeover candidate may force a fresh look at the subscribers this often. */
+    private static final long FORCED_REFRESH_NANOS = 20_000_000L;
     private static final long LOG_INTERVAL_NANOS = 5_000_000_000L;
 
     /** Why an action was refused. */
@@ -44,6 +48,9 @@ public final class ControlGuard {
     private final LongSupplier nanoClock;
     private final InetAddress[] holderAddress = new InetAddress[SLOTS];
     private final InetSocketAddress[] pinned = new InetSocketAddress[SLOTS];
+    /** When each pin was set, and the newest live subscription naming each robot (wall clock). */
+    private final Instant[] pinnedSince = new Instant[SLOTS];
+    private final Instant[] newestSubscription = new Instant[SLOTS];
     private final long[] pinnedLastNanos = new long[SLOTS];
     private final long[] lastLogNanos = new long[SLOTS];
     private final long[] suppressed = new long[SLOTS];
@@ -84,15 +91,25 @@ public final class ControlGuard {
             return false;
         }
         InetSocketAddress pin = pinned[robotId];
-        if (pin != null && !pin.equals(sender) && now - pinnedLastNanos[robotId] <= holdNanos) {
-            refuse(robotId, sender, Refusal.HELD_BY_OTHER_SOURCE, now);
-            return false;
+        if (pin != null && !pin.equals(sender)) {
+            if (now - pinnedLastNanos[robotId] <= holdNanos) {
+                refuse(robotId, sender, Refusal.HELD_BY_OTHER_SOURCE, now);
+                return false;
+            }
+            if (now - refreshedNanos >= FORCED_REFRESH_NANOS) {
+                refreshedOnce = false; // the new source's subscription may be only milliseconds old
+                refresh(now);
+            }
+            Instant renewed = newestSubscription[robotId];
+            if (renewed != null && !renewed.isAfter(pinnedSince[robotId])) {
+                refuse(robotId, sender, Refusal.HELD_BY_OTHER_SOURCE, now);
+                return false;
+            }
+            LOG.info("robot {} is now commanded from {} (was {})", robotId, sender, pin);
         }
         if (pin == null || !pin.equals(sender)) {
-            if (pin != null) {
-                LOG.info("robot {} is now commanded from {} (was {})", robotId, sender, pin);
-            }
             pinned[robotId] = sender;
+            pinnedSince[robotId] = Instant.now();
         }
         pinnedLastNanos[robotId] = now;
         return true;
@@ -105,6 +122,7 @@ public final class ControlGuard {
         refreshedOnce = true;
         refreshedNanos = now;
         InetAddress[] fresh = new InetAddress[SLOTS];
+        Instant[] newest = new Instant[SLOTS];
         Instant liveSince = Instant.now().minusMillis(subscriberLiveMillis);
         List<Subscriber> subs = subscribers.get();
         // oldest first: the first live subscriber for a robot holds it
@@ -115,6 +133,11 @@ public final class ControlGuard {
             }
             if (fresh[id] == null) {
                 fresh[id] = s.address();
+            }
+            if (fresh[id].equals(s.address())) {
+                if (newest[id] == null || s.since().isAfter(newest[id])) {
+                    newest[id] = s.since();
+                }
             } else if (!fresh[id].equals(s.address()) && refusedClaimants.add(s.target())) {
                 claimsRefused.increment();
                 LOG.warn("refused the claim on robot {} by vision subscriber {}: it is held from {}", id,
@@ -122,6 +145,7 @@ public final class ControlGuard {
             }
         }
         System.arraycopy(fresh, 0, holderAddress, 0, SLOTS);
+        System.arraycopy(newest, 0, newestSubscription, 0, SLOTS);
     }
 
     private void refuse(int robotId, InetSocketAddress sender, Refusal why, long now) {

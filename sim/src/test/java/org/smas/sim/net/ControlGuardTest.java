@@ -40,7 +40,7 @@ class ControlGuardTest {
     }
 
     @Test
-    void aLiveSourceKeepsItsRobotAndASilentOneLosesIt() throws Exception {
+    void aLiveSourceKeepsItsRobotAndOnlyARestartedSubscriberTakesOver() throws Exception {
         subscribe("10.0.0.5", 5000, 7, Instant.now());
         assertThat(guard.admits(7, at("10.0.0.5", 6000))).isTrue();
         later(100);
@@ -48,10 +48,24 @@ class ControlGuardTest {
         later(100);
         assertThat(guard.admits(7, at("10.0.0.5", 6000))).isTrue();
         assertThat(guard.refusedHeldByOther()).isEqualTo(1);
-        later(501);
+        later(600);
+        assertThat(guard.admits(7, at("10.0.0.5", 6001))).as("a stalled holder is not a dead one").isFalse();
+        // the restarted controller subscribes from a new port, then acts
+        subs.add(new Subscriber(InetAddress.getByName("10.0.0.5"), 5001, 7, 7, Instant.now().plusMillis(5),
+                Instant.now().plusMillis(5)));
+        later(30);
         assertThat(guard.admits(7, at("10.0.0.5", 6001))).as("restarted after the hold time").isTrue();
         later(10);
         assertThat(guard.admits(7, at("10.0.0.5", 6000))).as("the old source lost it").isFalse();
+    }
+
+    @Test
+    void withoutSubscribersASilentSourceLosesItsRobotAfterTheHoldTime() throws Exception {
+        assertThat(guard.admits(9, at("10.0.0.5", 6000))).isTrue();
+        later(100);
+        assertThat(guard.admits(9, at("10.0.0.5", 6001))).isFalse();
+        later(501);
+        assertThat(guard.admits(9, at("10.0.0.5", 6001))).isTrue();
     }
 
     @Test

@@ -28,7 +28,7 @@ import static org.awaitility.Awaitility.await;
  */
 final class LiveMatch implements AutoCloseable {
     static final Duration WAIT = Duration.ofSeconds(60);
-    private static final Pattern STAMP = Pattern.compile("^(\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\d\\.\\d{3}[+-]\\d\\d:\\d\\d) ");
+    private static final Pattern STAMP = Pattern.compile("^(\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\d\\.\\d{3}(?:Z|[+-]\\d\\d:\\d\\d)) ");
     /** slf4j-simple time stamps with a zone, so that lines of several processes compare. */
     static final List<String> STAMPED_LOGS = List.of("-Dorg.slf4j.simpleLogger.showDateTime=true",
             "-Dorg.slf4j.simpleLogger.dateTimeFormat=yyyy-MM-dd'T'HH:mm:ss.SSSXXX");
@@ -43,10 +43,10 @@ final class LiveMatch implements AutoCloseable {
     private final List<String> rcsExtra;
     ChildProcess sim;
 
-    LiveMatch(Installation install, Path dir, double minutes, List<String> simExtra, List<String> coachExtra,
-              List<String> rcsExtra) throws IOException {
+    LiveMatch(Installation install, Path dir, String west, double minutes, List<String> simExtra,
+              List<String> coachExtra, List<String> rcsExtra) throws IOException {
         this.dir = dir;
-        this.config = new MatchConfig(5, minutes, "realtime", "synchronized", "remote", "dmod", dir.resolve("match.log"),
+        this.config = new MatchConfig(5, minutes, "realtime", "synchronized", west, "dmod", dir.resolve("match.log"),
                 null, 0, dir, true, false, STAMPED_LOGS, List.of(), null, null, null, null, null);
         this.ports = MatchPorts.from(0);
         this.commands = new MatchCommands(install, config, ports);
@@ -90,7 +90,8 @@ final class LiveMatch implements AutoCloseable {
 
     static String log(ChildProcess p) {
         try {
-            return Files.readString(p.log());
+            // byte for byte: a log may hold non-UTF-8 excerpts of garbage, or a half-written last character
+            return new String(Files.readAllBytes(p.log()), java.nio.charset.StandardCharsets.ISO_8859_1);
         } catch (IOException e) {
             return "";
         }

@@ -19,18 +19,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 /** Plays real matches for the system tests and checks what every match must satisfy. */
 final class SystemMatches {
-    /** The jars under test: {@code -Dsmas.jars.root=DIR} (e.g. a copy of the jars), else the build's own. */
-    static final Installation INSTALL = install();
+    /** The jars under test: those of {@code smas.root}, which the build sets from {@code -Dsmas.jars.root}. */
+    static final Installation INSTALL = Installation.locate();
     /** No process of a system test may print a WARN or ERROR line. */
     static final LogScanner SCANNER = LogScanner.strict();
 
     private SystemMatches() {
-    }
-
-    private static Installation install() {
-        String jars = System.getProperty("smas.jars.root");
-        Installation here = Installation.locate();
-        return jars == null || jars.isBlank() ? here : new Installation(java.nio.file.Path.of(jars), here.java());
     }
 
     static MatchResult play(MatchConfig config) throws MatchFailure, IOException, InterruptedException {
