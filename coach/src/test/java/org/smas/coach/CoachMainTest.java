@@ -34,7 +34,10 @@ class CoachMainTest {
             "--port|x|'x' is not an int",
             "--hysteresis|-1|hysteresis must be a finite number",
             "--grace-ms|-5|grace period must be",
-            "--pass-timeout-frames|0|pass timeout must be"})
+            "--pass-timeout-frames|0|pass timeout must be",
+            "--faults|jitter=3|needs a unit",
+            "--faults|dup=-0.1|dup must be a probability",
+            "--idle-ms|-1|idle timeout must be"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
         assertThat(err.toString()).contains(message);

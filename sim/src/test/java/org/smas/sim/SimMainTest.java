@@ -27,6 +27,10 @@ class SimMainTest {
         "--fcl-dir /does/not/exist | is not a directory",
         "--interface eth0 | --interface only applies",
         "--broadcast 10.0.0.255:4000 --multicast 239.1.2.3:4000 | not both",
+        "--faults lose=0.2 | unknown key 'lose'",
+        "--faults loss=2 | loss must be a probability",
+        "--faults delay=5 | needs a unit",
+        "--control-hold-ms 0 | --control-hold-ms must be positive",
     })
     void badValuesFailAtStartWithAClearMessage(String args, String message) {
         ByteArrayOutputStream err = new ByteArrayOutputStream();

@@ -55,7 +55,8 @@ public final class MatchSummary {
             out.set("coach", coach);
         }
         out.put("wall_s", round(wallSeconds, 3));
-        // the match itself, without the processes' start-up: the simulator's own clock when it reports one
+        // the simulator's own run time when it reports one (it includes its wait for the robots to subscribe,
+        // but not the start-up of the simulator's JVM), else the whole wall time
         double playing = sim.path("wall_seconds").asDouble(wallSeconds);
         out.put("match_wall_s", round(playing, 3));
         out.put("speed_x", playing > 0 ? round(ticks * TICK_SECONDS / playing, 2) : 0);

@@ -17,7 +17,7 @@ public final class SummaryPrinter {
                 s.path("mode").asText(), s.path("west").asText(), score.path("west").asInt(),
                 score.path("east").asInt(), s.path("east").asText()));
         b.append(String.format(Locale.ROOT,
-                "  %d ticks (%.1f s simulated) in %.1f s of play: %.1f× real time (%.1f s with start-up)%n",
+                "  %d ticks (%.1f s simulated) in %.1f s of the simulator's run: %.1f× real time (%.1f s wall in all)%n",
                 s.path("ticks").asLong(), s.path("ticks").asLong() * MatchSummary.TICK_SECONDS,
                 s.path("match_wall_s").asDouble(), s.path("speed_x").asDouble(), s.path("wall_s").asDouble()));
         JsonNode p = s.path("passes");
