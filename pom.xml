@@ -197,10 +197,10 @@
           <version>3.5.4</version>
           <configuration>
             <trimStackTrace>false</trimStackTrace>
-            <systemPropertyValues>
+            <systemPropertyVariables>
               <smas.shared>${maven.multiModuleProjectDirectory}/../shared</smas.shared>
               <smas.root>${maven.multiModuleProjectDirectory}</smas.root>
-            </systemPropertyValues>
+            </systemPropertyVariables>
           </configuration>
         </plugin>
         <plugin>

@@ -24,6 +24,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param secret             team secret robots must present, or {@code null} for none
  * @param passTimeoutFrames  frames after which a planned pass is given up
  * @param passCooldownFrames frames after a pass ends before another is planned
+ * @param passPolicy         which pattern matches become passes ({@link PassPolicy#DESIGN} = the pure §4 rule)
  * @param faults             faults injected into the instructions sent to robots ({@code --faults})
  * @param faultsSeed         seed of the injected faults
  * @param idleMillis         close a robot connection that sent nothing (no request, no heartbeat) this long;
@@ -32,7 +33,7 @@ import org.smas.transport.fault.FaultSpec;
 public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint sim, String advertiseHost,
                           Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
                           String secret, int passTimeoutFrames, int passCooldownFrames, FaultSpec faults,
-                          long faultsSeed, long idleMillis) {
+                          long faultsSeed, long idleMillis, PassPolicy passPolicy) {
 
     public static final int DEFAULT_PORT = 40000;
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
@@ -50,6 +51,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         Objects.requireNonNull(sim, "sim");
         Objects.requireNonNull(side, "side");
         Objects.requireNonNull(mode, "mode");
+        Objects.requireNonNull(passPolicy, "passPolicy");
         if (port < 0 || port > 65535) {
             throw new IllegalArgumentException("port must be 0..65535, got " + port);
         }
@@ -119,6 +121,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private FaultSpec faults = FaultSpec.NONE;
         private long faultsSeed = 1;
         private long idleMillis = DEFAULT_IDLE_MILLIS;
+        private PassPolicy passPolicy = PassPolicy.SMART;
 
         private Builder() {
         }
@@ -194,9 +197,15 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder passPolicy(PassPolicy v) {
+            passPolicy = v;
+            return this;
+        }
+
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
-                    graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis);
+                    graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis,
+                    passPolicy);
         }
     }
 }

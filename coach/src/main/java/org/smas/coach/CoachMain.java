@@ -75,6 +75,10 @@ public final class CoachMain implements Callable<Integer> {
             description = "frames after a pass before the next is planned (default ${DEFAULT-VALUE})")
     int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
 
+    @Option(names = "--pass-policy", paramLabel = "design|smart", converter = PassPolicyConverter.class,
+            description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones (default smart)")
+    PassPolicy passPolicy = PassPolicy.SMART;
+
     @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,
             description = "inject faults into the instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,"
                     + "reorder=0.01 (default: none)")
@@ -108,7 +112,8 @@ public final class CoachMain implements Callable<Integer> {
             return CoachConfig.builder().port(port).bindHost(bind).vision(vision).sim(sim)
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(secret).passTimeoutFrames(passTimeoutFrames)
-                    .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs).build();
+                    .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
+                    .passPolicy(passPolicy).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
@@ -149,6 +154,17 @@ public final class CoachMain implements Callable<Integer> {
         public FaultSpec convert(String value) {
             try {
                 return FaultSpec.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    static final class PassPolicyConverter implements CommandLine.ITypeConverter<PassPolicy> {
+        @Override
+        public PassPolicy convert(String value) {
+            try {
+                return PassPolicy.parse(value);
             } catch (IllegalArgumentException e) {
                 throw new CommandLine.TypeConversionException(e.getMessage());
             }

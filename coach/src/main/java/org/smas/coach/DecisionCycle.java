@@ -27,7 +27,7 @@ public final class DecisionCycle {
     private final WorldModel world;
     private final RoleBook roles;
     private final GoalieSwap goalieSwap;
-    private final PassPlanner planner = new PassPlanner();
+    private final PassPlanner planner;
     private final RoleRefresh refresh;
     private final ActivePass pass;
     private final CoordinationMode mode;
@@ -43,6 +43,7 @@ public final class DecisionCycle {
         this.roles = new RoleBook(config.side());
         this.goalieSwap = new GoalieSwap(config.hysteresisRadii());
         this.refresh = new RoleRefresh(config.side());
+        this.planner = new PassPlanner(config.passPolicy());
         this.pass = new ActivePass(config.passTimeoutFrames(), config.passCooldownFrames());
         this.mode = config.mode();
     }

@@ -16,6 +16,7 @@ import org.smas.protocol.ObjectIds;
  * P is a post of their goal: when the candidate is outside the triangle (ball, upper post, lower post), P is
  * the upper post if the candidate is above the ball (y &gt; ball.y), else the lower post; when inside, the
  * other way round. Triangles use {@link PointInTriangle} (closed; degenerate ones hold nothing).
+ * Under {@link PassPolicy#SMART} the first candidate that matches <em>and</em> is worth the risk is taken.
  */
 public final class PassPlanner {
 
@@ -26,6 +27,19 @@ public final class PassPlanner {
     private static final double GOAL_X = Field.HALF_LENGTH;
     private static final double UPPER_Y = Field.GOAL_HALF_WIDTH;
     private static final double LOWER_Y = -Field.GOAL_HALF_WIDTH;
+
+    private final PassPolicy policy;
+    private final WorthwhilePass worthwhile = new WorthwhilePass();
+
+    /** The pure §4 pattern match. */
+    public PassPlanner() {
+        this(PassPolicy.DESIGN);
+    }
+
+    /** With {@link PassPolicy#SMART} a match is planned only when {@link WorthwhilePass} finds it worth it. */
+    public PassPlanner(PassPolicy policy) {
+        this.policy = java.util.Objects.requireNonNull(policy, "policy");
+    }
 
     /**
      * @param eligible which of our robot ids may take part (e.g. those with a live permit)
@@ -47,7 +61,8 @@ public final class PassPlanner {
                 continue;
             }
             double cx = world.ourX(s), cy = world.ourY(s);
-            if (cx > bx && goodPosition(world, cx, cy) && clearPassingArea(world, bx, by, cx, cy)) {
+            if (cx > bx && goodPosition(world, cx, cy) && clearPassingArea(world, bx, by, cx, cy)
+                    && (policy == PassPolicy.DESIGN || worthwhile.worthwhile(world, carrierSlot, s))) {
                 return new PassPlan(carrier, id);
             }
         }

@@ -7,10 +7,13 @@ import io.netty.handler.timeout.IdleStateHandler;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
 import org.smas.protocol.ProtocolCodec;
+import org.smas.transport.fault.FaultInjectionHandler;
+import org.smas.transport.fault.FaultSpec;
 
 /**
  * The handlers of one TCP connection, in order: idle detection, line framing (bounded), ASCII check,
- * message decoding, line encoding, keep-alive, the application, error accounting.
+ * message decoding, line encoding, keep-alive, the application, error accounting, and (with the {@code faults}
+ * option) fault injection on writes.
  */
 final class TcpPipeline {
     private TcpPipeline() {
@@ -33,6 +36,11 @@ final class TcpPipeline {
         p.addLast("keepalive", new KeepAliveHandler(options.heartbeatChannel(), counters));
         p.addLast("dispatcher", new ConnectionDispatcher(connection, handler, counters, dropLog, onClosed));
         p.addLast("errors", new TcpErrorHandler(counters, dropLog));
+        if (!options.faults().isNone()) {
+            // at the tail: sees messages before the encoder; each connection gets its own fault sequence
+            p.addLast("faults", new FaultInjectionHandler(options.faults(),
+                    FaultSpec.streamSeed(options.faultsSeed(), String.valueOf(ch.remoteAddress()))));
+        }
         return connection;
     }
 }

@@ -3,6 +3,7 @@ package org.smas.transport;
 import java.net.InetAddress;
 import java.net.NetworkInterface;
 import java.time.Duration;
+import org.smas.transport.fault.FaultSpec;
 
 /**
  * Settings of a {@link UdpTransport}. Start from {@link #defaults()} and change what you need.
@@ -17,10 +18,12 @@ import java.time.Duration;
  * @param writeHighWater   outbound queue high water mark in bytes (sends are dropped above it)
  * @param dropLogInterval  at most one drop warning per sender per this interval
  * @param ioThreads        event loop threads
+ * @param faults           faults injected into every datagram sent ({@link FaultSpec#NONE} = none)
+ * @param faultsSeed       seed of the injected faults
  */
 public record UdpOptions(int maxDatagramSize, int receiveBuffer, boolean broadcast, InetAddress multicastGroup,
                          NetworkInterface networkInterface, int writeLowWater, int writeHighWater,
-                         Duration dropLogInterval, int ioThreads) {
+                         Duration dropLogInterval, int ioThreads, FaultSpec faults, long faultsSeed) {
 
     public UdpOptions {
         if (maxDatagramSize < 64 || maxDatagramSize > 65507) {
@@ -38,49 +41,59 @@ public record UdpOptions(int maxDatagramSize, int receiveBuffer, boolean broadca
         if (multicastGroup != null && !multicastGroup.isMulticastAddress()) {
             throw new IllegalArgumentException("not a multicast address: " + multicastGroup);
         }
+        if (faults == null) {
+            faults = FaultSpec.NONE;
+        }
     }
 
     public static UdpOptions defaults() {
-        return new UdpOptions(4096, 1 << 20, false, null, null, 256 * 1024, 1024 * 1024, Duration.ofSeconds(10), 1);
+        return new UdpOptions(4096, 1 << 20, false, null, null, 256 * 1024, 1024 * 1024, Duration.ofSeconds(10), 1,
+                FaultSpec.NONE, 1);
     }
 
     public UdpOptions withMaxDatagramSize(int bytes) {
         return new UdpOptions(bytes, receiveBuffer, broadcast, multicastGroup, networkInterface, writeLowWater,
-                writeHighWater, dropLogInterval, ioThreads);
+                writeHighWater, dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withBroadcast(boolean on) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, on, multicastGroup, networkInterface, writeLowWater,
-                writeHighWater, dropLogInterval, ioThreads);
+                writeHighWater, dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withMulticast(InetAddress group, NetworkInterface nic) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, group, nic, writeLowWater, writeHighWater,
-                dropLogInterval, ioThreads);
+                dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withNetworkInterface(NetworkInterface nic) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, nic, writeLowWater,
-                writeHighWater, dropLogInterval, ioThreads);
+                writeHighWater, dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withWaterMarks(int low, int high) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface, low, high,
-                dropLogInterval, ioThreads);
+                dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withDropLogInterval(Duration interval) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface,
-                writeLowWater, writeHighWater, interval, ioThreads);
+                writeLowWater, writeHighWater, interval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withReceiveBuffer(int bytes) {
         return new UdpOptions(maxDatagramSize, bytes, broadcast, multicastGroup, networkInterface, writeLowWater,
-                writeHighWater, dropLogInterval, ioThreads);
+                writeHighWater, dropLogInterval, ioThreads, faults, faultsSeed);
     }
 
     public UdpOptions withIoThreads(int n) {
         return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface,
-                writeLowWater, writeHighWater, dropLogInterval, n);
+                writeLowWater, writeHighWater, dropLogInterval, n, faults, faultsSeed);
+    }
+
+    /** Injects {@code spec}'s faults into every datagram this socket sends (tests, {@code --faults}). */
+    public UdpOptions withFaults(FaultSpec spec, long seed) {
+        return new UdpOptions(maxDatagramSize, receiveBuffer, broadcast, multicastGroup, networkInterface,
+                writeLowWater, writeHighWater, dropLogInterval, ioThreads, spec, seed);
     }
 }

@@ -20,6 +20,7 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
+import org.smas.transport.fault.FaultInjectionHandler;
 
 /**
  * A bound UDP socket: one message per datagram in both directions. Received datagrams are decoded on the
@@ -81,6 +82,11 @@ public final class UdpTransport implements AutoCloseable {
                                             counters, dropLog))
                                     .addLast("encoder", new DatagramMessageEncoder(codec))
                                     .addLast("dispatcher", new DatagramDispatcher(target, counters, dropLog));
+                            if (!options.faults().isNone()) {
+                                // at the tail: sees messages before the encoder, delays on this channel's loop
+                                ch.pipeline().addLast("faults",
+                                        new FaultInjectionHandler(options.faults(), options.faultsSeed()));
+                            }
                         }
                     });
             if (options.networkInterface() != null) {

@@ -11,6 +11,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 
 import org.smas.protocol.Endpoint;
 import org.smas.rcs.behaviour.FuzzyRules;
+import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -48,6 +49,14 @@ public final class RcsMain implements Callable<Integer> {
     @Option(names = "--secret", paramLabel = "SECRET", description = "Team secret, when the coach asks for one.")
     private String secret;
 
+    @Option(names = "--faults", paramLabel = "SPEC", description = "Inject faults into the actions sent, e.g."
+            + " loss=0.2,delay=5ms,jitter=3ms,dup=0.01,reorder=0.01 (default: none).")
+    private String faults;
+
+    @Option(names = "--faults-seed", paramLabel = "N", defaultValue = "1",
+            description = "Seed of the injected faults (default: ${DEFAULT-VALUE}).")
+    private long faultsSeed;
+
     @Option(names = "--answer-timeout-ms", paramLabel = "MS", defaultValue = "200",
             description = "Lockstep: how long a frame waits for the coach's answer before it is decided anyway"
                     + " (default: ${DEFAULT-VALUE}).")
@@ -67,7 +76,8 @@ public final class RcsMain implements Callable<Integer> {
         FuzzyRules rules = loadRules();
         checkBind();
         RcsConfig config = RcsConfig.defaults(coach).withBindHost(bind).withName(name != null ? name : defaultName())
-                .withSecret(secret).withFclDir(fclDir).withAnswerTimeout(java.time.Duration.ofMillis(answerTimeoutMs));
+                .withSecret(secret).withFclDir(fclDir).withAnswerTimeout(java.time.Duration.ofMillis(answerTimeoutMs))
+                .withFaults(faultSpec(), faultsSeed);
         RobotControl rcs = RobotControl.start(config, rules);
         AtomicBoolean printed = new AtomicBoolean();
         PrintStream out = System.out;
@@ -110,6 +120,14 @@ public final class RcsMain implements Callable<Integer> {
             return FuzzyRules.fromDirectory(fclDir);
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), "--fcl-dir: " + e.getMessage());
+        }
+    }
+
+    private FaultSpec faultSpec() {
+        try {
+            return FaultSpec.parse(faults);
+        } catch (IllegalArgumentException e) {
+            throw new ParameterException(spec.commandLine(), "--faults: " + e.getMessage());
         }
     }
 

@@ -17,7 +17,9 @@ import org.smas.protocol.PermitDecline;
 import org.smas.protocol.PermitGrant;
 import org.smas.protocol.RobotAction;
 import org.smas.rcs.behaviour.FuzzyRules;
+import org.smas.transport.UdpOptions;
 import org.smas.transport.UdpTransport;
+import org.smas.transport.fault.FaultSpec;
 import org.smas.vision.VisionClient;
 import org.smas.vision.VisionClientOptions;
 
@@ -51,7 +53,8 @@ public final class RobotControl implements AutoCloseable {
         this.config = config;
         this.loop = new DecisionLoop(rules, this::sendAction, stats, config.answerTimeout(), id -> finish(0),
                 "rcs-decide");
-        this.udp = UdpTransport.bind(config.bindHost(), 0, null);
+        this.udp = UdpTransport.bind(config.bindHost(), 0, null, UdpOptions.defaults().withFaults(config.faults(),
+                FaultSpec.streamSeed(config.faultsSeed(), "actions-" + config.name())));
         this.coach = new CoachLink(config, new Permits());
     }
 

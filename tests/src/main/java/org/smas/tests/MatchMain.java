@@ -8,6 +8,7 @@ import org.smas.tests.launch.MatchLauncher;
 import org.smas.tests.launch.MatchResult;
 import org.smas.tests.summary.JsonFiles;
 import org.smas.tests.summary.SummaryPrinter;
+import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -102,6 +103,13 @@ public final class MatchMain implements Callable<Integer> {
             + "(default: the bundled ones)")
     Path fclDir;
 
+    @Option(names = "--faults", paramLabel = "SPEC", description = "inject network faults into vision frames, "
+            + "robot actions and coach instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,reorder=0.01")
+    String faults;
+
+    @Option(names = "--faults-seed", paramLabel = "N", description = "seed of the injected faults (default ${DEFAULT-VALUE})")
+    long faultsSeed = 1;
+
     public static void main(String[] args) {
         System.exit(new CommandLine(new MatchMain()).execute(args));
     }
@@ -120,6 +128,10 @@ public final class MatchMain implements Callable<Integer> {
                     orDeterministic(lockstepTimeoutMs, lockstep, MatchConfig.DETERMINISTIC_LOCKSTEP_TIMEOUT_MS),
                     orDeterministic(failsafeMs, lockstep, MatchConfig.DETERMINISTIC_FAILSAFE_MS),
                     orDeterministic(answerTimeoutMs, lockstep, MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS), fclDir);
+            if (faults != null) {
+                FaultSpec.parse(faults); // a bad spec fails here, before anything starts
+                config = config.withFaults(faults, faultsSeed);
+            }
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());
             return 2;

@@ -35,8 +35,11 @@ public final class FaultInjector {
         return spec;
     }
 
-    /** Offers one message's delivery ({@code deliver} sends or hands it on); the spec decides its fate. */
-    public void submit(Runnable deliver) {
+    /**
+     * Offers one message's delivery ({@code deliver} sends or hands it on; it runs twice for a duplicate); the
+     * spec decides its fate. Returns false when the message is lost ({@code deliver} never runs).
+     */
+    public boolean submit(Runnable deliver) {
         offered.increment();
         boolean lose;
         boolean twice;
@@ -53,7 +56,7 @@ public final class FaultInjector {
         }
         if (lose) {
             lost.increment();
-            return;
+            return false;
         }
         d = Math.max(0, d);
         if (d > 0) {
@@ -69,6 +72,7 @@ public final class FaultInjector {
             duplicated.increment();
             line.inOrder(d, deliver);
         }
+        return true;
     }
 
     public FaultStats stats() {

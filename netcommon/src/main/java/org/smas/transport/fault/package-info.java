@@ -4,7 +4,8 @@
  * that decides each message's fate and schedules delays on an event loop, and adapters for UDP sending
  * ({@link org.smas.transport.fault.FaultyUdpSender}), UDP receiving
  * ({@link org.smas.transport.fault.FaultyMessageHandler}) and TCP writing
- * ({@link org.smas.transport.fault.FaultyConnection}). Also the protocol decoders' fuzzer
+ * ({@link org.smas.transport.fault.FaultyConnection}), and the pipeline handler behind the transports'
+ * {@code faults} option ({@link org.smas.transport.fault.FaultInjectionHandler}). Also the protocol decoders' fuzzer
  * ({@link org.smas.transport.fault.DecoderFuzzer}).
  */
 package org.smas.transport.fault;

@@ -44,6 +44,18 @@ public final class FaultSweepMain implements Callable<Integer> {
     @Option(names = "--minutes", description = "simulated minutes per match (default ${DEFAULT-VALUE})")
     double minutes = 1;
 
+    @Option(names = "--clock", description = "realtime or lockstep (default ${DEFAULT-VALUE}); lockstep plays the same "
+            + "rules faster: a tick waits for every robot's answer, at most --lockstep-timeout-ms")
+    String clock = "realtime";
+
+    @Option(names = "--lockstep-timeout-ms", description = "lockstep: longest wait for the robots' answers "
+            + "(default ${DEFAULT-VALUE}; a lost frame or action costs this much wall time)")
+    int lockstepTimeoutMs = 5;
+
+    @Option(names = "--answer-timeout-ms", description = "lockstep: longest RCS wait for the coach's answer "
+            + "(default ${DEFAULT-VALUE})")
+    int answerTimeoutMs = 5;
+
     @Option(names = "--out", paramLabel = "DIR", description = "logs and results (default ${DEFAULT-VALUE})")
     Path out = Path.of("target", "faults-sweep");
 
@@ -75,6 +87,7 @@ public final class FaultSweepMain implements Callable<Integer> {
             }
         }
         System.out.println();
+        System.out.println(clock + " clock, " + minutes + " min per match");
         System.out.println("spec                      matches  won  goals for-against  passes completed  "
                 + "response p50/p90/p99 ms");
         for (String spec : specs) {
@@ -104,8 +117,10 @@ public final class FaultSweepMain implements Callable<Integer> {
 
     private Run play(Installation install, String spec, long seed, Path dir) throws Exception {
         Files.createDirectories(dir);
-        MatchConfig config = new MatchConfig(seed, minutes, "realtime", "synchronized", "remote", "dmod", null, null, 0,
-                dir, true, false, List.of(), List.of(), null, null, null, null, null);
+        boolean lockstep = clock.equals("lockstep");
+        MatchConfig config = new MatchConfig(seed, minutes, clock, "synchronized", "remote", "dmod", null, null, 0,
+                dir, true, false, List.of(), List.of(), null, lockstep ? lockstepTimeoutMs : null, null,
+                lockstep ? answerTimeoutMs : null, null);
         MatchPorts ports = MatchPorts.from(0);
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path summary = dir.resolve("sim-summary.json");

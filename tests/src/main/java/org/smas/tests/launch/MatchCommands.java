@@ -56,6 +56,7 @@ public final class MatchCommands {
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }
+        addFaults(cmd, 0);
         return cmd;
     }
 
@@ -68,6 +69,7 @@ public final class MatchCommands {
         add(cmd, "--sim", HOST + ":" + ports.action());
         add(cmd, "--team", "west");
         add(cmd, "--mode", config.mode());
+        addFaults(cmd, 1);
         return cmd;
     }
 
@@ -82,7 +84,16 @@ public final class MatchCommands {
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }
+        addFaults(cmd, 1 + number);
         return cmd;
+    }
+
+    /** Each process injects its own faults, from its own seed, so their streams are independent. */
+    private void addFaults(List<String> cmd, int process) {
+        if (config.faults() != null) {
+            add(cmd, "--faults", config.faults());
+            add(cmd, "--faults-seed", Long.toString(config.faultsSeed() * 31 + process));
+        }
     }
 
     /** Whole minutes print as integers ("5"), parts as decimals ("0.5"). */

@@ -15,13 +15,26 @@ import java.util.List;
  * @param lockstepTimeoutMs simulator: longest lockstep wait for the robots' answers; null = its default
  * @param failsafeMs   simulator: a robot whose actions stopped this long is stopped; null = its default
  * @param answerTimeoutMs RCS: longest lockstep wait for the coach's answer to a frame; null = its default
+ * @param faults       network faults injected into frames, actions and instructions ({@code FaultSpec} text);
+ *                     null = none
+ * @param faultsSeed   seed of the injected faults (each process derives its own stream from it)
  */
 public record MatchConfig(long seed, double minutes, String clock, String mode, String west, String opponent,
                           Path record, Path summary, int basePort, Path logDir, boolean headless, boolean echo,
                           List<String> javaOpts, List<String> rcsJavaOpts, Duration matchTimeout,
-                          Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir) {
+                          Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir,
+                          String faults, long faultsSeed) {
 
     public static final int ROBOTS = 5;
+
+    /** A match without injected faults. */
+    public MatchConfig(long seed, double minutes, String clock, String mode, String west, String opponent,
+                       Path record, Path summary, int basePort, Path logDir, boolean headless, boolean echo,
+                       List<String> javaOpts, List<String> rcsJavaOpts, Duration matchTimeout,
+                       Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir) {
+        this(seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir, headless, echo, javaOpts,
+                rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, null, 1);
+    }
 
     public MatchConfig {
         javaOpts = List.copyOf(javaOpts);
@@ -65,28 +78,34 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         return Duration.ofSeconds(Math.round(minutes * 60 * (clock.equals("realtime") ? 1.0 : 0.5)) + 90);
     }
 
+    public MatchConfig withFaults(String spec, long seed) {
+        return new MatchConfig(this.seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir,
+                headless, echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs,
+                fclDir, spec, seed);
+    }
+
     public boolean remoteWest() {
         return west.equals("remote");
     }
 
     public MatchConfig withSeed(long s) {
         return new MatchConfig(s, minutes, clock, mode, west, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 
     public MatchConfig withLogDir(Path dir) {
         return new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, dir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 
     public MatchConfig withRecord(Path file) {
         return new MatchConfig(seed, minutes, clock, mode, west, opponent, file, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 
     public MatchConfig withWest(String w) {
         return new MatchConfig(seed, minutes, clock, mode, w, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, matchTimeout, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 
     /** Real time takes the simulator's own lockstep and failsafe settings. */
@@ -94,11 +113,11 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         boolean rt = c.equals("realtime");
         return new MatchConfig(seed, minutes, c, m, west, opponent, record, summary, basePort, logDir, headless,
                 echo, javaOpts, rcsJavaOpts, defaultTimeout(c, minutes), rt ? null : lockstepTimeoutMs,
-                rt ? null : failsafeMs, rt ? null : answerTimeoutMs, fclDir);
+                rt ? null : failsafeMs, rt ? null : answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 
     public MatchConfig withMinutes(double min) {
         return new MatchConfig(seed, min, clock, mode, west, opponent, record, summary, basePort, logDir, headless,
-                echo, javaOpts, rcsJavaOpts, defaultTimeout(clock, min), lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir);
+                echo, javaOpts, rcsJavaOpts, defaultTimeout(clock, min), lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir, faults, faultsSeed);
     }
 }

@@ -96,7 +96,8 @@ class ProcessFaultsSystemTest {
                 figure("RCS restart: permit back -> first applied action", permitToAction.toMillis() + " ms");
                 figure("RCS restart: process start -> first applied action",
                         Duration.between(restarted, firstAction).toMillis() + " ms");
-                assertThat(permitToAction).isLessThan(Duration.ofSeconds(1));
+                // about 0.15 s on a quiet machine (the figure above); the bound leaves room for a loaded CI machine
+                assertThat(permitToAction).isLessThan(Duration.ofSeconds(3));
                 double[] resumed = watch.position(orphan);
                 await().atMost(LiveMatch.WAIT).until(() -> moved(resumed, watch.position(orphan)));
 

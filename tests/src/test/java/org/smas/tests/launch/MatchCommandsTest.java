@@ -39,6 +39,28 @@ class MatchCommandsTest {
     }
 
     @Test
+    void faultsReachEveryProcessEachWithItsOwnSeed(@TempDir Path root) throws Exception {
+        MatchConfig plain = MatchConfig.lockstep(42, 0.5, root.resolve("logs"));
+        MatchConfig cfg = plain.withFaults("loss=0.2,delay=5ms", 7).withMinutes(1);
+        MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
+
+        List<String> sim = c.sim(Path.of("/s.json"));
+        List<String> coach = c.coach();
+        List<String> rcs1 = c.rcs(1);
+        List<String> rcs2 = c.rcs(2);
+        for (List<String> cmd : List.of(sim, coach, rcs1, rcs2)) {
+            assertThat(cmd).containsSequence("--faults", "loss=0.2,delay=5ms");
+        }
+        assertThat(List.of(seedOf(sim), seedOf(coach), seedOf(rcs1), seedOf(rcs2))).doesNotHaveDuplicates();
+        assertThat(new MatchCommands(fakeInstall(root), plain, new MatchPorts(5000, 5001, 5002)).sim(Path.of("/s")))
+                .doesNotContain("--faults");
+    }
+
+    private static String seedOf(List<String> cmd) {
+        return cmd.get(cmd.indexOf("--faults-seed") + 1);
+    }
+
+    @Test
     void wholeMinutesPrintWithoutAFraction() {
         assertThat(MatchCommands.minutes(5)).isEqualTo("5");
         assertThat(MatchCommands.minutes(0.25)).isEqualTo("0.25");

@@ -45,6 +45,8 @@ class WholeMatchSystemTest {
         assertThat(ticks).as("30 simulated seconds at 40 Hz").isEqualTo(1200);
         assertThat(s.path("late_or_missing_actions").asLong()).isZero();
         assertThat(s.path("sim").path("lockstep_timeouts").asLong()).as("lockstep never gave up waiting").isZero();
+        assertThat(s.path("coach").path("permits_granted").asLong())
+                .as("the coach printed its statistics when stopped (planned passes come from them)").isEqualTo(5);
         assertThat(s.path("actions_applied").asLong()).as("five actions per tick").isEqualTo(5 * ticks);
         // every applied action had its response time measured (and so did the answers to the waiting frames)
         assertThat(s.path("response_ms").path("count").asLong()).isGreaterThanOrEqualTo(5 * ticks);

@@ -1,0 +1,21 @@
+package org.smas.coach;
+
+import java.util.Locale;
+
+/**
+ * Which passes the coach plans. {@link #DESIGN} is the pure pattern match of SPEC §4; {@link #SMART} plans only
+ * the matches {@link WorthwhilePass} finds worth the risk (a lost pass costs more than it gains).
+ */
+public enum PassPolicy {
+    DESIGN,
+    SMART;
+
+    /** Parses {@code design} or {@code smart} (any case). */
+    public static PassPolicy parse(String text) {
+        try {
+            return valueOf(text.trim().toUpperCase(Locale.ROOT));
+        } catch (IllegalArgumentException | NullPointerException e) {
+            throw new IllegalArgumentException("pass policy must be design or smart, got " + text);
+        }
+    }
+}
