@@ -14,7 +14,8 @@ import org.smas.sim.match.TeamKind;
  * Everything {@code smas sim} was told, checked: a bad value fails here, at start, with a message saying
  * which option and why.
  *
- * @param startWhen remote robots that must subscribe before a headless match starts by itself, or −1 for all
+ * @param startWhen remote robots that must subscribe before the match starts by itself, or −1 for all; headless
+ *                  matches always start by themselves, with the control panel only when this is given (≥ 0)
  */
 public record SimConfig(boolean headless, long seed, double minutes, int tickMs, ClockMode clock, TeamKind west,
                         TeamKind east, String bind, int visionPort, int actionPort, Endpoint broadcast,
@@ -60,7 +61,8 @@ public record SimConfig(boolean headless, long seed, double minutes, int tickMs,
 
     public EngineSettings engineSettings() {
         int when = startWhen < 0 ? remoteRobots() : startWhen;
-        return new EngineSettings(setup(), clock, failsafeMs, lockstepTimeoutMs, headless, when, fclDir);
+        boolean autoStart = headless || startWhen >= 0;
+        return new EngineSettings(setup(), clock, failsafeMs, lockstepTimeoutMs, autoStart, when, fclDir);
     }
 
     /** The broadcast or multicast target, resolved, or {@code null}. */

@@ -84,7 +84,8 @@ public final class SimMain implements Callable<Integer> {
     Path fclDir;
 
     @Option(names = "--start-when", paramLabel = "N", defaultValue = "-1",
-            description = "headless: start once N remote robots subscribed (default: all remote robots)")
+            description = "start by itself once N remote robots subscribed to vision (headless default: all "
+                    + "remote robots; with the control panel only when given, else the Start button starts it)")
     int startWhen;
 
     @Option(names = "--faults", paramLabel = "SPEC",

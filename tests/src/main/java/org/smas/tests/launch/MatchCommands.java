@@ -34,6 +34,9 @@ public final class MatchCommands {
         List<String> cmd = javaJar("sim", List.of());
         if (config.headless()) {
             cmd.add("--headless");
+        } else {
+            // the panel shows the match, which starts by itself once the five robots see the world
+            add(cmd, "--start-when", Integer.toString(MatchConfig.ROBOTS));
         }
         add(cmd, "--seed", Long.toString(config.seed()));
         add(cmd, "--minutes", minutes(config.minutes()));
