@@ -21,47 +21,42 @@ final class WorthwhilePass {
     static final double KICK_SPEED = 0.5;
     static final double DECELERATION = 0.1;
     static final double ROBOT_SPEED = 0.3;
-    static final double MIN_LENGTH = Double.parseDouble(System.getProperty("wp.MIN_LENGTH", String.valueOf(0.3)));
-    static final double MAX_LENGTH = Double.parseDouble(System.getProperty("wp.MAX_LENGTH", String.valueOf(0.85)));
+    static final double MIN_LENGTH = 0.3;
+    static final double MAX_LENGTH = 0.85;
     /** The receiver must be this much nearer their goal than the ball is. */
-    static final double MIN_GAIN = Double.parseDouble(System.getProperty("wp.MIN_GAIN", String.valueOf(0.25)));
+    static final double MIN_GAIN = 0.25;
     /** No pass from behind this x (deep in our half a lost ball is a goal against). */
-    static final double MIN_BALL_X = Double.parseDouble(System.getProperty("wp.MIN_BALL_X", String.valueOf(-0.5)));
+    static final double MIN_BALL_X = -0.5;
     /** Within this of their goal centre the carrier shoots (the robots' shooting range). */
-    static final double SHOOT_RANGE = Double.parseDouble(System.getProperty("wp.SHOOT_RANGE", String.valueOf(1.0)));
+    static final double SHOOT_RANGE = 1.0;
     /** The carrier must be this close to the ball (centre distance) to kick at once. */
-    static final double CARRIER_REACH = Double.parseDouble(System.getProperty("wp.CARRIER_REACH", String.valueOf(4 * R)));
+    static final double CARRIER_REACH = 4 * R;
     /** Largest angle between carrier→ball and ball→receiver for a kick without walking round the ball. */
-    static final double LINE_UP = Double.parseDouble(System.getProperty("wp.LINE_UP", String.valueOf(Math.PI / 6)));
+    static final double LINE_UP = Math.PI / 6;
     /** No opponent this near the receiver. */
-    static final double UNMARKED = Double.parseDouble(System.getProperty("wp.UNMARKED", String.valueOf(0.35)));
+    static final double UNMARKED = 0.35;
     /** Time margin (s) an opponent must lose to the ball at every point of the path. */
-    static final double MARGIN_S = Double.parseDouble(System.getProperty("wp.MARGIN_S", String.valueOf(0.6)));
+    static final double MARGIN_S = 0.6;
     /** Other teammates stay this far off the path (their touch would spoil the pass too). */
-    static final double TEAMMATE_CLEARANCE = Double.parseDouble(System.getProperty("wp.TEAMMATE_CLEARANCE", String.valueOf(3 * R)));
+    static final double TEAMMATE_CLEARANCE = 3 * R;
     private static final int SAMPLES = 8;
-    public static final long[] DBG = new long[8];
 
     boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
         double bx = world.ballX(), by = world.ballY();
         double rx = world.ourX(receiverSlot), ry = world.ourY(receiverSlot);
         double dx = rx - bx, dy = ry - by;
         double length = Math.sqrt(dx * dx + dy * dy);
-        DBG[0]++;
         if (bx < MIN_BALL_X || length < MIN_LENGTH || length > MAX_LENGTH) {
-            DBG[1]++;
             return false;
         }
         double ballToGoal = Math.hypot(Field.HALF_LENGTH - bx, by);
         if (ballToGoal < SHOOT_RANGE || Math.hypot(Field.HALF_LENGTH - rx, ry) > ballToGoal - MIN_GAIN) {
-            DBG[2]++;
             return false;
         }
         double cx = world.ourX(carrierSlot), cy = world.ourY(carrierSlot);
         double ax = bx - cx, ay = by - cy;
         double reach = Math.sqrt(ax * ax + ay * ay);
         if (reach > CARRIER_REACH || (ax * dx + ay * dy) < Math.cos(LINE_UP) * reach * length) {
-            DBG[3]++;
             return false;
         }
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {

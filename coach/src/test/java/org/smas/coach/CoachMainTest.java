@@ -37,7 +37,8 @@ class CoachMainTest {
             "--pass-timeout-frames|0|pass timeout must be",
             "--faults|jitter=3|needs a unit",
             "--faults|dup=-0.1|dup must be a probability",
-            "--idle-ms|-1|idle timeout must be"})
+            "--idle-ms|-1|idle timeout must be",
+            "--pass-policy|clever|design or smart"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
         assertThat(err.toString()).contains(message);
@@ -54,6 +55,16 @@ class CoachMainTest {
         assertThat(run("--help")).isZero();
         assertThat(out.toString()).contains("--port", "--bind", "--vision", "--sim", "--team", "--mode",
                 "--hysteresis", "--grace-ms", "--secret", "--advertise-host");
+    }
+
+    @Test
+    void passPolicyDefaultsToSmartAndDesignIsTheDesignsRule() {
+        CoachMain main = new CoachMain();
+        new CommandLine(main).parseArgs();
+        assertThat(main.config().passPolicy()).isEqualTo(PassPolicy.SMART);
+        CoachMain design = new CoachMain();
+        new CommandLine(design).parseArgs("--pass-policy", "design");
+        assertThat(design.config().passPolicy()).isEqualTo(PassPolicy.DESIGN);
     }
 
     @Test

@@ -59,7 +59,7 @@ public final class MatchLauncher {
                     rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
                 }
             }
-            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline);
+            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.headless() ? null : simSummary);
             double wall = (System.nanoTime() - t0) / 1e9;
             awaitRobotsExit(sup, rcs);
             if (coach != null) {
@@ -79,6 +79,11 @@ public final class MatchLauncher {
             }
             if (config.summary() != null) {
                 JsonFiles.write(config.summary(), summary);
+            }
+            if (!config.headless() && sim.isAlive()) {
+                // the panel shows the match summary until its window is closed
+                console.accept("smas match: the match is over; close the control panel to finish");
+                sim.awaitExit(Duration.ofDays(1));
             }
             return new MatchResult(summary, records, logDir, wall);
         }
@@ -110,16 +115,20 @@ public final class MatchLauncher {
     /**
      * Waits for the simulator to end the match. A robot may exit (code 0) a moment before the simulator does,
      * as soon as it has seen the frame that ends the game; the simulator must then follow within
-     * {@link #AFTER_MATCH}. Any other exit fails the match.
+     * {@link #AFTER_MATCH}. Any other exit fails the match. With the control panel the simulator stays up after
+     * the match (its window shows the summary): then the summary file it writes at the end marks the end.
      */
-    private static void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline)
-            throws MatchFailure, InterruptedException {
+    private static void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline,
+                                      Path endMark) throws MatchFailure, InterruptedException {
         ChildProcess firstDone = null;
         long simDue = Long.MAX_VALUE;
         while (true) {
             long now = System.nanoTime();
             if (now - deadline >= 0) {
                 throw new MatchFailure("sim", "the match did not end within its time-out");
+            }
+            if (endMark != null && Files.exists(endMark)) {
+                return;
             }
             if (now - simDue >= 0) {
                 throw new MatchFailure(firstDone.name(), firstDone.name() + " exited before the match ended (log: "
