@@ -172,8 +172,12 @@ class BadInputSystemTest {
             assertThat(visionPort.path("malformed").asLong() + visionPort.path("non_ascii").asLong()
                     + visionPort.path("unknown_channel").asLong() + visionPort.path("oversized").asLong())
                     .isGreaterThanOrEqualTo(750);
-            assertThat(s.path("control").path("refused_held_by_other_source").asLong()).isGreaterThanOrEqualTo(150);
-            assertThat(s.path("actions_dropped").path("not_permitted").asLong()).isGreaterThanOrEqualTo(150);
+            // the stranger's 200 actions share the port with the garbage flood, so the kernel may drop many of
+            // them before the simulator reads them; every one that is read must be refused and counted
+            long refused = s.path("control").path("refused_held_by_other_source").asLong();
+            assertThat(refused).isGreaterThanOrEqualTo(50);
+            assertThat(s.path("actions_dropped").path("not_permitted").asLong()).isEqualTo(refused
+                    + s.path("control").path("refused_not_subscriber").asLong());
             figure("sim refused input", s.path("input_rejected") + ", control " + s.path("control"));
             String simLog = Files.readString(m.sim.log());
             assertThat(simLog).contains("dropped datagram from /127.0.0.1:").contains("refused action for robot " + target);
