@@ -3,11 +3,7 @@ package org.smas.bench;
 import java.util.Collection;
 
 import org.openjdk.jmh.results.RunResult;
-import org.openjdk.jmh.runner.Runner;
 import org.openjdk.jmh.runner.RunnerException;
-import org.openjdk.jmh.runner.options.Options;
-import org.openjdk.jmh.runner.options.OptionsBuilder;
-import org.openjdk.jmh.runner.options.TimeValue;
 import org.smas.bench.fcl.CpuTimeProbe;
 import org.smas.bench.fcl.FuzzyEvaluationBenchmark;
 
@@ -24,30 +20,12 @@ public final class FclBench {
     }
 
     public static void main(String[] args) throws RunnerException {
-        boolean quick = false;
-        for (String a : args) {
-            if (a.equals("--help") || a.equals("-h")) {
-                System.out.println("Usage: smas bench fcl [--quick]");
-                System.out.println("JMH: ns per evaluation of AngleControl and avoidCollision, exact and jfl COG "
-                        + "(1 fork, 3x1 s warm-up, 5x1 s; --quick: 1 + 2 iterations).");
-                return;
-            } else if (a.equals("--quick")) {
-                quick = true;
-            } else {
-                System.err.println("smas bench fcl: unknown option " + a);
-                System.exit(2);
-            }
+        Collection<RunResult> results = JmhRun.run("fcl", "JMH: ns per evaluation of AngleControl and avoidCollision, exact and jfl COG",
+                FuzzyEvaluationBenchmark.class, args);
+        if (results == null) {
+            return;
         }
-        Options opts = new OptionsBuilder()
-                .include(FuzzyEvaluationBenchmark.class.getName() + "\\.")
-                .forks(1)
-                .warmupIterations(quick ? 1 : 3)
-                .warmupTime(TimeValue.seconds(1))
-                .measurementIterations(quick ? 2 : 5)
-                .measurementTime(TimeValue.seconds(1))
-                .shouldFailOnError(true)
-                .build();
-        Collection<RunResult> results = new Runner(opts).run();
+        boolean quick = JmhRun.isQuick(args);
         double load = java.lang.management.ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
         int cores = Runtime.getRuntime().availableProcessors();
         System.out.println();

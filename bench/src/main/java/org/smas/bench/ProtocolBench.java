@@ -2,11 +2,7 @@ package org.smas.bench;
 
 import java.util.Collection;
 import org.openjdk.jmh.results.RunResult;
-import org.openjdk.jmh.runner.Runner;
 import org.openjdk.jmh.runner.RunnerException;
-import org.openjdk.jmh.runner.options.Options;
-import org.openjdk.jmh.runner.options.OptionsBuilder;
-import org.openjdk.jmh.runner.options.TimeValue;
 import org.smas.bench.protocol.FrameCodecBenchmark;
 import org.smas.protocol.ProtocolException;
 
@@ -19,29 +15,12 @@ public final class ProtocolBench {
     }
 
     public static void main(String[] args) throws RunnerException, ProtocolException {
-        boolean quick = false;
-        for (String a : args) {
-            if (a.equals("--help") || a.equals("-h")) {
-                System.out.println("Usage: smas bench protocol [--quick]");
-                System.out.println("JMH: ns per encode and per decode of an 11-object vision frame (1 fork, 3x1 s warm-up, 5x1 s).");
-                return;
-            } else if (a.equals("--quick")) {
-                quick = true;
-            } else {
-                System.err.println("smas bench protocol: unknown option " + a);
-                System.exit(2);
-            }
+        Collection<RunResult> results = JmhRun.run("protocol", "JMH: ns per encode and per decode of an 11-object vision frame",
+                FrameCodecBenchmark.class, args);
+        if (results == null) {
+            return;
         }
-        Options opts = new OptionsBuilder()
-                .include(FrameCodecBenchmark.class.getName() + "\\.")
-                .forks(1)
-                .warmupIterations(quick ? 1 : 3)
-                .warmupTime(TimeValue.seconds(1))
-                .measurementIterations(quick ? 2 : 5)
-                .measurementTime(TimeValue.seconds(1))
-                .shouldFailOnError(true)
-                .build();
-        Collection<RunResult> results = new Runner(opts).run();
+        boolean quick = JmhRun.isQuick(args);
         String sample = FrameCodecBenchmark.sampleText();
         System.out.println();
         System.out.printf("Vision frame, 11 objects, %d characters:%n", sample.length());
