@@ -9,16 +9,12 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.smas.fcl.CogMode;
-import org.smas.fcl.FclException;
 import org.smas.fcl.FunctionBlock;
 import org.smas.fcl.FuzzyEvaluator;
-import org.smas.fcl.FuzzySystem;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /** Evaluates a block for one set of inputs, or for every row of a CSV file. */
 @Command(name = "eval", mixinStandardHelpOptions = true,
@@ -29,17 +25,8 @@ final class EvalCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "FILE", description = "the FCL file")
-    Path file;
-
-    @Parameters(index = "1..*", paramLabel = "name=value", description = "input values")
-    List<String> assignments = new ArrayList<>();
-
-    @Option(names = "--block", paramLabel = "NAME", description = "function block (default: the first)")
-    String block;
-
-    @Option(names = "--mode", paramLabel = "MODE", description = "COG mode: exact (default) or jfl")
-    CogMode mode = CogMode.EXACT;
+    @CommandLine.Mixin
+    BlockInputs in;
 
     @Option(names = "--csv", paramLabel = "IN.csv", description = "evaluate every row of this CSV")
     Path csv;
@@ -47,28 +34,23 @@ final class EvalCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         CommandLine cmd = spec.commandLine();
-        if (csv != null && !assignments.isEmpty()) {
+        if (csv != null && !in.assignments.isEmpty()) {
             throw new CommandLine.ParameterException(cmd, "give either --csv or name=value inputs, not both");
         }
         if (csv != null && !Files.isRegularFile(csv)) {
             throw new CommandLine.ParameterException(cmd, "no such file: " + csv);
         }
-        FunctionBlock fb;
-        try {
-            FuzzySystem system = LoadedBlock.system(cmd, file);
-            fb = LoadedBlock.block(cmd, system, block);
-        } catch (FclException e) {
-            cmd.getErr().println("error: " + e.getMessage());
-            cmd.getErr().flush();
+        FunctionBlock fb = in.loadOrReport(cmd);
+        if (fb == null) {
             return 1;
         }
         PrintWriter out = cmd.getOut();
-        FuzzyEvaluator e = fb.newEvaluator(mode);
+        FuzzyEvaluator e = fb.newEvaluator(in.mode);
         if (csv != null) {
             CsvTable table = CsvTable.read(cmd, csv, fb);
             table.evaluate(e, out);
         } else {
-            InputAssignments.parse(cmd, fb, assignments).applyTo(e);
+            InputAssignments.parse(cmd, fb, in.assignments).applyTo(e);
             e.evaluate();
             for (int o = 0; o < fb.outputs().size(); o++) {
                 out.println(fb.outputs().get(o).name() + "=" + e.output(o));

@@ -1,24 +1,17 @@
 package org.smas.fcl.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.smas.fcl.CogMode;
-import org.smas.fcl.FclException;
 import org.smas.fcl.FunctionBlock;
 import org.smas.fcl.FuzzyEvaluator;
-import org.smas.fcl.FuzzySystem;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.RuleInfo;
 import org.smas.fcl.Term;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
-import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /** Prints every term's membership, every rule's degree of support and the outputs. */
 @Command(name = "explain", mixinStandardHelpOptions = true,
@@ -28,32 +21,18 @@ final class ExplainCommand implements Callable<Integer> {
     @CommandLine.Spec
     CommandLine.Model.CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "FILE", description = "the FCL file")
-    Path file;
-
-    @Parameters(index = "1..*", paramLabel = "name=value", description = "input values")
-    List<String> assignments = new ArrayList<>();
-
-    @Option(names = "--block", paramLabel = "NAME", description = "function block (default: the first)")
-    String block;
-
-    @Option(names = "--mode", paramLabel = "MODE", description = "COG mode: exact (default) or jfl")
-    CogMode mode = CogMode.EXACT;
+    @CommandLine.Mixin
+    BlockInputs in;
 
     @Override
     public Integer call() {
         CommandLine cmd = spec.commandLine();
-        FunctionBlock fb;
-        try {
-            FuzzySystem system = LoadedBlock.system(cmd, file);
-            fb = LoadedBlock.block(cmd, system, block);
-        } catch (FclException e) {
-            cmd.getErr().println("error: " + e.getMessage());
-            cmd.getErr().flush();
+        FunctionBlock fb = in.loadOrReport(cmd);
+        if (fb == null) {
             return 1;
         }
-        InputAssignments inputs = InputAssignments.parse(cmd, fb, assignments);
-        FuzzyEvaluator e = fb.newEvaluator(mode);
+        InputAssignments inputs = InputAssignments.parse(cmd, fb, in.assignments);
+        FuzzyEvaluator e = fb.newEvaluator(in.mode);
         inputs.applyTo(e);
         e.evaluate();
         PrintWriter out = cmd.getOut();
