@@ -120,20 +120,15 @@ public final class FaultSweepMain implements Callable<Integer> {
         boolean lockstep = clock.equals("lockstep");
         MatchConfig config = new MatchConfig(seed, minutes, clock, "synchronized", "remote", "dmod", null, null, 0,
                 dir, true, false, List.of(), List.of(), null, lockstep ? lockstepTimeoutMs : null, null,
-                lockstep ? answerTimeoutMs : null, null);
+                lockstep ? answerTimeoutMs : null, null).withFaults(spec, seed);
         MatchPorts ports = MatchPorts.from(0);
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path summary = dir.resolve("sim-summary.json");
         Files.deleteIfExists(summary);
-        List<String> faults = List.of("--faults", spec, "--faults-seed", Long.toString(seed));
         try (ProcessSupervisor sup = new ProcessSupervisor(dir, null, Duration.ofSeconds(5))) {
-            List<String> sim = new ArrayList<>(commands.sim(summary));
-            sim.addAll(faults);
-            ChildProcess simProcess = sup.start("sim", sim, dir.resolve("sim.log"));
+            ChildProcess simProcess = sup.start("sim", commands.sim(summary), dir.resolve("sim.log"));
             await(() -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()), simProcess);
-            List<String> coach = new ArrayList<>(commands.coach());
-            coach.addAll(faults);
-            ChildProcess coachProcess = sup.start("coach", coach, dir.resolve("coach.log"));
+            ChildProcess coachProcess = sup.start("coach", commands.coach(), dir.resolve("coach.log"));
             await(() -> Ports.tcpListening(ports.coach()), coachProcess);
             for (int i = 1; i <= MatchConfig.ROBOTS; i++) {
                 sup.start("rcs-" + i, commands.rcs(i), dir.resolve("rcs-" + i + ".log"));

@@ -59,7 +59,7 @@ public final class MatchCommands {
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }
-        addFaults(cmd, 0);
+        addFaults(cmd);
         return cmd;
     }
 
@@ -72,7 +72,7 @@ public final class MatchCommands {
         add(cmd, "--sim", HOST + ":" + ports.action());
         add(cmd, "--team", "west");
         add(cmd, "--mode", config.mode());
-        addFaults(cmd, 1);
+        addFaults(cmd);
         return cmd;
     }
 
@@ -87,15 +87,18 @@ public final class MatchCommands {
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }
-        addFaults(cmd, 1 + number);
         return cmd;
     }
 
-    /** Each process injects its own faults, from its own seed, so their streams are independent. */
-    private void addFaults(List<String> cmd, int process) {
+    /**
+     * Faults are injected where each stream is handled once: the simulator on the frames it sends and the
+     * actions it receives, the coach on its instructions. (An RCS injecting on its actions too would apply the
+     * loss twice.) Each stream draws from its own generator derived from the seed.
+     */
+    private void addFaults(List<String> cmd) {
         if (config.faults() != null) {
             add(cmd, "--faults", config.faults());
-            add(cmd, "--faults-seed", Long.toString(config.faultsSeed() * 31 + process));
+            add(cmd, "--faults-seed", Long.toString(config.faultsSeed()));
         }
     }
 

@@ -39,25 +39,19 @@ class MatchCommandsTest {
     }
 
     @Test
-    void faultsReachEveryProcessEachWithItsOwnSeed(@TempDir Path root) throws Exception {
+    void faultsAreInjectedOnceOnEveryStream(@TempDir Path root) throws Exception {
         MatchConfig plain = MatchConfig.lockstep(42, 0.5, root.resolve("logs"));
         MatchConfig cfg = plain.withFaults("loss=0.2,delay=5ms", 7).withMinutes(1);
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
 
-        List<String> sim = c.sim(Path.of("/s.json"));
-        List<String> coach = c.coach();
-        List<String> rcs1 = c.rcs(1);
-        List<String> rcs2 = c.rcs(2);
-        for (List<String> cmd : List.of(sim, coach, rcs1, rcs2)) {
-            assertThat(cmd).containsSequence("--faults", "loss=0.2,delay=5ms");
+        // frames out and actions in at the simulator, instructions out at the coach
+        for (List<String> cmd : List.of(c.sim(Path.of("/s.json")), c.coach())) {
+            assertThat(cmd).containsSequence("--faults", "loss=0.2,delay=5ms", "--faults-seed", "7");
         }
-        assertThat(List.of(seedOf(sim), seedOf(coach), seedOf(rcs1), seedOf(rcs2))).doesNotHaveDuplicates();
+        // the simulator already loses actions on receipt: the robots must not lose them a second time
+        assertThat(c.rcs(1)).doesNotContain("--faults");
         assertThat(new MatchCommands(fakeInstall(root), plain, new MatchPorts(5000, 5001, 5002)).sim(Path.of("/s")))
                 .doesNotContain("--faults");
-    }
-
-    private static String seedOf(List<String> cmd) {
-        return cmd.get(cmd.indexOf("--faults-seed") + 1);
     }
 
     @Test
