@@ -2,6 +2,7 @@ package org.smas.transport;
 
 import io.netty.channel.Channel;
 import io.netty.channel.ChannelFutureListener;
+import java.io.IOException;
 import java.net.InetSocketAddress;
 import org.smas.protocol.Message;
 
@@ -17,7 +18,11 @@ final class NettyTcpConnection implements TcpConnection {
         this.sendListener = f -> {
             if (!f.isSuccess()) {
                 counters.sendFailures.increment();
-                log.warn(channel.remoteAddress(), "send failed", () -> String.valueOf(f.cause()));
+                // a peer that has gone (closed channel, reset, broken pipe: all IOExceptions) is a disconnect,
+                // reported where the connection closes; only other failures on a live connection need a warning
+                if (channel.isActive() && !(f.cause() instanceof IOException)) {
+                    log.warn(channel.remoteAddress(), "send failed", () -> String.valueOf(f.cause()));
+                }
             }
         };
     }
