@@ -71,7 +71,7 @@ final class MessageReader {
                 }
                 break;
             case Channel.COACH:
-                if (first == Piece.FR || first == Piece.GS || first == Piece.ID) {
+                if (first == Piece.FR || first == Piece.GS || first == Piece.ID || first == Piece.SP) {
                     return coachInstruction(tag, first);
                 }
                 if (first == Piece.PG) {
@@ -163,6 +163,7 @@ final class MessageReader {
         long frameTag = -1;
         TeamStrategy team = null;
         List<PlayerInstruction> players = new ArrayList<>(4);
+        List<SupportSpot> spots = List.of();
         Piece p = first;
         while (true) {
             if (p == Piece.ID) {
@@ -179,6 +180,20 @@ final class MessageReader {
                 int object = in.readInt("object", 0, MAX_CODE);
                 in.endPiece();
                 team = new TeamStrategy(strategy, object);
+            } else if (p == Piece.SP) {
+                int id = robotId("robot id");
+                double x = in.readDouble("x");
+                double y = in.readDouble("y");
+                in.endPiece();
+                if (spots.isEmpty()) {
+                    spots = new ArrayList<>(2);
+                }
+                for (SupportSpot other : spots) {
+                    if (other.robotId() == id) {
+                        throw in.error("two support spots for robot " + id);
+                    }
+                }
+                spots.add(new SupportSpot(id, x, y));
             } else if (p == Piece.FR) {
                 if (frameTag >= 0) {
                     throw in.error("piece FR appears twice");
@@ -193,7 +208,7 @@ final class MessageReader {
             }
             p = in.prefix();
         }
-        return new CoachInstruction(tag, frameTag, team, players);
+        return new CoachInstruction(tag, frameTag, team, players, spots);
     }
 
     private Message action(long tag) throws ProtocolException {

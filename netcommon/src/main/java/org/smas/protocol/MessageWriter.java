@@ -94,6 +94,14 @@ final class MessageWriter {
             out.append("ID ").append(p.robotId()).append(' ').append(p.strategy()).append(' ').append(p.object())
                     .append(';');
         }
+        for (SupportSpot s : c.spots()) {
+            robot(s.robotId());
+            out.append("SP ").append(s.robotId()).append(' ');
+            number(s.x(), out);
+            out.append(' ');
+            number(s.y(), out);
+            out.append(';');
+        }
     }
 
     private static void action(RobotAction a, TextBuffer out) {

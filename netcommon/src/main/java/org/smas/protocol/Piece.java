@@ -2,7 +2,7 @@ package org.smas.protocol;
 
 /** The prefix words of pieces this codec knows (docs/PROTOCOL.md lists what each carries). */
 enum Piece {
-    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, HB, AU, AN, AP, AC, AK;
+    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, SP, HB, AU, AN, AP, AC, AK;
 
     private final String word = name();
 
@@ -26,6 +26,7 @@ enum Piece {
                     case 'F' -> c1 == 'R' ? FR : null;
                     case 'D' -> c1 == 'T' ? DT : null;
                     case 'P' -> c1 == 'Q' ? PQ : c1 == 'G' ? PG : c1 == 'D' ? PD : c1 == 'S' ? PS : null;
+                    case 'S' -> c1 == 'P' ? SP : null;
                     case 'N' -> c1 == 'M' ? NM : null;
                     case 'V' -> c1 == 'S' ? VS : null;
                     case 'H' -> c1 == 'B' ? HB : null;

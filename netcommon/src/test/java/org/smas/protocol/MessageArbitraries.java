@@ -59,7 +59,9 @@ final class MessageArbitraries {
         Arbitrary<TeamStrategy> team = Combinators.combine(codes(), codes()).as(TeamStrategy::new).injectNull(0.4);
         Arbitrary<List<PlayerInstruction>> players = Combinators.combine(robotIds(), codes(), codes())
                 .as(PlayerInstruction::new).list().ofMaxSize(6);
-        return Combinators.combine(tags(), Arbitraries.oneOf(Arbitraries.just(-1L), tags()), team, players)
+        Arbitrary<List<SupportSpot>> spots = Combinators.combine(robotIds(), doubles(), doubles())
+                .as(SupportSpot::new).list().ofMaxSize(3).uniqueElements(SupportSpot::robotId);
+        return Combinators.combine(tags(), Arbitraries.oneOf(Arbitraries.just(-1L), tags()), team, players, spots)
                 .as(CoachInstruction::new);
     }
 

@@ -50,6 +50,16 @@ class ProtocolCodecTest {
         }
 
         @Test
+        void supportSpots() throws ProtocolException {
+            CoachInstruction c = new CoachInstruction(6, 20, new TeamStrategy(5, 8), List.of(),
+                    List.of(new SupportSpot(9, 0.45, -0.3), new SupportSpot(7, 1.0, 0.25)));
+            assertThat(codec.encode(c)).isEqualTo("CH 2;TAG 6;FR 20;GS 5 8;SP 9 0.45 -0.3;SP 7 1.0 0.25;");
+            CoachInstruction read = (CoachInstruction) codec.decode("CH 2;TAG 6;SP 9 0.45 -0.3;");
+            assertThat(read.spotFor(9)).isEqualTo(new SupportSpot(9, 0.45, -0.3));
+            assertThat(read.spotFor(7)).isNull();
+        }
+
+        @Test
         void actionsInBothForms() {
             assertThat(codec.encode(new RobotAction(4, 9, 0.5477148459690647, 1.0, 10, -1)))
                     .isEqualTo("CH 7;TAG 4;ID 9 0.5477148459690647 1.0 10;");
@@ -291,6 +301,8 @@ class ProtocolCodecTest {
         @Test
         void duplicatedSingletonPieces() {
             assertThat(refused("CH 2;TAG 1;GS 5 7;GS 5 8;").getMessage()).contains("GS appears twice");
+            assertThat(refused("CH 2;TAG 1;SP 7 0 0;SP 7 1 1;").getMessage()).contains("two support spots");
+            assertThat(refused("CH 2;TAG 1;SP 7 0;").getMessage()).contains("y");
             assertThat(refused("CH 1;TAG 1;SCR 0 0;TK 1 1 0;TK 1 1 0;").getMessage()).contains("TK appears twice");
             assertThat(refused("CH 7;TAG 1;PQ 0;NM a;NM b;").getMessage()).contains("NM appears twice");
         }
