@@ -5,8 +5,9 @@ import org.smas.geom.Field;
 
 /**
  * The pass the coach has planned and not yet closed, so that it does not plan a new one every frame.
- * A pass ends when the receiver has the ball (within two robot radii of it), when we lose control of the
- * ball, when passer or receiver loses its permit, or after a timeout; then a cool-down keeps the planner
+ * A pass ends when the receiver has the ball (within two robot radii of it), when passer or receiver loses its
+ * permit, or after a timeout; before the kick also when we lose control of the ball, and once the ball rolls as
+ * soon as it cannot arrive (an opponent reaches its line first: the pass is called off); then a cool-down keeps the planner
  * quiet for a few frames, and passer and receiver go back to their standing roles.
  */
 final class ActivePass {
@@ -14,7 +15,15 @@ final class ActivePass {
     /** The receiver has the ball when it is this close to it. */
     static final double RECEIVED_DISTANCE = 2 * Field.ROBOT_RADIUS;
 
+    /** Faster than a dribble (0.3 units/s): the pass was kicked. */
+    static final double KICKED_SPEED = 0.38;
+    /** Below this the ball is as good as stopped: whoever is nearest plays it, the pass is judged as before. */
+    static final double ROLLING_SPEED = 0.1;
+    /** A kicked pass is called off when an opponent would reach its line this much (s) before it passes. */
+    static final double CALL_OFF_MARGIN_S = -0.1;
+
     private final int timeoutFrames;
+    private boolean kicked;
     private final int cooldownFrames;
     private int passer = -1;
     private int receiver = -1;
@@ -51,6 +60,7 @@ final class ActivePass {
         passer = plan.passer();
         receiver = plan.receiver();
         startFrame = n;
+        kicked = false;
     }
 
     /** Whether the pass should end on frame {@code n}. */
@@ -63,7 +73,26 @@ final class ActivePass {
                 && world.ourDistance2(rs, world.ballX(), world.ballY()) <= RECEIVED_DISTANCE * RECEIVED_DISTANCE) {
             return true;
         }
+        double speed = Math.hypot(world.ballVx(), world.ballVy());
+        if (!kicked && speed > KICKED_SPEED) {
+            kicked = true;
+        }
+        if (kicked && speed > ROLLING_SPEED && world.ballKnown() && world.ourKnown(rs)) {
+            return !canArrive(world, rs, speed);
+        }
         return !world.weControlBall();
+    }
+
+    /**
+     * Whether the rolling ball can still reach the receiver first: its line from where it is now, at its speed,
+     * rated like the pass was. When it cannot, the pass is called off, which frees both players to play the ball.
+     */
+    private boolean canArrive(WorldModel world, int receiverSlot, double speed) {
+        double bx = world.ballX(), by = world.ballY();
+        double ux = world.ballVx() / speed, uy = world.ballVy() / speed;
+        InterceptionModel.Lane lane = InterceptionModel.lane(world, bx, by, bx + ux, by + uy, world.ourX(receiverSlot),
+                world.ourY(receiverSlot), world.ourSlot(passer), receiverSlot, 0, speed);
+        return lane != null && lane.marginS() >= CALL_OFF_MARGIN_S;
     }
 
     void end(long n) {

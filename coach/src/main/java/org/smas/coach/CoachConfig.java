@@ -26,6 +26,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param passCooldownFrames frames after a pass ends before another is planned
  * @param passPolicy         which pattern matches become passes ({@link PassPolicy#DESIGN} = the pure §4 rule)
  * @param swapRule           when the goalie swap may hand the goal over ({@link GoalieSwap.Rule})
+ * @param supporters         how many teammates support the ball carrier at open spots (0 = no support play)
  * @param faults             faults injected into the instructions sent to robots ({@code --faults})
  * @param faultsSeed         seed of the injected faults
  * @param idleMillis         close a robot connection that sent nothing (no request, no heartbeat) this long;
@@ -34,7 +35,8 @@ import org.smas.transport.fault.FaultSpec;
 public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint sim, String advertiseHost,
                           Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
                           String secret, int passTimeoutFrames, int passCooldownFrames, FaultSpec faults,
-                          long faultsSeed, long idleMillis, PassPolicy passPolicy, GoalieSwap.Rule swapRule) {
+                          long faultsSeed, long idleMillis, PassPolicy passPolicy, GoalieSwap.Rule swapRule,
+                          int supporters) {
 
     public static final int DEFAULT_PORT = 40000;
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
@@ -45,6 +47,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
     public static final int DEFAULT_PASS_COOLDOWN_FRAMES = 20;
     /** Robots write a heartbeat every second of silence: five missed ones mean the peer is gone or is no robot. */
     public static final long DEFAULT_IDLE_MILLIS = 5000;
+    public static final int DEFAULT_SUPPORTERS = 1;
 
     public CoachConfig {
         Objects.requireNonNull(bindHost, "bindHost");
@@ -54,6 +57,9 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         Objects.requireNonNull(mode, "mode");
         Objects.requireNonNull(passPolicy, "passPolicy");
         Objects.requireNonNull(swapRule, "swapRule");
+        if (supporters < 0 || supporters > 3) {
+            throw new IllegalArgumentException("supporters must be 0..3, got " + supporters);
+        }
         if (port < 0 || port > 65535) {
             throw new IllegalArgumentException("port must be 0..65535, got " + port);
         }
@@ -123,8 +129,9 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private FaultSpec faults = FaultSpec.NONE;
         private long faultsSeed = 1;
         private long idleMillis = DEFAULT_IDLE_MILLIS;
-        private PassPolicy passPolicy = PassPolicy.SMART;
+        private PassPolicy passPolicy = PassPolicy.RATED;
         private GoalieSwap.Rule swapRule = GoalieSwap.Rule.DEFAULT;
+        private int supporters = DEFAULT_SUPPORTERS;
 
         private Builder() {
         }
@@ -210,10 +217,15 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder supporters(int v) {
+            supporters = v;
+            return this;
+        }
+
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
                     graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis,
-                    passPolicy, swapRule);
+                    passPolicy, swapRule, supporters);
         }
     }
 }

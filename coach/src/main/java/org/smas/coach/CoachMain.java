@@ -86,8 +86,12 @@ public final class CoachMain implements Callable<Integer> {
     int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
 
     @Option(names = "--pass-policy", paramLabel = "design|smart|rated", converter = PassPolicyConverter.class,
-            description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those the interception model expects to arrive (default smart)")
-    PassPolicy passPolicy = PassPolicy.SMART;
+            description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those the interception model expects to arrive (default rated)")
+    PassPolicy passPolicy = PassPolicy.RATED;
+
+    @Option(names = "--supporters", paramLabel = "N",
+            description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default ${DEFAULT-VALUE})")
+    int supporters = CoachConfig.DEFAULT_SUPPORTERS;
 
     @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,
             description = "inject faults into the instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,"
@@ -144,7 +148,7 @@ public final class CoachMain implements Callable<Integer> {
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
                     .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).swapRule(swapRule).build();
+                    .passPolicy(passPolicy).swapRule(swapRule).supporters(supporters).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }

@@ -2,6 +2,7 @@ package org.smas.coach;
 
 import java.util.List;
 import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.SupportSpot;
 import org.smas.protocol.TeamStrategy;
 
 /**
@@ -9,18 +10,20 @@ import org.smas.protocol.TeamStrategy;
  * perhaps a team strategy, plus what caused them (for counting).
  *
  * @param players  player instructions, empty when none
+ * @param spots    support spots of some of those players (field coordinates), empty when none
  * @param team     team strategy to announce, or {@code null}
  * @param swap     the goalie swap made this frame, or {@code null}
  * @param pass     the pass planned this frame, or {@code null}
  */
-public record Decision(List<PlayerInstruction> players, TeamStrategy team, GoalieSwap.Swap swap,
-                       PassPlanner.PassPlan pass) {
+public record Decision(List<PlayerInstruction> players, List<SupportSpot> spots, TeamStrategy team,
+                       GoalieSwap.Swap swap, PassPlanner.PassPlan pass) {
 
     /** Nothing to say. */
-    public static final Decision NONE = new Decision(List.of(), null, null, null);
+    public static final Decision NONE = new Decision(List.of(), List.of(), null, null, null);
 
     public Decision {
         players = List.copyOf(players);
+        spots = List.copyOf(spots);
     }
 
     public boolean isEmpty() {

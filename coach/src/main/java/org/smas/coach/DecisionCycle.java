@@ -8,7 +8,9 @@ import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
+import org.smas.protocol.SupportSpot;
 import org.smas.protocol.TeamStrategy;
 import org.smas.protocol.VisionFrame;
 
@@ -30,6 +32,7 @@ public final class DecisionCycle {
     private final PassPlanner planner;
     private final RoleRefresh refresh;
     private final ActivePass pass;
+    private final SupportPlay support;
     private final CoordinationMode mode;
     private final AtomicInteger newcomers = new AtomicInteger();
     private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
@@ -45,6 +48,7 @@ public final class DecisionCycle {
         this.refresh = new RoleRefresh(config.side());
         this.planner = new PassPlanner(config.passPolicy());
         this.pass = new ActivePass(config.passTimeoutFrames(), config.passCooldownFrames());
+        this.support = new SupportPlay(new SupportPlanner(config.supporters()));
         this.mode = config.mode();
     }
 
@@ -104,6 +108,16 @@ public final class DecisionCycle {
                 team = teamStrategy();
             }
         }
+        if (running && !pass.isActive()) {
+            SupportPlay.Change change = support.update(world, roles, permitted, n, chosen);
+            if (change == SupportPlay.Change.STARTED || change == SupportPlay.Change.STOPPED) {
+                team = teamStrategy();
+            }
+        } else if (!running && support.isActive()) {
+            markSupporters();
+            support.reset();
+            team = teamStrategy();
+        }
         int welcomed = newcomers.getAndSet(0);
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             if ((welcomed & (1 << s)) != 0) {
@@ -130,10 +144,17 @@ public final class DecisionCycle {
         return collect(n, permitted, team, swap, planned);
     }
 
+    private void markSupporters() {
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            chosen[s] |= support.hasSpot(s);
+        }
+    }
+
     /** Only robots with a live permit get an entry: nobody else would hear it. */
     private Decision collect(long n, IntPredicate permitted, TeamStrategy team, GoalieSwap.Swap swap,
                              PassPlanner.PassPlan planned) {
         List<PlayerInstruction> players = null;
+        List<SupportSpot> spots = null;
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             int id = world.ourId(s);
             if (chosen[s] && permitted.test(id)) {
@@ -141,18 +162,35 @@ public final class DecisionCycle {
                     players = new ArrayList<>(ObjectIds.TEAM_SIZE);
                 }
                 players.add(new PlayerInstruction(id, currentStrategy(id), currentObject(id)));
+                // a player's instruction carries its spot: an ID without one ends its support
+                if (support.hasSpot(s) && !pass.involves(id)) {
+                    if (spots == null) {
+                        spots = new ArrayList<>(2);
+                    }
+                    spots.add(fieldSpot(id, s));
+                }
                 refresh.noteInstructed(id, n);
             }
         }
         if (players == null && team == null && swap == null && planned == null) {
             return Decision.NONE;
         }
-        return new Decision(players == null ? List.of() : players, team, swap, planned);
+        return new Decision(players == null ? List.of() : players, spots == null ? List.of() : spots, team, swap,
+                planned);
+    }
+
+    /** A support spot on the wire: field coordinates, as in vision frames. */
+    private SupportSpot fieldSpot(int id, int slot) {
+        double mirror = world.side() == Side.WEST ? 1 : -1;
+        return new SupportSpot(id, mirror * support.spotX(slot), mirror * support.spotY(slot));
     }
 
     private TeamStrategy endPass(long n) {
         choose(pass.passer());
         choose(pass.receiver());
+        // the team strategy goes back to none, which voids every spot on the robots: support starts afresh
+        markSupporters();
+        support.reset();
         pass.end(n);
         passesEnded++;
         return new TeamStrategy(Strategy.TEAM_NONE, 0);
@@ -162,10 +200,15 @@ public final class DecisionCycle {
         chosen[world.ourSlot(robotId)] = true;
     }
 
+    /** Assist the receiver during a pass (the design), the carrier during support play, else none. */
     private TeamStrategy teamStrategy() {
-        return pass.isActive()
-                ? new TeamStrategy(Strategy.TEAM_ASSIST, pass.receiver())
-                : new TeamStrategy(Strategy.TEAM_NONE, 0);
+        if (pass.isActive()) {
+            return new TeamStrategy(Strategy.TEAM_ASSIST, pass.receiver());
+        }
+        if (support.isActive()) {
+            return new TeamStrategy(Strategy.TEAM_ASSIST, world.ourId(support.carrierSlot()));
+        }
+        return new TeamStrategy(Strategy.TEAM_NONE, 0);
     }
 
     /** The strategy a player is currently told: pass/catch during a pass, else its standing role. */
@@ -208,5 +251,10 @@ public final class DecisionCycle {
 
     public long passesEnded() {
         return passesEnded;
+    }
+
+    /** Support spots sent (new, moved or renewed). */
+    public long spotsSent() {
+        return support.spotsSent();
     }
 }

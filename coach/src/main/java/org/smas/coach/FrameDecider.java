@@ -46,7 +46,7 @@ public final class FrameDecider {
         Decision d = cycle.onFrame(frame, permitted);
         last = d;
         if (!d.isEmpty() || frame.lockstep() || mode == CoordinationMode.SEQUENTIAL) {
-            return new CoachInstruction(tags.getAsLong(), frame.tag(), d.team(), d.players());
+            return new CoachInstruction(tags.getAsLong(), frame.tag(), d.team(), d.players(), d.spots());
         }
         return null;
     }

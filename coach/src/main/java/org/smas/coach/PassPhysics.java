@@ -16,10 +16,15 @@ final class PassPhysics {
 
     /** Seconds a kicked ball needs to roll {@code s} units; infinite beyond where it stops. */
     static double ballTime(double s) {
-        if (s > MAX_ROLL + 1e-12) {
+        return ballTime(s, KICK_SPEED);
+    }
+
+    /** Seconds a ball rolling at {@code speed} needs to roll {@code s} units; infinite beyond where it stops. */
+    static double ballTime(double s, double speed) {
+        if (s > speed * speed / (2 * DECELERATION) + 1e-12) {
             return Double.POSITIVE_INFINITY;
         }
-        double disc = KICK_SPEED * KICK_SPEED - 2 * DECELERATION * s;
-        return (KICK_SPEED - Math.sqrt(Math.max(0, disc))) / DECELERATION;
+        double disc = speed * speed - 2 * DECELERATION * s;
+        return (speed - Math.sqrt(Math.max(0, disc))) / DECELERATION;
     }
 }

@@ -16,7 +16,8 @@ import org.smas.protocol.ObjectIds;
  * P is a post of their goal: when the candidate is outside the triangle (ball, upper post, lower post), P is
  * the upper post if the candidate is above the ball (y &gt; ball.y), else the lower post; when inside, the
  * other way round. Triangles use {@link PointInTriangle} (closed; degenerate ones hold nothing).
- * Under {@link PassPolicy#SMART} the first candidate that matches <em>and</em> is worth the risk is taken.
+ * Under {@link PassPolicy#SMART} and {@link PassPolicy#RATED} the first candidate that matches <em>and</em> is worth
+ * the risk is taken, and their keeper standing in its goal area is not counted in the triangles.
  */
 public final class PassPlanner {
 
@@ -28,7 +29,17 @@ public final class PassPlanner {
     private static final double UPPER_Y = Field.GOAL_HALF_WIDTH;
     private static final double LOWER_Y = -Field.GOAL_HALF_WIDTH;
 
+    /** Depth and extra half-width (beyond the posts) of the area where their keeper is exempt. */
+    static final double KEEPER_DEPTH = 0.2;
+    static final double KEEPER_WIDTH = 0.1;
+
     private final PassPolicy policy;
+    /**
+     * Under the rated and smart policies, their keeper in its goal area does not spoil the §4 triangles: it stands
+     * in nearly every one of them, so the pure rule finds almost no receiver in a match; the interception model
+     * still counts it when it rates the pass.
+     */
+    private final boolean keeperExempt;
     private final WorthwhilePass worthwhile = new WorthwhilePass();
     private final PassRating rating = new PassRating();
 
@@ -40,6 +51,7 @@ public final class PassPlanner {
     /** With {@link PassPolicy#SMART} a match is planned only when {@link WorthwhilePass} finds it worth it. */
     public PassPlanner(PassPolicy policy) {
         this.policy = java.util.Objects.requireNonNull(policy, "policy");
+        this.keeperExempt = policy != PassPolicy.DESIGN;
     }
 
     /**
@@ -62,7 +74,7 @@ public final class PassPlanner {
                 continue;
             }
             double cx = world.ourX(s), cy = world.ourY(s);
-            if (cx > bx && goodPosition(world, cx, cy) && clearPassingArea(world, bx, by, cx, cy)
+            if (cx > bx && goodPosition(world, cx, cy, keeperExempt) && clearPassingArea(world, bx, by, cx, cy, keeperExempt)
                     && worth(world, carrierSlot, s)) {
                 return new PassPlan(carrier, id);
             }
@@ -80,13 +92,23 @@ public final class PassPlanner {
 
     /** No opponent inside the triangle (candidate, their upper post, their lower post). */
     static boolean goodPosition(WorldModel world, double cx, double cy) {
-        return !anyOpponentIn(world, cx, cy, GOAL_X, UPPER_Y, GOAL_X, LOWER_Y);
+        return goodPosition(world, cx, cy, false);
+    }
+
+    /** As {@link #goodPosition(WorldModel, double, double)}, optionally not counting a keeper in its goal area. */
+    static boolean goodPosition(WorldModel world, double cx, double cy, boolean keeperExempt) {
+        return !anyOpponentIn(world, cx, cy, GOAL_X, UPPER_Y, GOAL_X, LOWER_Y, keeperExempt);
     }
 
     /** No opponent inside the triangle (ball, candidate, P), P chosen by the design's rule. */
     static boolean clearPassingArea(WorldModel world, double bx, double by, double cx, double cy) {
+        return clearPassingArea(world, bx, by, cx, cy, false);
+    }
+
+    static boolean clearPassingArea(WorldModel world, double bx, double by, double cx, double cy,
+                                    boolean keeperExempt) {
         double py = passPostY(bx, by, cx, cy);
-        return !anyOpponentIn(world, bx, by, cx, cy, GOAL_X, py);
+        return !anyOpponentIn(world, bx, by, cx, cy, GOAL_X, py, keeperExempt);
     }
 
     /** The y of post P (at x = their goal line) for a pass from the ball to a candidate. */
@@ -96,10 +118,15 @@ public final class PassPlanner {
         return above != inside ? UPPER_Y : LOWER_Y;
     }
 
+    /** Their goal area, where their keeper stands (it is inside nearly every good-position triangle). */
+    static boolean inTheirGoalArea(double x, double y) {
+        return x > GOAL_X - KEEPER_DEPTH && Math.abs(y) < UPPER_Y + KEEPER_WIDTH;
+    }
+
     private static boolean anyOpponentIn(WorldModel world, double ax, double ay, double bx, double by,
-                                         double cx, double cy) {
+                                         double cx, double cy, boolean keeperExempt) {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
-            if (world.theirKnown(s)
+            if (world.theirKnown(s) && !(keeperExempt && inTheirGoalArea(world.theirX(s), world.theirY(s)))
                     && PointInTriangle.contains(ax, ay, bx, by, cx, cy, world.theirX(s), world.theirY(s))) {
                 return true;
             }

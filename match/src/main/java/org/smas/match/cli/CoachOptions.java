@@ -30,6 +30,10 @@ public final class CoachOptions {
             + "the next may be planned")
     String passCooldownFrames;
 
+    @Option(names = "--supporters", paramLabel = "N", description = "coach: teammates sent to open spots while we "
+            + "have the ball, 0..3 (0 = no support play)")
+    String supporters;
+
     @Option(names = "--coach-arg", paramLabel = "ARG", description = "any other coach option, one word per use "
             + "(e.g. --coach-arg=--grace-ms --coach-arg=500)")
     List<String> extra = new ArrayList<>();
@@ -42,6 +46,7 @@ public final class CoachOptions {
         add(out, "--hysteresis", hysteresis);
         add(out, "--pass-timeout-frames", passTimeoutFrames);
         add(out, "--pass-cooldown-frames", passCooldownFrames);
+        add(out, "--supporters", supporters);
         out.addAll(extra);
         return out;
     }

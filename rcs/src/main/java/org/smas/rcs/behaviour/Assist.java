@@ -15,7 +15,9 @@ import org.smas.protocol.Strategy;
  *       opposite y), ready for the next pass or a rebound.</li>
  * </ul>
  * The goalie and the backup never assist (they stay home in case the pass fails), nor does the ball driver (it
- * keeps after the ball). Returns false when this robot is not able to assist, so it plays its role.
+ * keeps after the ball). Assisting the ball carrier itself ({@code GS 5 carrier}, support play) is done by the
+ * players the coach gives spots ({@link Support}); the others play their roles. Returns false when this robot is not
+ * able to assist, so it plays its role.
  */
 final class Assist {
     private static final double R = Field.ROBOT_RADIUS;
@@ -37,6 +39,10 @@ final class Assist {
         // driver keeps after the ball
         if (role == Strategy.GOALIE || role == Strategy.BACKUP || role == Strategy.DRIVE_BALL || r < 0
                 || w.nearestTeammateToBall()) {
+            return false;
+        }
+        // assisting the ball carrier is support play: the coach names spots (SP), the others play their roles
+        if (w.teammateNearest(w.ballAbs()) == r) {
             return false;
         }
         Vec2 receiver = w.teammateAbs(r);

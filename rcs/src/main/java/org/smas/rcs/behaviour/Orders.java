@@ -5,6 +5,7 @@ import org.smas.protocol.ObjectIds;
 import org.smas.protocol.PlayerInstruction;
 import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
+import org.smas.protocol.SupportSpot;
 import org.smas.protocol.TeamStrategy;
 
 /**
@@ -18,6 +19,8 @@ final class Orders {
     static final int CATCH_FRAMES = 160;
     /** Frames an assist order lasts unless renewed or cancelled (2 s). */
     static final int ASSIST_FRAMES = 80;
+    /** Frames a support spot lasts unless renewed or cancelled (2 s): the coach moves spots as play moves. */
+    static final int SUPPORT_FRAMES = 80;
 
     private final int myId;
     private final Side side;
@@ -28,6 +31,9 @@ final class Orders {
     private int catchFrames;
     private int assistOf;
     private int assistFrames;
+    private double spotX;
+    private double spotY;
+    private int spotFrames;
     /** The receiver of the pass I made, until the coach tells me something else (it re-sends orders). */
     private int madePassTo;
     /** The passer whose pass I caught, until the coach tells me something else. */
@@ -52,11 +58,21 @@ final class Orders {
                 assistFrames = ASSIST_FRAMES;
             } else if (team.strategy() == Strategy.TEAM_NONE) {
                 assistFrames = 0;
+                spotFrames = 0;
             }
+        }
+        SupportSpot spot = instruction.spotFor(myId);
+        if (spot != null) {
+            spotX = spot.x();
+            spotY = spot.y();
+            spotFrames = SUPPORT_FRAMES;
         }
         PlayerInstruction mine = instruction.forRobot(myId);
         if (mine == null) {
             return started;
+        }
+        if (spot == null) {
+            spotFrames = 0; // my instruction without a spot: support is over for me
         }
         int s = mine.strategy();
         if (s != Strategy.PASS) {
@@ -92,6 +108,7 @@ final class Orders {
                 role = Strategy.GOALIE;
                 passFrames = 0;
                 catchFrames = 0;
+                spotFrames = 0;
             }
             case Strategy.BACKUP, Strategy.OFFSIDE, Strategy.DRIVE_BALL, Strategy.CENTER -> role = s;
             default -> {
@@ -111,6 +128,9 @@ final class Orders {
         }
         if (assistFrames > 0) {
             assistFrames--;
+        }
+        if (spotFrames > 0) {
+            spotFrames--;
         }
     }
 
@@ -154,6 +174,20 @@ final class Orders {
 
     int assistOf() {
         return assistOf;
+    }
+
+    /** Whether I have a support spot to get open at. */
+    boolean supporting() {
+        return spotFrames > 0;
+    }
+
+    /** The support spot, in field coordinates (valid while {@link #supporting()}). */
+    double spotX() {
+        return spotX;
+    }
+
+    double spotY() {
+        return spotY;
     }
 
     /** The active player strategy: pass or catch while those run, else the standing role. */

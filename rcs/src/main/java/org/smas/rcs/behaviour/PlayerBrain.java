@@ -33,6 +33,7 @@ public final class PlayerBrain {
     private final Pass pass;
     private final CatchPass catchPass;
     private final Assist assist;
+    private final Support support;
 
     private double lastHeading;
     /** The receiver when this frame's command kicks on a pass order, else 0. */
@@ -61,6 +62,7 @@ public final class PlayerBrain {
         this.pass = new Pass(ballControl, passAngle, driveBall, goalie, style);
         this.catchPass = new CatchPass(avoidance, passAngle, style);
         this.assist = new Assist(avoidance);
+        this.support = new Support(avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
     }
 
@@ -126,6 +128,10 @@ public final class PlayerBrain {
                 }
                 orders.catchDone();
             }
+            return;
+        }
+        if (orders.supporting()
+                && support.act(view, view.teamPoint(orders.spotX(), orders.spotY()), orders.role(), move)) {
             return;
         }
         if (orders.assisting() && assist.act(view, orders.assistOf(), orders.role(), move)) {

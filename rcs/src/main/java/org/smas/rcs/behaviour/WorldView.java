@@ -134,6 +134,11 @@ public final class WorldView {
         previousTick = tick;
     }
 
+    /** A field point (as in frames and instructions) in my team frame. */
+    public Vec2 teamPoint(double x, double y) {
+        return toTeam(x, y);
+    }
+
     private Vec2 toTeam(double x, double y) {
         return mirrored ? new Vec2(-x, -y) : new Vec2(x, y);
     }
