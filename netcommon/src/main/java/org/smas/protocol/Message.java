@@ -6,7 +6,7 @@ package org.smas.protocol;
  */
 public sealed interface Message
         permits VisionFrame, CoachInstruction, RobotAction, CodedAction, PermitRequest, PermitGrant,
-        PermitDecline, VisionSubscription, Heartbeat, GameStateChange {
+        PermitDecline, VisionSubscription, Heartbeat, GameStateChange, InstructionCopy {
 
     /** Source channel code, see {@link Channel}. */
     int channel();

@@ -74,6 +74,9 @@ final class MessageReader {
                 if (first == Piece.FR || first == Piece.GS || first == Piece.ID || first == Piece.SP) {
                     return coachInstruction(tag, first);
                 }
+                if (first == Piece.IC) {
+                    return instructionCopy(tag);
+                }
                 if (first == Piece.PG) {
                     return permitGrant(tag);
                 }
@@ -159,8 +162,25 @@ final class MessageReader {
         return GameState.fromCode(in.readInt("game state", 0, GameState.maxCode()));
     }
 
+    private InstructionCopy instructionCopy(long tag) throws ProtocolException {
+        long frameTag = in.readLong("frame tag", 0, Long.MAX_VALUE);
+        in.endPiece();
+        copyAuth = null;
+        CoachInstruction body = in.nextPiece() ? coachInstruction(tag, in.prefix(), frameTag, true)
+                : new CoachInstruction(tag, frameTag, null, List.of());
+        return new InstructionCopy(body, copyAuth);
+    }
+
+    /** The {@code AU} piece of the instruction copy being read. */
+    private ActionAuth copyAuth;
+
     private CoachInstruction coachInstruction(long tag, Piece first) throws ProtocolException {
-        long frameTag = -1;
+        return coachInstruction(tag, first, -1, false);
+    }
+
+    /** The instruction's pieces from {@code first} on; a copy (after its {@code IC}) may carry {@code AU}. */
+    private CoachInstruction coachInstruction(long tag, Piece first, long frameTag, boolean copy)
+            throws ProtocolException {
         TeamStrategy team = null;
         List<PlayerInstruction> players = new ArrayList<>(4);
         List<SupportSpot> spots = List.of();
@@ -200,6 +220,8 @@ final class MessageReader {
                 }
                 frameTag = in.readLong("frame tag", 0, Long.MAX_VALUE);
                 in.endPiece();
+            } else if (copy && p == Piece.AU) {
+                copyAuth = actionAuth(copyAuth);
             } else {
                 skip();
             }

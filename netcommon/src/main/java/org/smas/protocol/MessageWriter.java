@@ -32,6 +32,11 @@ final class MessageWriter {
             frame(f, out);
         } else if (m instanceof CoachInstruction c) {
             instruction(c, out);
+        } else if (m instanceof InstructionCopy c) {
+            check(c.frameTag() >= 0, "copy frame tag", c.frameTag());
+            out.append("IC ").append(c.frameTag()).append(';');
+            body(c.instruction(), out);
+            auth(c.auth(), out);
         } else if (m instanceof RobotAction a) {
             action(a, out);
         } else if (m instanceof CodedAction a) {
@@ -82,6 +87,11 @@ final class MessageWriter {
         if (c.frameTag() >= 0) {
             out.append("FR ").append(c.frameTag()).append(';');
         }
+        body(c, out);
+    }
+
+    /** The pieces after {@code FR}: {@code GS}, {@code ID}, {@code SP}. */
+    private static void body(CoachInstruction c, TextBuffer out) {
         if (c.team() != null) {
             code(c.team().strategy(), "team strategy");
             code(c.team().object(), "object");

@@ -2,7 +2,7 @@ package org.smas.protocol;
 
 /** The prefix words of pieces this codec knows (docs/PROTOCOL.md lists what each carries). */
 enum Piece {
-    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, SP, HB, AU, AN, AP, AC, AK;
+    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, SP, HB, AU, AN, AP, AC, AK, IC;
 
     private final String word = name();
 
@@ -22,7 +22,7 @@ enum Piece {
                     case 'C' -> c1 == 'H' ? CH : null;
                     case 'G' -> c1 == 'M' ? GM : c1 == 'S' ? GS : null;
                     case 'T' -> c1 == 'K' ? TK : null;
-                    case 'I' -> c1 == 'D' ? ID : null;
+                    case 'I' -> c1 == 'D' ? ID : c1 == 'C' ? IC : null;
                     case 'F' -> c1 == 'R' ? FR : null;
                     case 'D' -> c1 == 'T' ? DT : null;
                     case 'P' -> c1 == 'Q' ? PQ : c1 == 'G' ? PG : c1 == 'D' ? PD : c1 == 'S' ? PS : null;

@@ -153,4 +153,34 @@ class AuthenticationTest {
         assertThatThrownBy(() -> TeamSecret.of("short")).hasMessageContaining("at least 8");
         assertThatThrownBy(() -> TeamSecret.fromFile(dir.resolve("missing"))).hasMessageContaining("cannot read");
     }
+
+    private static org.smas.protocol.InstructionCopy copy(long tag) {
+        return new org.smas.protocol.InstructionCopy(new org.smas.protocol.CoachInstruction(tag, tag + 100,
+                new org.smas.protocol.TeamStrategy(5, 7), java.util.List.of(new org.smas.protocol.PlayerInstruction(9,
+                3, 7), new org.smas.protocol.PlayerInstruction(7, 5, 9))));
+    }
+
+    @Test
+    void instructionCopiesVerifyOnlyFromTheCoachWithTheSecret() throws Exception {
+        CopySigner coach = new CopySigner(SECRET, 1000);
+        CopyVerifier sim = new CopyVerifier(SECRET);
+        var first = (org.smas.protocol.InstructionCopy) wire(coach.sign(copy(1)));
+        assertThat(sim.verify(first)).isEqualTo(Verdict.NEW_PERMIT);
+        assertThat(sim.verify((org.smas.protocol.InstructionCopy) wire(coach.sign(copy(2))))).isEqualTo(Verdict.ACCEPTED);
+        // a replay, an unsigned copy, an altered one and one under another secret are refused
+        assertThat(sim.verify(first)).isEqualTo(Verdict.REPLAYED);
+        assertThat(sim.verify(copy(3))).isEqualTo(Verdict.UNSIGNED);
+        var signed = coach.sign(copy(4));
+        var altered = new org.smas.protocol.InstructionCopy(new org.smas.protocol.CoachInstruction(4, 104,
+                new org.smas.protocol.TeamStrategy(5, 8), signed.instruction().players()), signed.auth());
+        assertThat(sim.verify(altered)).isEqualTo(Verdict.BAD_MAC);
+        assertThat(sim.verify(new CopySigner(OTHER, 2000).sign(copy(5)))).isEqualTo(Verdict.BAD_MAC);
+        // a robot's action key cannot sign a copy: the coach key is its own
+        assertThat(sim.verify(signed)).isEqualTo(Verdict.ACCEPTED);
+        // a restarted coach takes over at once; the old one is refused from then on
+        CopySigner restarted = new CopySigner(SECRET, 3000);
+        assertThat(sim.verify(restarted.sign(copy(6)))).isEqualTo(Verdict.NEW_PERMIT);
+        assertThat(sim.verify(coach.sign(copy(7)))).isEqualTo(Verdict.OLD_PERMIT);
+        assertThat(sim.epoch()).isEqualTo(3000);
+    }
 }
