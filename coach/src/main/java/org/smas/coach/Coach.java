@@ -19,6 +19,7 @@ import java.util.function.IntPredicate;
 import org.HdrHistogram.Histogram;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.auth.TeamSecret;
 import org.smas.protocol.Channel;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.VisionFrame;
@@ -72,6 +73,7 @@ public final class Coach implements AutoCloseable {
     private final TcpServerTransport server;
     private final VisionClient vision;
     private final FaultInjector instructionFaults;
+    private final InstructionCopies copies;
 
     private Coach(CoachConfig config) throws IOException {
         this.config = config;
@@ -92,7 +94,11 @@ public final class Coach implements AutoCloseable {
             return t;
         });
         TcpServerTransport tcp = null;
+        InstructionCopies copyOut = null;
         try {
+            copyOut = InstructionCopies.open(config.sim(),
+                    config.secret() == null ? null : TeamSecret.of(config.secret()), System.currentTimeMillis());
+            this.copies = copyOut;
             try {
                 tcp = TcpServerTransport.start(config.bindHost(), config.port(), desk,
                         TcpOptions.defaults().withHeartbeat(HEARTBEAT, Channel.COACH)
@@ -113,6 +119,9 @@ public final class Coach implements AutoCloseable {
         } catch (IOException | RuntimeException e) {
             if (tcp != null) {
                 tcp.close();
+            }
+            if (copyOut != null) {
+                copyOut.close();
             }
             housekeeping.shutdownNow();
             throw e;
@@ -185,6 +194,8 @@ public final class Coach implements AutoCloseable {
             return;
         }
         if (answer != null) {
+            // the copy first: on one host it then reaches the simulator before any robot's answer to it
+            copies.send(answer);
             broadcaster.broadcast(answer);
         }
         timer.record(System.nanoTime() - t0);
@@ -269,6 +280,7 @@ public final class Coach implements AutoCloseable {
         }
         vision.close();
         server.close();
+        copies.close();
         housekeeping.shutdownNow();
         decisionThread.interrupt();
         try {

@@ -104,7 +104,9 @@ public final class DecisionCycle {
                 team = teamStrategy();
             }
         }
-        int welcomed = newcomers.getAndSet(0);
+        // newcomers are told on the first running frame: how many waiting frames a coach sees before the start
+        // depends on process timing, and what it says on a frame must not (the instructions are on the record)
+        int welcomed = running ? newcomers.getAndSet(0) : 0;
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             if ((welcomed & (1 << s)) != 0) {
                 chosen[s] = true;

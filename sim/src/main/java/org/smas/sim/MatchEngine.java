@@ -11,6 +11,7 @@ import java.util.concurrent.atomic.AtomicReference;
 import java.util.concurrent.locks.LockSupport;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.GameState;
 import org.smas.protocol.GameStateChange;
 import org.smas.protocol.ObjectIds;
@@ -24,6 +25,9 @@ import org.smas.sim.match.Roster;
 import org.smas.sim.net.ActionIntake;
 import org.smas.sim.net.FramePublisher;
 import org.smas.sim.net.FrameTimes;
+import org.smas.sim.net.InstructionIntake;
+import org.smas.sim.plan.CoachPlan;
+import org.smas.sim.plan.PlanTracker;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.sim.stats.PassTracker;
@@ -57,6 +61,10 @@ public final class MatchEngine implements AutoCloseable {
     private final LatencyStats latency = new LatencyStats();
     private final ActionIntake intake;
     private final PassTracker passes;
+    private final InstructionIntake instructions;
+    private final PlanTracker plan = new PlanTracker();
+    /** The copies that go on the record with the tick being played (match thread). */
+    private final List<CoachInstruction> recordedCopies = new ArrayList<>();
     private final List<MatchListener> listeners = new CopyOnWriteArrayList<>();
     private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
     private final CountDownLatch ended = new CountDownLatch(1);
@@ -92,6 +100,8 @@ public final class MatchEngine implements AutoCloseable {
         this.intake = new ActionIntake(setup::isRemote, settings.failsafeMillis(), System::nanoTime, frameTimes,
                 latency);
         this.intake.onAction(this::wake);
+        this.instructions = new InstructionIntake(frameTimes);
+        this.instructions.onCopy(this::wake);
         this.passes = new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
         this.tickNanos = setup.tickMs() * 1_000_000L;
         this.snapshot = buildSnapshot(GameState.WAITING);
@@ -112,6 +122,11 @@ public final class MatchEngine implements AutoCloseable {
     /** The intake to bind to the action port. */
     public ActionIntake intake() {
         return intake;
+    }
+
+    /** Where the coach's instruction copies go (the action port routes them here). */
+    public InstructionIntake instructions() {
+        return instructions;
     }
 
     public void addListener(MatchListener l) {
@@ -217,6 +232,7 @@ public final class MatchEngine implements AutoCloseable {
                         start();
                         continue;
                     }
+                    takeCopies();
                     broadcast(match.frame(), st);
                     snapshot = buildSnapshot(st);
                     fireAfterTick(snapshot);
@@ -274,9 +290,10 @@ public final class MatchEngine implements AutoCloseable {
             relay.set(intake.next(id, relay.current()));
         }
         match.decide();
+        takeCopies();
         MatchRecorder rec = recorder;
         if (rec != null) {
-            rec.recordTick(match);
+            rec.recordTick(match, recordedCopies);
         }
         long played = match.tick();
         Referee.Call call = match.advance();
@@ -287,7 +304,8 @@ public final class MatchEngine implements AutoCloseable {
         if (receiver != 0) {
             int ri = World.indexOf(receiver);
             passes.passStarted(kicker, receiver, played,
-                    Math.hypot(w.robotX(ri) - w.ballX(), w.robotY(ri) - w.ballY()));
+                    Math.hypot(w.robotX(ri) - w.ballX(), w.robotY(ri) - w.ballY()),
+                    plan.plannedTick(kicker, receiver));
         }
         passes.onStep(played, w.touchedBy(), w.kickedBy(), call != Referee.Call.PLAY_ON);
         if (remoteIds.length > 0 && match.tick() % SUBSCRIBER_REFRESH_TICKS == 0) {
@@ -305,6 +323,24 @@ public final class MatchEngine implements AutoCloseable {
             }
         }
         fireAfterTick(s);
+    }
+
+    /**
+     * Takes the instruction copies that arrived into the plan, at the current tick; those answering a frame of the
+     * running game go on the record with it (TAG: this tick, {@code IC}: the tick of the frame answered), so in
+     * lockstep the copy of frame N is recorded at tick N. Copies of waiting or paused frames only update the plan;
+     * empty answers (lockstep: nothing new) are not recorded.
+     */
+    private void takeCopies() {
+        recordedCopies.clear();
+        long tick = match.tick();
+        instructions.drain((c, frameTick) -> {
+            plan.apply(c, tick);
+            boolean says = c.team() != null || !c.players().isEmpty() || !c.spots().isEmpty();
+            if (frameTick >= 0 && says) { // an empty lockstep answer decides nothing: not worth a line
+                recordedCopies.add(new CoachInstruction(tick, frameTick, c.team(), c.players(), c.spots()));
+            }
+        });
     }
 
     /** Waits for the next tick: the wall clock in real time, the remote robots' answers in lockstep. */
@@ -337,6 +373,9 @@ public final class MatchEngine implements AutoCloseable {
     }
 
     private boolean allAnswered() {
+        if (!instructions.answered(frameTag)) {
+            return false;
+        }
         for (int id : remoteIds) {
             if (!intake.hasAnswered(id, frameTag)) {
                 return false;
@@ -358,6 +397,7 @@ public final class MatchEngine implements AutoCloseable {
         long tag = ++frameTag;
         VisionFrame out = FrameBuilder.forSending(frame, tag, -1, st);
         frameTimes.sent(tag, System.nanoTime());
+        instructions.frameSent(tag, match.tick(), st == GameState.RUNNING);
         vision.publish(out);
         framesSent++;
     }
@@ -417,7 +457,7 @@ public final class MatchEngine implements AutoCloseable {
         }
         return new WorldSnapshot(match.tick(), match.totalTicks(), setup.tickMs(), st, settings.clock(),
                 match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), List.of(robots),
-                match.goals(), match.lastToucher(), framesSent, lateOrMissing);
+                match.goals(), match.lastToucher(), framesSent, lateOrMissing, plan.plan());
     }
 
     /** Feeds the ground-truth pass accounting (from the match thread, e.g. a listener). */

@@ -8,9 +8,11 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.sim.net.AuthenticatedIntake;
 import org.smas.sim.net.ControlGuard;
+import org.smas.sim.net.CopyGate;
 import org.smas.sim.net.FaultyVisionPublisher;
 import org.smas.sim.net.VisionPublisher;
 import org.smas.sim.record.LogHeader;
@@ -35,6 +37,8 @@ import org.smas.vision.VisionSystem;
  */
 public final class Simulator implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Simulator.class);
+    /** Without a secret: silence after which another source may send the coach's copies (a restarted coach). */
+    private static final long COACH_HOLD_MS = 2000;
 
     private final SimConfig config;
     private final MatchEngine engine;
@@ -84,9 +88,16 @@ public final class Simulator implements AutoCloseable {
                 : new AuthenticatedIntake(engine.intake(), network.secret());
         MessageHandler intake = authGate != null ? authGate : engine.intake();
         AtomicReference<MessageHandler> actionTarget = new AtomicReference<>(intake);
+        // the coach's instruction copies share the action port; only the coach's are taken (CopyGate)
+        engine.instructions().guardWith(new CopyGate(network.secret(), COACH_HOLD_MS, System::nanoTime));
         try {
-            actions = UdpTransport.bind(config.bind(), config.actionPort(),
-                    (m, sender) -> actionTarget.get().onMessage(m, sender));
+            actions = UdpTransport.bind(config.bind(), config.actionPort(), (m, sender) -> {
+                if (m instanceof InstructionCopy) {
+                    engine.instructions().onMessage(m, sender);
+                } else {
+                    actionTarget.get().onMessage(m, sender);
+                }
+            });
             if (!faults.isNone()) {
                 actionFaults = new FaultInjector(faults, FaultSpec.streamSeed(network.faultsSeed(), "actions"),
                         actions.executor());
@@ -211,6 +222,7 @@ public final class Simulator implements AutoCloseable {
         if (authGate != null) {
             m.put("authenticated", authGate.counters());
         }
+        m.put("instruction_copies_refused", engine.instructions().gate().refusedCounts());
         return m;
     }
 

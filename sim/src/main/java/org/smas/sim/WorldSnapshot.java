@@ -3,6 +3,7 @@ package org.smas.sim;
 import java.util.List;
 import org.smas.protocol.GameState;
 import org.smas.sim.match.Goal;
+import org.smas.sim.plan.CoachPlan;
 
 /**
  * An immutable picture of the match after a tick, for views (the control panel) and tests: bodies, score,
@@ -24,15 +25,26 @@ import org.smas.sim.match.Goal;
  * @param lastToucher   the robot that last touched the ball, or 0
  * @param framesSent    vision frames published
  * @param lateOrMissing remote answers that did not arrive in time for their tick
+ * @param plan          what the coach has ordered (from its instruction copies), {@link CoachPlan#NONE} if nothing
  */
 public record WorldSnapshot(long tick, long totalTicks, int tickMs, GameState state, ClockMode clock, int scoreWest,
                             int scoreEast, double ballX, double ballY, double ballVx, double ballVy,
                             List<RobotView> robots, List<Goal> goals, int lastToucher, long framesSent,
-                            long lateOrMissing) {
+                            long lateOrMissing, CoachPlan plan) {
 
     public WorldSnapshot {
         robots = List.copyOf(robots);
         goals = List.copyOf(goals);
+        plan = plan == null ? CoachPlan.NONE : plan;
+    }
+
+    /** A picture without a coach's plan. */
+    public WorldSnapshot(long tick, long totalTicks, int tickMs, GameState state, ClockMode clock, int scoreWest,
+                         int scoreEast, double ballX, double ballY, double ballVx, double ballVy,
+                         List<RobotView> robots, List<Goal> goals, int lastToucher, long framesSent,
+                         long lateOrMissing) {
+        this(tick, totalTicks, tickMs, state, clock, scoreWest, scoreEast, ballX, ballY, ballVx, ballVy, robots, goals,
+                lastToucher, framesSent, lateOrMissing, CoachPlan.NONE);
     }
 
     /** Simulated seconds played. */

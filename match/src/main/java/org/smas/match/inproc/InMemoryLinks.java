@@ -6,6 +6,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import org.smas.protocol.CoachInstruction;
+import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.ProtocolException;
@@ -14,6 +15,7 @@ import org.smas.protocol.VisionFrame;
 import org.smas.rcs.RobotDecider;
 import org.smas.sim.net.ActionIntake;
 import org.smas.sim.net.FramePublisher;
+import org.smas.transport.MessageHandler;
 
 /**
  * The wires of an in-process match, in place of the vision system's UDP frames, the coach's TCP instructions
@@ -30,11 +32,16 @@ final class InMemoryLinks implements FramePublisher {
         CoachInstruction answer(VisionFrame frame);
     }
 
+    /** Names the coach's socket for the simulator. */
+    private static final InetSocketAddress COACH = InetSocketAddress.createUnresolved("coach", 1);
+
     private final ProtocolCodec codec = new ProtocolCodec();
     private final Coach coach;
     private final List<RobotDecider> robots = new ArrayList<>();
     private final Set<Integer> subscribed = new LinkedHashSet<>();
     private ActionIntake simulator;
+    /** Where the coach's instruction copies go (the simulator's {@code InstructionIntake}). */
+    private MessageHandler copies = (m, from) -> { };
     private long messages;
     private long instructionsSent;
 
@@ -45,6 +52,11 @@ final class InMemoryLinks implements FramePublisher {
     /** Where robots' actions go. */
     void connectSimulator(ActionIntake intake) {
         this.simulator = intake;
+    }
+
+    /** Where the coach's copies of its instructions go, as the coach process sends them to the action port. */
+    void copyInstructionsTo(MessageHandler simulatorCopies) {
+        this.copies = simulatorCopies;
     }
 
     /** A robot that has its permit and subscribed to vision. */
@@ -69,6 +81,9 @@ final class InMemoryLinks implements FramePublisher {
         VisionFrame received = (VisionFrame) carry(frame);
         CoachInstruction answer = coach.answer(received);
         CoachInstruction heard = answer == null ? null : (CoachInstruction) carry(answer);
+        if (answer != null) {
+            copies.onMessage(carry(new InstructionCopy(answer)), COACH);
+        }
         for (RobotDecider r : robots) {
             r.onFrame(received, false);
             if (heard != null) {

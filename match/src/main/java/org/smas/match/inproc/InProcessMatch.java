@@ -123,6 +123,7 @@ public final class InProcessMatch {
             Team team = config.remoteWest() ? Team.coached(config, commands) : null;
             if (team != null) {
                 team.links.connectSimulator(engine.intake());
+                team.links.copyInstructionsTo(engine.instructions());
                 engine.publishTo(team.links);
             }
             if (simConfig.record() != null) {

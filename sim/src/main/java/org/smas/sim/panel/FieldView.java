@@ -22,8 +22,8 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.world.CornerCircles;
 
 /**
- * The field to scale with its goals and rounded corners, the robots (team colour, id, heading), the ball and,
- * optionally, their trails. Paints the last snapshot it was given; Swing thread only.
+ * The field to scale with its goals and rounded corners, the robots (team colour, id, heading), the ball,
+ * the coach's plan ({@link PlanLayer}: pass order, support spots) and, optionally, the trails. Paints the last snapshot it was given; Swing thread only.
  */
 final class FieldView extends JComponent {
     static final Color GRASS = new Color(0x2e7d32);
@@ -112,6 +112,7 @@ final class FieldView extends JComponent {
             if (showTrails) {
                 drawTrails(g, f, s);
             }
+            PlanLayer.draw(g, f, s);
             for (RobotView r : s.robots()) {
                 drawRobot(g, f, r);
             }

@@ -21,9 +21,19 @@ import java.util.zip.GZIPInputStream;
  */
 public final class MatchLogReader implements Closeable {
 
-    /** The lines recorded for one tick: the frame, then the robots' actions. */
-    public record TickLines(String frame, List<String> actions) {
+    /**
+     * The lines recorded for one tick: the frame, the robots' actions, then the coach's instruction copies taken
+     * at that tick ({@code CH 2}; none in logs of matches without them, and in logs written before they were
+     * recorded).
+     */
+    public record TickLines(String frame, List<String> actions, List<String> instructions) {
+        public TickLines(String frame, List<String> actions) {
+            this(frame, actions, List.of());
+        }
     }
+
+    /** How an instruction copy's line starts (a frame line starts {@code CH 1}). */
+    private static final String INSTRUCTION_PREFIX = "CH 2;";
 
     private final Reader reader;
     private final LineSource lines;
@@ -100,7 +110,16 @@ public final class MatchLogReader implements Closeable {
         }
         pending = lines.next();
         checkCut();
-        return new TickLines(frame, actions);
+        List<String> instructions = List.of();
+        while (pending != null && pending.startsWith(INSTRUCTION_PREFIX)) {
+            if (instructions.isEmpty()) {
+                instructions = new ArrayList<>(1);
+            }
+            instructions.add(pending);
+            pending = lines.next();
+            checkCut();
+        }
+        return new TickLines(frame, actions, instructions);
     }
 
     private void checkCut() {

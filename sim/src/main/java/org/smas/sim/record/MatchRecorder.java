@@ -11,7 +11,10 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.zip.GZIPOutputStream;
+import java.util.List;
 import org.smas.protocol.ActionOp;
+import org.smas.protocol.CoachInstruction;
+import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.RobotAction;
 import org.smas.protocol.VisionFrame;
@@ -22,7 +25,8 @@ import org.smas.sim.world.World;
 /**
  * Writes a match log: the {@link LogHeader}, then per tick the tick's frame and the command every robot got,
  * as protocol lines ({@code CH 1} frame tagged with the tick, {@code CH 7} actions tagged with the tick), then
- * the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
+ * the coach's instructions taken at that tick, if any ({@code CH 2} instruction copies tagged with the tick,
+ * {@code IC} = the tick of the frame they answer, no signature), then the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
  * same match write the same bytes. Flushed every {@link #FLUSH_TICKS} ticks and on close: a killed simulator
  * loses at most about a second.
  *
@@ -62,7 +66,15 @@ public final class MatchRecorder implements Closeable {
     }
 
     /** Records a decided tick: its frame and the command each robot got. */
-    public synchronized void recordTick(Match match) {
+    public void recordTick(Match match) {
+        recordTick(match, List.of());
+    }
+
+    /**
+     * Records a decided tick: its frame, the command each robot got and the coach's instructions taken at it
+     * (their TAG is written as the tick; the frame tag they answer as the tick of that frame).
+     */
+    public synchronized void recordTick(Match match, List<CoachInstruction> instructions) {
         if (closed) {
             return;
         }
@@ -73,6 +85,11 @@ public final class MatchRecorder implements Closeable {
         for (int i = 0; i < World.ROBOTS; i++) {
             RobotCommand c = match.command(i);
             codec.encodeTo(action(frame.tick(), World.idOf(i), c), line);
+            line.append('\n');
+        }
+        for (CoachInstruction c : instructions) {
+            codec.encodeTo(new InstructionCopy(new CoachInstruction(frame.tick(), c.frameTag(), c.team(),
+                    c.players(), c.spots())), line);
             line.append('\n');
         }
         write();

@@ -8,7 +8,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.GameState;
+import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.Message;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.ProtocolCodec;
@@ -21,6 +23,8 @@ import org.smas.sim.RobotView;
 import org.smas.sim.WorldSnapshot;
 import org.smas.sim.match.Goal;
 import org.smas.sim.match.MatchSetup;
+import org.smas.sim.plan.CoachPlan;
+import org.smas.sim.plan.PlanTracker;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.world.World;
@@ -28,7 +32,7 @@ import org.smas.sim.world.World;
 /**
  * A match log read into memory as an indexed sequence of ticks, for watching it: per tick the ball, the ten
  * robots with their headings, the score and the game state as recorded, and the goals (from the score's
- * steps). Tick {@code t} is the frame the robots saw before deciding tick {@code t}; the last index is the frame
+ * steps), and the coach's plan (pass order, support spots) from the recorded instructions. Tick {@code t} is the frame the robots saw before deciding tick {@code t}; the last index is the frame
  * after the last tick played. A log cut off before its end line holds the ticks up to the cut and says so in
  * {@link #note()}. Immutable after loading; no window code.
  *
@@ -45,13 +49,18 @@ public final class RecordedMatch {
     private final int[] scoreWest;
     private final int[] scoreEast;
     private final byte[] states;
+    /** Per tick the index into {@link #plans} of the coach's plan in force. */
+    private final int[] planAt;
+    private final List<CoachPlan> plans;
     private final List<Goal> goals;
     private final boolean truncated;
     private final String endLine;
     private final String note;
 
     private RecordedMatch(LogHeader header, int frames, double[] bodies, int[] scoreWest, int[] scoreEast,
-                          byte[] states, boolean truncated, String endLine) {
+                          byte[] states, int[] planAt, List<CoachPlan> plans, boolean truncated, String endLine) {
+        this.planAt = planAt;
+        this.plans = List.copyOf(plans);
         this.header = header;
         this.frames = frames;
         this.bodies = bodies;
@@ -86,6 +95,9 @@ public final class RecordedMatch {
         int[] west = new int[capacity];
         int[] east = new int[capacity];
         byte[] states = new byte[capacity];
+        int[] planAt = new int[capacity];
+        List<CoachPlan> plans = new ArrayList<>(List.of(CoachPlan.NONE));
+        PlanTracker tracker = new PlanTracker();
         int n = 0;
         MatchLogReader.TickLines tick;
         while ((tick = reader.next(World.ROBOTS)) != null) {
@@ -96,7 +108,16 @@ public final class RecordedMatch {
                 west = Arrays.copyOf(west, grown);
                 east = Arrays.copyOf(east, grown);
                 states = Arrays.copyOf(states, grown);
+                planAt = Arrays.copyOf(planAt, grown);
             }
+            CoachPlan before = tracker.plan();
+            for (String line : tick.instructions()) {
+                tracker.apply(instruction(codec, line, n), n);
+            }
+            if (tracker.plan() != before) {
+                plans.add(tracker.plan());
+            }
+            planAt[n] = plans.size() - 1;
             int at = n * stride();
             SeenObject ball = body(f, ObjectIds.BALL, n);
             bodies[at] = ball.x();
@@ -125,7 +146,8 @@ public final class RecordedMatch {
                     ? "the log stops before its first tick (nothing recorded after the header)"
                     : "the log holds no tick");
         }
-        return new RecordedMatch(header, n, bodies, west, east, states, reader.truncated(), reader.endLine());
+        return new RecordedMatch(header, n, bodies, west, east, states, planAt, plans, reader.truncated(),
+                reader.endLine());
     }
 
     private static int stride() {
@@ -150,6 +172,17 @@ public final class RecordedMatch {
                     + " was expected");
         }
         return f;
+    }
+
+    private static CoachInstruction instruction(ProtocolCodec codec, String line, int tick) {
+        try {
+            if (codec.decode(line) instanceof InstructionCopy c) {
+                return c.instruction();
+            }
+        } catch (ProtocolException e) {
+            // reported below
+        }
+        throw new IllegalArgumentException("tick " + tick + ": unreadable instruction line '" + abbreviate(line) + "'");
     }
 
     private static SeenObject body(VisionFrame f, int id, int tick) {
@@ -275,6 +308,11 @@ public final class RecordedMatch {
         return scoreEast[index(tick)];
     }
 
+    /** The coach's plan in force at a tick (after the instructions recorded with it). */
+    public CoachPlan plan(long tick) {
+        return plans.get(planAt[index(tick)]);
+    }
+
     public GameState state(long tick) {
         return GameState.fromCode(states[index(tick)]);
     }
@@ -318,7 +356,7 @@ public final class RecordedMatch {
         double vy = dt > 0 ? (bodies[next * stride() + 1] - bodies[prev * stride() + 1]) / dt : 0;
         return new WorldSnapshot(t, setup.totalTicks(), setup.tickMs(), state(t),
                 setup.lockstep() ? ClockMode.LOCKSTEP : ClockMode.REALTIME, scoreWest[t], scoreEast[t],
-                bodies[at], bodies[at + 1], vx, vy, List.of(robots), goalsBefore(t), 0, t + 1L, 0);
+                bodies[at], bodies[at + 1], vx, vy, List.of(robots), goalsBefore(t), 0, t + 1L, 0, plan(t));
     }
 
     private int index(long tick) {

@@ -3,6 +3,7 @@ package org.smas.sim.replay;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
+import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.ProtocolException;
@@ -65,7 +66,11 @@ public final class ReplayVerifier {
                 return diverged(match, verified, new Divergence(match.tick(), -1,
                         "recorded " + tick.actions().size() + " actions, expected " + World.ROBOTS));
             }
-            Divergence bad = feedRemote(match.tick(), tick.actions(), roster);
+            Divergence bad = checkInstructions(match.tick(), tick.instructions());
+            if (bad != null) {
+                return diverged(match, verified, bad);
+            }
+            bad = feedRemote(match.tick(), tick.actions(), roster);
             if (bad != null) {
                 return diverged(match, verified, bad);
             }
@@ -98,6 +103,25 @@ public final class ReplayVerifier {
             RelayedPilot relay = roster.relayed(a.robotId());
             if (relay != null) {
                 relay.set(new RobotCommand(a.steer(), a.speed(), a.kick()));
+            }
+        }
+        return null;
+    }
+
+    /**
+     * The coach's recorded instructions are not re-simulated (the coach is not part of the replay: its effect is in
+     * the remote robots' recorded actions); each must still be an instruction copy of its tick.
+     */
+    private Divergence checkInstructions(long t, List<String> lines) {
+        for (String line : lines) {
+            Message m;
+            try {
+                m = codec.decode(line);
+            } catch (ProtocolException e) {
+                m = null;
+            }
+            if (!(m instanceof InstructionCopy c) || c.tag() != t) {
+                return new Divergence(t, -1, "unreadable instruction line '" + line + "'");
             }
         }
         return null;

@@ -55,6 +55,10 @@ public final class MatchSummary {
             dropped.put(r.label(), intake.dropped(r));
         }
         m.put("actions_dropped", dropped);
+        Map<String, Object> copies = new LinkedHashMap<>();
+        copies.put("accepted", engine.instructions().accepted());
+        copies.put("unknown_frame", engine.instructions().unknownFrame());
+        m.put("instruction_copies", copies);
         m.put("speeds_clamped", intake.clamped());
         m.put("failsafe_stops", intake.failsafeStops());
         m.put("late_or_missing_actions", engine.lateOrMissing());

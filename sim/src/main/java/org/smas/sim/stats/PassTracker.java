@@ -17,15 +17,17 @@ public final class PassTracker {
     /**
      * One pass, as the simulator saw it.
      *
+     * @param plannedTick tick of the coach's instruction that ordered it (from its instruction copies), or −1
      * @param kickTick  tick of the pass kick
      * @param endTick   tick the pass ended
      * @param length    distance from the ball to the receiver at the kick (field units), or NaN if unknown
      * @param touchedBy the robot whose touch ended it (0 when none: out of play or expired)
      */
-    public record Pass(long kickTick, long endTick, int passer, int receiver, double length, Outcome outcome,
-                       int touchedBy) {
+    public record Pass(long plannedTick, long kickTick, long endTick, int passer, int receiver, double length,
+                       Outcome outcome, int touchedBy) {
         public Map<String, Object> toMap() {
             Map<String, Object> m = new LinkedHashMap<>();
+            m.put("planned_tick", plannedTick < 0 ? null : plannedTick);
             m.put("kick_tick", kickTick);
             m.put("end_tick", endTick);
             m.put("passer", passer);
@@ -44,6 +46,7 @@ public final class PassTracker {
     private int passer;
     private int receiver;
     private long armedTick = -1;
+    private long plannedTick = -1;
     private long kickTick = -1;
 
     private long started;
@@ -63,9 +66,15 @@ public final class PassTracker {
 
     /** A pass kick whose length (ball to receiver) is known. */
     public void passStarted(int passer, int receiver, long tick, double length) {
+        passStarted(passer, receiver, tick, length, -1);
+    }
+
+    /** A pass kick whose length is known, ordered by the coach at {@code plannedTick} (−1: unknown). */
+    public void passStarted(int passer, int receiver, long tick, double length, long plannedTick) {
         passStarted(passer, receiver, tick);
         if (armedTick == tick) {
             this.length = length;
+            this.plannedTick = plannedTick;
         }
     }
 
@@ -86,6 +95,7 @@ public final class PassTracker {
         this.armedTick = tick;
         this.kickTick = -1;
         this.length = Double.NaN;
+        this.plannedTick = -1;
         started++;
     }
 
@@ -129,7 +139,7 @@ public final class PassTracker {
     }
 
     private void end(long tick, Outcome outcome, int touchedBy) {
-        passes.add(new Pass(kickTick >= 0 ? kickTick : armedTick, tick, passer, receiver, length, outcome, touchedBy));
+        passes.add(new Pass(plannedTick, kickTick >= 0 ? kickTick : armedTick, tick, passer, receiver, length, outcome, touchedBy));
         armedTick = -1;
     }
 
