@@ -18,7 +18,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 /**
  * One match engine, two deployments: the same seed and options played by the seven real processes over
- * loopback and by the in-process engine write the same match log, byte for byte, in both coordination modes.
+ * loopback and by the in-process engine write the same match log, byte for byte, in both coordination modes —
+ * the coach's instructions (copied to the simulator) included.
  */
 @Tag("system")
 @Timeout(value = 3, unit = TimeUnit.MINUTES)
@@ -42,6 +43,9 @@ class EnginesAgreeSystemTest {
         byte[] a = Files.readAllBytes(dir.resolve("processes.log"));
         byte[] b = Files.readAllBytes(dir.resolve("inproc.log"));
         assertThat(a.length).as("the log has every tick").isGreaterThan(1000);
+        // the coach's decisions are on both records (the same lines: the byte comparison below)
+        assertThat(instructionLines(a)).as("instruction copies in the processes' log").isPositive();
+        assertThat(instructionLines(b)).isEqualTo(instructionLines(a));
         assertThat(mismatchLine(a, b)).as("first differing line of %s and %s", dir.resolve("processes.log"),
                 dir.resolve("inproc.log")).isEqualTo(-1);
         assertThat(inproc.summary().path("score")).isEqualTo(processes.summary().path("score"));
@@ -49,6 +53,12 @@ class EnginesAgreeSystemTest {
                 .isEqualTo(processes.summary().path("actions_applied").asLong())
                 .isEqualTo(Math.round(MINUTES * 60 * 40) * MatchConfig.ROBOTS);
         assertThat(inproc.summary().path("late_or_missing_actions").asLong()).isZero();
+    }
+
+    /** The coach's instruction copies recorded ({@code CH 2} lines). */
+    static long instructionLines(byte[] log) {
+        return new String(log, java.nio.charset.StandardCharsets.US_ASCII).lines().filter(l -> l.startsWith("CH 2;"))
+                .count();
     }
 
     /** The 1-based number of the first line where the two texts differ, or -1 when they are equal. */
