@@ -78,7 +78,8 @@ public final class SimMain implements Callable<Integer> {
     long failsafeMs;
 
     @Option(names = "--lockstep-timeout-ms", defaultValue = "100",
-            description = "lockstep: longest wait for the remote robots' answers (default ${DEFAULT-VALUE})")
+            description = "lockstep: longest wait for the remote robots' answers (and the coach's instruction "
+                    + "copy, once it sent one) (default ${DEFAULT-VALUE})")
     long lockstepTimeoutMs;
 
     @Option(names = "--fcl-dir", paramLabel = "DIR", description = "fuzzy rule files of the built-in teams (default: bundled)")

@@ -23,8 +23,10 @@ import picocli.CommandLine.Parameters;
  * speed); exit 0 when the window is closed, 2 when the log cannot be read or no window can open.
  */
 @Command(name = "smas replay", mixinStandardHelpOptions = true, sortOptions = false,
-        description = {"Re-simulates a match log headless and verifies every frame and built-in action.",
-            "With --view, opens the log in a window to watch it instead."},
+        description = {"Re-simulates a match log headless and verifies every frame and built-in action",
+            "(the coach's recorded instructions are checked to be readable, not re-simulated).",
+            "With --view, opens the log in a window to watch it instead, with the coach's pass",
+            "orders and support spots as recorded."},
         footer = {"",
             "Exit codes: 0 the log replays exactly (a cut-off log: up to where it stops),",
             "  or the --view window was closed; 1 the replay diverges;",

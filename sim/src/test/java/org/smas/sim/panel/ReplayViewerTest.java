@@ -247,6 +247,66 @@ class ReplayViewerTest {
         });
     }
 
+    @Test
+    void theViewerDrawsTheRecordedPassOrderAndSupportSpot() throws Exception {
+        Path coached = SHOTS.resolve("replay-coached.log");
+        org.smas.sim.testing.LogFixtures.playCoached(coached);
+        RecordedMatch match = RecordedMatch.load(coached);
+        viewer = new ReplayViewer();
+        viewer.open(match, coached, ReplaySpeed.NORMAL);
+        ReplayFrame f = viewer.frame();
+        long during = org.smas.sim.testing.LogFixtures.PASS_ORDERED + 20;
+        onEdt(() -> {
+            f.slider().setValue((int) during);
+            return null;
+        });
+        await().atMost(Duration.ofSeconds(5)).until(() -> onEdt(() -> f.field().shown().tick()) == during);
+        var plan = onEdt(() -> f.field().shown().plan());
+        assertThat(plan.pass()).isNotNull();
+        assertThat(plan.pass().passer()).isEqualTo(9);
+        assertThat(plan.pass().receiver()).isEqualTo(7);
+        assertThat(plan.spots()).hasSize(1);
+        shot(f, "5-pass-order");
+        // the arrow is drawn in the plan's colour somewhere between passer and receiver
+        assertThat(pixelsOf(f, org.smas.sim.panel.PlanLayer.PASS)).isPositive();
+        onEdt(() -> {
+            f.slider().setValue((int) org.smas.sim.testing.LogFixtures.PASS_ENDED + 5);
+            return null;
+        });
+        await().atMost(Duration.ofSeconds(5)).until(() -> onEdt(() -> f.field().shown().plan().isEmpty()));
+        assertThat(pixelsOf(f, org.smas.sim.panel.PlanLayer.PASS)).isZero();
+    }
+
+    /** Pixels of the field view painted exactly in {@code c} (alpha blended over the grass: compared opaque). */
+    private static long pixelsOf(ReplayFrame f, java.awt.Color c) throws Exception {
+        BufferedImage img = onEdt(() -> {
+            JComponent field = f.field();
+            BufferedImage i = new BufferedImage(Math.max(1, field.getWidth()), Math.max(1, field.getHeight()),
+                    BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = i.createGraphics();
+            field.paint(g);
+            g.dispose();
+            return i;
+        });
+        // the colour over grass: blend as the layer does
+        java.awt.Color grass = FieldView.GRASS;
+        double a = c.getAlpha() / 255.0;
+        int r = (int) Math.round(c.getRed() * a + grass.getRed() * (1 - a));
+        int gg = (int) Math.round(c.getGreen() * a + grass.getGreen() * (1 - a));
+        int b = (int) Math.round(c.getBlue() * a + grass.getBlue() * (1 - a));
+        long n = 0;
+        for (int y = 0; y < img.getHeight(); y++) {
+            for (int x = 0; x < img.getWidth(); x++) {
+                int p = img.getRGB(x, y);
+                if (Math.abs(((p >> 16) & 0xff) - r) <= 3 && Math.abs(((p >> 8) & 0xff) - gg) <= 3
+                        && Math.abs((p & 0xff) - b) <= 3) {
+                    n++;
+                }
+            }
+        }
+        return n;
+    }
+
     /** Seconds played on a clock label "m:ss.t / m:ss.t". */
     private static double played(String label) {
         String p = label.substring(0, label.indexOf(' '));

@@ -4,33 +4,19 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.io.StringReader;
-import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Set;
-import java.util.concurrent.CopyOnWriteArrayList;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.smas.protocol.CoachInstruction;
-import org.smas.protocol.GameState;
-import org.smas.protocol.InstructionCopy;
-import org.smas.protocol.PlayerInstruction;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.SupportSpot;
-import org.smas.protocol.TeamStrategy;
-import org.smas.protocol.VisionFrame;
-import org.smas.sim.EngineSettings;
-import org.smas.sim.MatchEngine;
-import org.smas.sim.MatchListener;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
-import org.smas.sim.net.FramePublisher;
 import org.smas.sim.plan.CoachPlan;
 import org.smas.sim.replay.RecordedMatch;
 import org.smas.sim.replay.ReplayVerifier;
 import org.smas.sim.team.TeamRoster;
+import org.smas.sim.testing.LogFixtures;
 
 /**
  * The coach's instruction copies on the record: a scripted coach answers every frame of an in-process match (as
@@ -38,68 +24,13 @@ import org.smas.sim.team.TeamRoster;
  * exactly the two decisions at their ticks, replays, and the viewer's model and the live snapshots show the plan.
  */
 class InstructionRecordTest {
-    private static final InetSocketAddress COACH = InetSocketAddress.createUnresolved("coach", 1);
-    private static final long ORDER = 100;
-    private static final long END = 200;
-
-    private static CoachInstruction decision(long tick, long frameTag) {
-        if (tick == ORDER) {
-            return new CoachInstruction(900, frameTag, new TeamStrategy(5, 7),
-                    List.of(new PlayerInstruction(9, 3, 7), new PlayerInstruction(7, 5, 9)),
-                    List.of(new SupportSpot(8, 0.4, -0.3)));
-        }
-        if (tick == END) {
-            return new CoachInstruction(901, frameTag, new TeamStrategy(0, 0),
-                    List.of(new PlayerInstruction(9, 6, 0), new PlayerInstruction(7, 2, 0)));
-        }
-        return new CoachInstruction(tick, frameTag, null, List.of()); // lockstep: nothing new
-    }
-
-    /** Plays 300 ticks with the scripted coach; returns the log and the live snapshots. */
-    private static List<WorldSnapshot> play(Path log) throws IOException {
-        EngineSettings settings = EngineSettings.inProcess(MatchSetup.of(5, 0.125, TeamKind.BASELINE, TeamKind.DMOD));
-        MatchSetup setup = settings.setup();
-        MatchEngine engine = new MatchEngine(settings, TeamRoster.of(setup, null));
-        ProtocolCodec codec = new ProtocolCodec();
-        engine.publishTo(new FramePublisher() {
-            @Override
-            public void publish(VisionFrame frame) {
-                if (frame.state() == GameState.RUNNING) {
-                    InstructionCopy copy = new InstructionCopy(decision(frame.tick(), frame.tag()));
-                    try {
-                        // through the codec, as the datagram would go
-                        engine.instructions().onMessage(codec.decode(codec.encode(copy)), COACH);
-                    } catch (Exception e) {
-                        throw new AssertionError(e);
-                    }
-                }
-            }
-
-            @Override
-            public Set<Integer> subscribedRobots() {
-                return Set.of();
-            }
-        });
-        List<WorldSnapshot> seen = new CopyOnWriteArrayList<>();
-        engine.addListener(new MatchListener() {
-            @Override
-            public void afterTick(WorldSnapshot s) {
-                seen.add(s);
-            }
-
-            @Override
-            public void onStateChange(GameState from, GameState to) {
-            }
-        });
-        engine.recordTo(MatchRecorder.open(log, codec, new LogHeader(setup, null, "test")));
-        engine.run();
-        return seen;
-    }
+    private static final long ORDER = LogFixtures.PASS_ORDERED;
+    private static final long END = LogFixtures.PASS_ENDED;
 
     @Test
     void theDecisionsAreRecordedAtTheirTicksAndReplayed(@TempDir Path dir) throws IOException {
         Path log = dir.resolve("match.log");
-        List<WorldSnapshot> live = play(log);
+        List<WorldSnapshot> live = LogFixtures.playCoached(log);
         String text = Files.readString(log);
         List<String> lines = text.lines().toList();
         List<String> copies = lines.stream().filter(l -> l.startsWith("CH 2;")).toList();
@@ -111,7 +42,7 @@ class InstructionRecordTest {
         assertThat(lines.get(at - 11)).startsWith("CH 1;TAG 100;");
         assertThat(lines.get(at + 1)).startsWith("CH 1;TAG 101;");
         // the same match twice: the same bytes
-        play(dir.resolve("again.log"));
+        LogFixtures.playCoached(dir.resolve("again.log"));
         assertThat(Files.readString(dir.resolve("again.log"))).isEqualTo(text);
 
         try (MatchLogReader reader = new MatchLogReader(new StringReader(text))) {

@@ -29,4 +29,18 @@ class PassTrackerTest {
                 .containsEntry("completed_by_other_teammate", 1L).containsEntry("intercepted", 1L)
                 .containsEntry("out_of_play", 1L).containsEntry("expired", 1L);
     }
+
+    @Test
+    void aPassNamesTheTickItWasPlannedAsWellAsKicked() {
+        PassTracker t = new PassTracker(200);
+        t.passStarted(9, 7, 130, 0.8, 112);
+        t.onStep(130, 9, 9, false);
+        t.onStep(150, 7, 0, false);
+        t.passStarted(8, 6, 300, 0.5); // no copy of the order: unknown
+        t.onStep(300, 8, 8, false);
+        t.onStep(320, 6, 0, false);
+        assertThat(t.passes()).extracting(PassTracker.Pass::plannedTick).containsExactly(112L, -1L);
+        assertThat(t.passes().get(0).toMap()).containsEntry("planned_tick", 112L).containsEntry("kick_tick", 130L);
+        assertThat(t.passes().get(1).toMap()).containsEntry("planned_tick", null);
+    }
 }
