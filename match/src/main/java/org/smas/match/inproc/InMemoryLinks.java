@@ -81,7 +81,7 @@ final class InMemoryLinks implements FramePublisher {
         VisionFrame received = (VisionFrame) carry(frame);
         CoachInstruction answer = coach.answer(received);
         CoachInstruction heard = answer == null ? null : (CoachInstruction) carry(answer);
-        if (answer != null) {
+        if (answer != null && answer.frameTag() >= 0) {
             copies.onMessage(carry(new InstructionCopy(answer)), COACH);
         }
         for (RobotDecider r : robots) {
