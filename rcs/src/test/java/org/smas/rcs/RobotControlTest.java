@@ -225,6 +225,8 @@ class RobotControlTest {
         startRcs(Duration.ofMillis(200));
         sendFrame(frame(1, false, GameState.ENDED));
         assertThat(rcs.finished().get(2, TimeUnit.SECONDS)).isZero();
+        // the last action's datagram may still be on its way when the RCS has finished
+        await().atMost(2, TimeUnit.SECONDS).until(() -> !actions.isEmpty());
         assertThat(actions).hasSize(1);
     }
 
