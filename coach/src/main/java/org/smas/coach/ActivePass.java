@@ -66,6 +66,13 @@ final class ActivePass {
         return !world.weControlBall();
     }
 
+    /** Forgets the pass and its cool-down (a new game). */
+    void reset() {
+        passer = -1;
+        receiver = -1;
+        quietUntil = Long.MIN_VALUE;
+    }
+
     void end(long n) {
         passer = -1;
         receiver = -1;

@@ -34,6 +34,10 @@ public final class DecisionCycle {
     private final AtomicInteger newcomers = new AtomicInteger();
     private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
     private volatile long frame;
+    /** Running frames of the current game: every frame-counted rule counts these. */
+    private long gameFrame;
+    /** Whether the current game has run: waiting after that sets a new game up. */
+    private boolean played;
     private volatile long swaps;
     private volatile long passesPlanned;
     private volatile long passesEnded;
@@ -74,9 +78,17 @@ public final class DecisionCycle {
         TeamStrategy team = null;
         GameState state = world.state();
         boolean running = state == null || state == GameState.RUNNING;
+        if (state == GameState.WAITING && played) {
+            newGame();
+        }
+        played |= running;
         // only running frames count: how many waiting frames arrive before the start depends on process timing,
         // and every frame-counted rule (refresh, pass time-out, cool-down) must not (lockstep is deterministic)
-        long n = running ? frame++ : frame;
+        long n = gameFrame;
+        if (running) {
+            gameFrame++;
+            frame++;
+        }
 
         GoalieSwap.Swap swap = null;
         if (running) {
@@ -166,6 +178,19 @@ public final class DecisionCycle {
         return pass.isActive()
                 ? new TeamStrategy(Strategy.TEAM_ASSIST, pass.receiver())
                 : new TeamStrategy(Strategy.TEAM_NONE, 0);
+    }
+
+    /**
+     * A game set up anew (a test series' next situation): nothing of the last game carries over. Roles, the pass,
+     * its cool-down and the refresh rhythm start as in a coach just started, and every player hears its role.
+     */
+    private void newGame() {
+        played = false;
+        gameFrame = 0;
+        pass.reset();
+        roles.reset();
+        refresh.reset();
+        newcomers.set((1 << ObjectIds.TEAM_SIZE) - 1);
     }
 
     /** The strategy a player is currently told: pass/catch during a pass, else its standing role. */

@@ -19,6 +19,11 @@ public final class RoleBook {
 
     public RoleBook(Side side) {
         this.firstId = ObjectIds.firstId(side);
+        reset();
+    }
+
+    /** Every player back to its initial role (id mod 5). */
+    public void reset() {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             role[s] = Strategy.initialRole(firstId + s);
             object[s] = 0;

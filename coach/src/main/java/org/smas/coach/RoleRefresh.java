@@ -29,6 +29,11 @@ public final class RoleRefresh {
         this.firstId = ObjectIds.firstId(side);
         this.period = period;
         this.first = first;
+        reset();
+    }
+
+    /** Forgets every player's history (a new game). */
+    public void reset() {
         java.util.Arrays.fill(lastInstructed, Long.MIN_VALUE / 2);
     }
 

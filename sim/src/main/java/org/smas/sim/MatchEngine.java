@@ -25,6 +25,8 @@ import org.smas.sim.net.ActionIntake;
 import org.smas.sim.net.FramePublisher;
 import org.smas.sim.net.FrameTimes;
 import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.series.SituationEnd;
+import org.smas.sim.series.SituationSeries;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.sim.stats.PassTracker;
 import org.smas.sim.world.Referee;
@@ -47,16 +49,19 @@ public final class MatchEngine implements AutoCloseable {
     private static final int SUBSCRIBER_REFRESH_TICKS = 20;
     /** Pass time limit (decided): a kicked pass must reach a robot within this many seconds. */
     private static final double PASS_LIMIT_SECONDS = 5;
+    /** Waiting frames that show a series' next arrangement before it runs (two: robots see it at rest). */
+    private static final int SETUP_FRAMES = 2;
 
     private final EngineSettings settings;
     private final MatchSetup setup;
     private final Roster roster;
-    private final Match match;
+    /** Replaced between the situations of a series, else the one match. */
+    private volatile Match match;
     private final int[] remoteIds;
     private final FrameTimes frameTimes = new FrameTimes();
     private final LatencyStats latency = new LatencyStats();
     private final ActionIntake intake;
-    private final PassTracker passes;
+    private volatile PassTracker passes;
     private final List<MatchListener> listeners = new CopyOnWriteArrayList<>();
     private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
     private final CountDownLatch ended = new CountDownLatch(1);
@@ -76,6 +81,7 @@ public final class MatchEngine implements AutoCloseable {
     private long overruns;
     private Set<Integer> subscribed = Set.of();
     private GameState announcedState;
+    private SituationSeries series;
 
     public MatchEngine(EngineSettings settings, Roster roster) {
         this.settings = settings;
@@ -92,7 +98,7 @@ public final class MatchEngine implements AutoCloseable {
         this.intake = new ActionIntake(setup::isRemote, settings.failsafeMillis(), System::nanoTime, frameTimes,
                 latency);
         this.intake.onAction(this::wake);
-        this.passes = new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
+        this.passes = newPassTracker();
         this.tickNanos = setup.tickMs() * 1_000_000L;
         this.snapshot = buildSnapshot(GameState.WAITING);
     }
@@ -106,7 +112,28 @@ public final class MatchEngine implements AutoCloseable {
 
     /** Records the match (optional). */
     public void recordTo(MatchRecorder recorder) {
+        if (series != null) {
+            throw new IllegalStateException("a series is not recorded: a match log holds one match");
+        }
         this.recorder = recorder;
+    }
+
+    /**
+     * Plays these arranged situations one after another instead of one match (before running; not with a
+     * recorder: a match log holds one match).
+     */
+    public void playSeries(SituationSeries s) {
+        if (matchThread != null || recorder != null) {
+            throw new IllegalStateException("a series is set before the engine runs, and is not recorded");
+        }
+        this.series = s;
+        this.match = s.next(setup, roster);
+        this.snapshot = buildSnapshot(GameState.WAITING);
+    }
+
+    /** The series being played, or {@code null} for a match. */
+    public SituationSeries series() {
+        return series;
     }
 
     /** The intake to bind to the action port. */
@@ -232,6 +259,13 @@ public final class MatchEngine implements AutoCloseable {
                     continue;
                 }
                 playTick();
+                if (series != null) {
+                    deadline = pace(deadline);
+                    if (situationOver()) {
+                        announced = false;
+                    }
+                    continue;
+                }
                 if (match.finished()) {
                     state.compareAndSet(GameState.RUNNING, GameState.ENDED);
                     continue;
@@ -305,6 +339,36 @@ public final class MatchEngine implements AutoCloseable {
             }
         }
         fireAfterTick(s);
+    }
+
+    /**
+     * Ends the series' current situation when it is over: sets the next one up and shows it in waiting frames,
+     * or ends the series after the last. Returns whether the situation ended.
+     */
+    private boolean situationOver() {
+        SituationEnd end = series.end(match, passes);
+        if (end == null) {
+            return false;
+        }
+        series.record(match, passes, end);
+        if (!series.hasNext()) {
+            state.compareAndSet(GameState.RUNNING, GameState.ENDED);
+            return true;
+        }
+        match = series.next(setup, roster);
+        passes = newPassTracker();
+        long deadline = System.nanoTime();
+        for (int i = 0; i < SETUP_FRAMES && state.get() == GameState.RUNNING; i++) {
+            broadcast(match.frame(), GameState.WAITING);
+            snapshot = buildSnapshot(GameState.WAITING);
+            fireAfterTick(snapshot);
+            deadline = pace(deadline);
+        }
+        return true;
+    }
+
+    private PassTracker newPassTracker() {
+        return new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
     }
 
     /** Waits for the next tick: the wall clock in real time, the remote robots' answers in lockstep. */

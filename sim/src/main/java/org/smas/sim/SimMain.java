@@ -6,6 +6,8 @@ import org.smas.auth.TeamSecret;
 import org.smas.protocol.Endpoint;
 import org.smas.sim.match.MatchSetup;
 import org.smas.sim.match.TeamKind;
+import org.smas.sim.series.SituationFile;
+import org.smas.sim.series.SituationSeries;
 import org.smas.transport.fault.FaultSpec;
 import org.smas.vision.VisionOptions;
 import picocli.CommandLine;
@@ -73,6 +75,12 @@ public final class SimMain implements Callable<Integer> {
     @Option(names = "--summary", paramLabel = "FILE", description = "write the JSON summary here at the end")
     Path summary;
 
+    @Option(names = "--scenarios", paramLabel = "FILE",
+            description = "play the arranged situations of FILE one after another instead of a match, each until "
+                    + "its pass ends, its kick window passes without one, or --minutes (JSON; see "
+                    + "docs/PASSES.md); the summary lists how each ended")
+    Path scenarios;
+
     @Option(names = "--failsafe-ms", defaultValue = "250",
             description = "a remote robot without actions for longer stops (default ${DEFAULT-VALUE})")
     long failsafeMs;
@@ -118,8 +126,10 @@ public final class SimMain implements Callable<Integer> {
     public Integer call() throws Exception {
         SimConfig config;
         NetworkSettings network;
+        SituationSeries series;
         try {
             config = config();
+            series = series();
             network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs,
                     TeamSecret.fromOptions(secret, secretFile));
         } catch (IllegalArgumentException e) {
@@ -144,6 +154,9 @@ public final class SimMain implements Callable<Integer> {
             // e.g. unreadable fuzzy rule files
             System.err.println("smas sim: cannot set up the match: " + e.getMessage());
             return 2;
+        }
+        if (series != null) {
+            sim.engine().playSeries(series);
         }
         Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));
         if (window != null) {
@@ -172,11 +185,28 @@ public final class SimMain implements Callable<Integer> {
         } catch (CommandLine.ParameterException e) {
             throw new IllegalArgumentException("sim: " + e.getMessage(), e);
         }
-        return new Parsed(m.config(), new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs));
+        return new Parsed(m.config(), new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
+                m.series());
     }
 
-    /** What {@link #configOf} read. */
-    public record Parsed(SimConfig config, NetworkSettings network) {
+    /**
+     * What {@link #configOf} read.
+     *
+     * @param series the situations to play instead of a match ({@code --scenarios}), or {@code null}
+     */
+    public record Parsed(SimConfig config, NetworkSettings network, SituationSeries series) {
+    }
+
+    /** The series of {@code --scenarios}, read and checked, or {@code null} without one. */
+    private SituationSeries series() {
+        if (scenarios == null) {
+            return null;
+        }
+        if (record != null) {
+            throw new IllegalArgumentException("--scenarios cannot be recorded (--record): a match log holds one "
+                    + "match");
+        }
+        return new SituationSeries(SituationFile.read(scenarios, seed));
     }
 
     SimConfig config() {

@@ -115,11 +115,14 @@ public final class InProcessMatch {
             }
             Files.createDirectories(config.logDir());
             MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-            SimConfig simConfig = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")))
-                    .config();
+            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+            SimConfig simConfig = sim.config();
             EngineSettings settings = simConfig.engineSettings();
             MatchEngine engine = new MatchEngine(settings,
                     roster.apply(TeamRoster.of(settings.setup(), simConfig.fclDir())));
+            if (sim.series() != null) {
+                engine.playSeries(sim.series());
+            }
             Team team = config.remoteWest() ? Team.coached(config, commands) : null;
             if (team != null) {
                 team.links.connectSimulator(engine.intake());

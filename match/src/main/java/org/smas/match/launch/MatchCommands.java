@@ -67,6 +67,9 @@ public final class MatchCommands {
         if (config.fclDir() != null) {
             add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
         }
+        if (config.situations() != null) {
+            add(cmd, "--scenarios", config.situations().toAbsolutePath().toString());
+        }
         addFaults(cmd);
         return cmd;
     }

@@ -21,12 +21,14 @@ import java.util.function.Consumer;
  * @param faultsSeed   seed of the injected faults (each process derives its own stream from it)
  * @param coachArgs    extra options for the coach, as on {@code smas coach}'s command line (e.g.
  *                     {@code --pass-policy design}); checked before anything starts
+ * @param situations   the simulator plays these arranged situations one after another instead of a match
+ *                     ({@code smas sim --scenarios FILE}; each lasts at most {@code minutes}); null = a match
  */
 public record MatchConfig(long seed, double minutes, String clock, String mode, String west, String opponent,
                           Path record, Path summary, int basePort, Path logDir, boolean headless, boolean echo,
                           List<String> javaOpts, List<String> rcsJavaOpts, Duration matchTimeout,
                           Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir,
-                          String faults, long faultsSeed, List<String> coachArgs) {
+                          String faults, long faultsSeed, List<String> coachArgs, Path situations) {
 
     public static final int ROBOTS = 5;
     /** The teams a side can field. */
@@ -164,6 +166,7 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         public String faults;
         public long faultsSeed = 1;
         public List<String> coachArgs = List.of();
+        public Path situations;
         private boolean timeoutSet;
 
         public Builder() {
@@ -193,6 +196,7 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
             faults = c.faults;
             faultsSeed = c.faultsSeed;
             coachArgs = c.coachArgs;
+            situations = c.situations;
         }
 
         /** No time-out at all (a match watched in the control panel). */
@@ -206,7 +210,7 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
             Duration t = matchTimeout != null || timeoutSet ? matchTimeout : defaultTimeout(clock, minutes);
             return new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir,
                     headless, echo, javaOpts, rcsJavaOpts, t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir,
-                    faults, faultsSeed, coachArgs);
+                    faults, faultsSeed, coachArgs, situations);
         }
     }
 }

@@ -7,11 +7,13 @@ import org.smas.geom.Field;
 
 /**
  * One seeded ball-passing test (the design's experiment): our carrier stands behind the ball facing the
- * receiver, the receiver waits {@code length} away ahead of the ball, and one to three DMod-style opponents
- * stand at random distances from the lane between them. Everyone else is parked out of play, frozen.
+ * receiver, the receiver waits {@code length} away ahead of the ball, one to three DMod-style opponents stand
+ * at random distances from the lane between them, and their goalie keeps its goal as in a match. Everyone else
+ * is parked out of play, frozen.
  *
- * @param opponents    x, y of each active opponent
- * @param laneDistance distance from the lane (ball to receiver segment) of the nearest active opponent
+ * @param opponents    x, y of each active field opponent (their goalie is not among them)
+ * @param laneDistance distance from the lane (ball to receiver segment) of the nearest active opponent, their
+ *                     goalie included
  */
 public record PassScenario(int number, long seed, double ballX, double ballY, double bearing, double length,
                            List<double[]> opponents, double laneDistance) {
@@ -20,6 +22,9 @@ public record PassScenario(int number, long seed, double ballX, double ballY, do
     static final double MAX_LENGTH = 0.9;
     /** Centre distance the carrier stands behind the ball. */
     static final double CARRIER_BEHIND = 1.6 * Field.ROBOT_RADIUS;
+    /** Where their goalie stands: its kick-off place in its goal. */
+    static final double GOALIE_X = 1.2;
+    static final double GOALIE_Y = 0;
 
     public PassScenario {
         opponents = List.copyOf(opponents);
@@ -39,7 +44,7 @@ public record PassScenario(int number, long seed, double ballX, double ballY, do
             }
             int k = 1 + rng.nextInt(3);
             List<double[]> opp = new ArrayList<>();
-            double nearest = Double.POSITIVE_INFINITY;
+            double nearest = segmentDistance(GOALIE_X, GOALIE_Y, bx, by, rx, ry);
             for (int i = 0; i < k; i++) {
                 double f = 0.15 + 0.95 * rng.nextDouble();
                 double off = (0.12 + 0.6 * rng.nextDouble()) * (rng.nextBoolean() ? 1 : -1);

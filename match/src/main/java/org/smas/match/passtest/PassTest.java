@@ -1,62 +1,71 @@
 package org.smas.match.passtest;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
 import java.util.List;
-import java.util.Set;
+import org.smas.match.MatchEngineKind;
 import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchResult;
-import org.smas.sim.MatchListener;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RelayedPilot;
-import org.smas.sim.match.Roster;
-import org.smas.sim.stats.PassTracker;
-import org.smas.sim.world.World;
+import org.smas.sim.series.SituationFile;
 
 /**
- * Plays one {@link PassScenario} through the real coach and RCS code (the in-process engine) until the pass
- * ends, as judged by the simulator's {@link PassTracker}, or until the carrier has had its chance.
+ * Plays {@link PassScenario}s through the real coach and RCS code on either engine: the simulator plays them as
+ * one series of arranged situations ({@code smas sim --scenarios}), each until its pass ends, as judged by the
+ * simulator's pass tracker, or until the carrier has had its chance. Both engines run the same words, so they
+ * play the same series.
  */
-public final class PassTest {
-    /** Our carrier: the ball driver. */
-    static final int CARRIER = 8;
-    /** Our receiver: the center. */
-    static final int RECEIVER = 9;
-    /** Time the coach and carrier get to make the pass before the scenario counts as not kicked. */
-    static final double KICK_WITHIN_S = 6;
-    private static final double[][] PARKED_OURS = {{-1.3, 0}, {-1.15, -0.5}, {-1.15, 0.5}};
-    private static final int[] PARKED_OUR_IDS = {10, 6, 7};
-    private static final double[][] PARKED_THEIRS = {{-1.0, -0.65}, {-1.0, 0.65}, {-0.85, -0.3}, {-0.85, 0.3}};
+final class PassTest {
+    /** The longest one scenario may last (the kick window plus a pass's 5 s limit fit well inside). */
+    static final double SCENARIO_MINUTES = 0.25;
+    /** Hang guard of the processes engine: a lockstep scenario takes well under a second of wall time. */
+    private static final Duration TIMEOUT_PER_SCENARIO = Duration.ofSeconds(10);
+    private static final double TICK_S = 0.025;
+
+    /** What one series gave: one record per scenario, the coach's count of planned passes, the wall time. */
+    record Run(List<ObjectNode> records, long planned, double wallSeconds) {
+    }
 
     private PassTest() {
     }
 
-    /** Plays the scenario with the coach options given; returns its record. */
-    public static ObjectNode play(PassScenario sc, List<String> coachArgs, Path workDir)
-            throws MatchFailure, IOException {
-        MatchConfig config = MatchConfig.lockstep(sc.seed() * 100_000 + sc.number(), 0.25, workDir)
-                .with(b -> b.coachArgs = coachArgs);
-        Set<Integer> active = activeIds(sc);
-        InProcessMatch.Session session = InProcessMatch.Session.open(config, base -> frozenExcept(base, active));
-        session.engine().match().arrange(w -> place(w, sc));
-        long kickLimit = Math.round(KICK_WITHIN_S * 1000 / 25); // ticks of 25 ms
-        MatchListener endOfPass = s -> {
-            PassTracker t = session.engine().passes();
-            if (!t.passes().isEmpty() || (!t.open() && s.tick() >= kickLimit)) {
-                session.engine().end();
-            }
-        };
-        session.engine().addListener(endOfPass);
-        session.run();
-        MatchResult r = session.result();
-        return record(sc, r.summary(), session.engine().passes().passes());
+    /** Plays the scenarios in order on {@code engine} with the coach options given. */
+    static Run play(List<PassScenario> scenarios, MatchEngineKind engine, List<String> coachArgs, Path workDir)
+            throws MatchFailure, IOException, InterruptedException {
+        Files.createDirectories(workDir);
+        Path file = workDir.resolve("situations.json");
+        Files.writeString(file, SituationFile.write(scenarios.stream().map(PassArrangement::of).toList()));
+        long seed = scenarios.get(0).seed();
+        MatchConfig config = MatchConfig.lockstep(seed, SCENARIO_MINUTES, workDir.resolve(engine.label()))
+                .with(b -> {
+                    b.coachArgs = coachArgs;
+                    b.situations = file;
+                    b.matchTimeout = Duration.ofSeconds(90).plus(TIMEOUT_PER_SCENARIO.multipliedBy(scenarios.size()));
+                });
+        // the words the processes would get, checked before anything starts (both engines run the same)
+        InProcessMatch.check(config);
+        MatchResult r = engine.runner().play(config);
+        JsonNode played = r.summary().path("sim").path("situations");
+        if (played.size() != scenarios.size()) {
+            throw new MatchFailure("sim", "the simulator played " + played.size() + " of " + scenarios.size()
+                    + " scenarios");
+        }
+        List<ObjectNode> records = new ArrayList<>();
+        for (int i = 0; i < scenarios.size(); i++) {
+            records.add(record(scenarios.get(i), played.get(i)));
+        }
+        return new Run(records, r.summary().path("passes").path("planned").asLong(), r.wallSeconds());
     }
 
-    private static ObjectNode record(PassScenario sc, ObjectNode summary, List<PassTracker.Pass> passes) {
+    /** The scenario and how it went: the first pass the tracker closed, else why the situation ended. */
+    static ObjectNode record(PassScenario sc, JsonNode played) {
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("scenario", sc.number());
         n.put("ball_x", round(sc.ballX()));
@@ -65,65 +74,21 @@ public final class PassTest {
         n.put("bearing_deg", round(Math.toDegrees(sc.bearing())));
         n.put("opponents", sc.opponents().size());
         n.put("lane_distance", round(sc.laneDistance()));
-        n.put("planned", summary.path("coach").path("passes_planned").asLong() > 0);
-        boolean kicked = !passes.isEmpty();
+        n.put("ticks", played.path("ticks").asLong());
+        JsonNode pass = played.path("passes").path(0);
+        boolean kicked = !pass.isMissingNode();
         n.put("kicked", kicked);
         if (kicked) {
-            PassTracker.Pass p = passes.get(0);
-            n.put("outcome", p.outcome().name().toLowerCase(java.util.Locale.ROOT));
-            n.put("touched_by", p.touchedBy());
-            n.put("kick_s", round(p.kickTick() / 40.0));
-            n.put("travel_s", round((p.endTick() - p.kickTick()) / 40.0));
+            n.put("outcome", pass.path("outcome").asText());
+            int by = pass.path("touched_by").asInt();
+            n.put("touched_by", by);
+            n.put("kick_s", round(pass.path("kick_tick").asLong() * TICK_S));
+            n.put("travel_s", round((pass.path("end_tick").asLong() - pass.path("kick_tick").asLong()) * TICK_S));
         } else {
-            n.put("outcome", n.get("planned").asBoolean() ? "planned_not_kicked" : "not_planned");
+            // no pass: the carrier's kick window passed, or (should it ever happen) the scenario's time limit
+            n.put("outcome", played.path("end").asText().equals("time_limit") ? "time_limit" : "not_kicked");
         }
         return n;
-    }
-
-    private static Set<Integer> activeIds(PassScenario sc) {
-        java.util.Set<Integer> ids = new java.util.HashSet<>(Set.of(CARRIER, RECEIVER));
-        for (int i = 0; i < sc.opponents().size(); i++) {
-            ids.add(11 + i);
-        }
-        return ids;
-    }
-
-    /** Parked robots stand still: they keep the stop command the arrangement gave them. */
-    private static Roster frozenExcept(Roster base, Set<Integer> active) {
-        Pilot parked = frame -> null;
-        return new Roster() {
-            @Override
-            public Pilot apply(int id) {
-                Pilot own = base.apply(id); // a remote robot's relay exists only once its pilot is made
-                return active.contains(id) ? own : parked;
-            }
-
-            @Override
-            public RelayedPilot relayed(int id) {
-                return base.relayed(id);
-            }
-        };
-    }
-
-    private static void place(World w, PassScenario sc) {
-        w.placeBall(sc.ballX(), sc.ballY());
-        w.placeRobot(World.indexOf(CARRIER), sc.carrierX(), sc.carrierY(), sc.bearing());
-        w.placeRobot(World.indexOf(RECEIVER), sc.receiverX(), sc.receiverY(), sc.bearing() + Math.PI);
-        for (int i = 0; i < PARKED_OUR_IDS.length; i++) {
-            w.placeRobot(World.indexOf(PARKED_OUR_IDS[i]), PARKED_OURS[i][0], PARKED_OURS[i][1], 0);
-        }
-        int parked = 0;
-        for (int i = 0; i < 5; i++) {
-            int id = 11 + i;
-            if (i < sc.opponents().size()) {
-                double[] o = sc.opponents().get(i);
-                w.placeRobot(World.indexOf(id), o[0], o[1], Math.atan2(sc.ballY() - o[1], sc.ballX() - o[0]));
-            } else {
-                double[] p = PARKED_THEIRS[parked++];
-                w.placeRobot(World.indexOf(id), p[0], p[1], Math.PI);
-            }
-        }
-        w.setBallVelocity(0, 0);
     }
 
     private static double round(double v) {

@@ -36,7 +36,23 @@ final class Orders {
     Orders(int myId) {
         this.myId = myId;
         this.side = ObjectIds.sideOf(myId);
-        this.role = Strategy.initialRole(myId);
+        newGame();
+    }
+
+    /**
+     * A game set up anew: the initial role and no orders, as a robot just started has. (The coach starts its
+     * game over too; a pass made in the last game must not block the same pass in this one.)
+     */
+    void newGame() {
+        role = Strategy.initialRole(myId);
+        passTo = 0;
+        passFrames = 0;
+        catchFrom = 0;
+        catchFrames = 0;
+        assistOf = 0;
+        assistFrames = 0;
+        madePassTo = 0;
+        caughtFrom = 0;
     }
 
     /** What an instruction started. */

@@ -35,6 +35,8 @@ public final class PlayerBrain {
     private final Assist assist;
 
     private double lastHeading;
+    /** Whether the current game has run: waiting after that sets a new game up. */
+    private boolean played;
     /** The receiver when this frame's command kicks on a pass order, else 0. */
     private int passKickTo;
     private long passOrders;
@@ -98,8 +100,14 @@ public final class PlayerBrain {
         lastHeading = view.toFieldHeading(view.heading());
         GameState state = frame.state();
         if (state != null && state != GameState.RUNNING) {
+            if (state == GameState.WAITING && played) {
+                // waiting after the game ran: a new one is set up (a test series' next situation)
+                played = false;
+                orders.newGame();
+            }
             return Command.stop(lastHeading);
         }
+        played = true;
         if (style.followsCoach()) {
             playCoached();
         } else {

@@ -69,6 +69,10 @@ public final class MatchSummary {
             passList.add(p.toMap());
         }
         m.put("pass_list", passList);
+        if (engine.series() != null) {
+            // a series: score, ticks and passes above are its last situation's; each one's outcome is here
+            m.put("situations", engine.series().results());
+        }
         double wall = engine.wallNanos() / 1e9;
         m.put("wall_seconds", wall);
         m.put("ticks_per_second", wall > 0 ? match.tick() / wall : 0.0);
