@@ -149,4 +149,28 @@ class DecisionCycleTest {
         assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
+
+    @Test
+    void aGameThatGoesBackToWaitingStartsOverWithoutThePassItsCoolDownOrAnySwap() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().passCooldownFrames(50).hysteresisRadii(0)
+                .swapRule(GoalieSwap.Rule.DESIGN).build());
+        assertThat(cycle.onFrame(passSituation().tag(1), ALL).pass()).isNotNull();
+        // while the pass is on, 8 comes nearer our goal than goalie 10 and takes the goal over
+        for (int t = 2; t < 20; t++) {
+            cycle.onFrame(Frames.frame().ball(0, 0).robot(6, -0.05, 0).robot(7, 0.6, 0.3).robot(8, -1.35, 0)
+                    .robot(10, -0.2, 0.6).robot(11, -1.0, 0.6).tag(t), ALL);
+        }
+        assertThat(cycle.roles().goalie()).isEqualTo(8);
+
+        // the next game is set up: every player hears its initial role, no pass, no assist
+        Decision setUp = cycle.onFrame(passSituation().state(GameState.WAITING).tag(20), ALL);
+        assertThat(setUp.players()).containsExactly(
+                new PlayerInstruction(6, Strategy.BACKUP, 0), new PlayerInstruction(7, Strategy.OFFSIDE, 0),
+                new PlayerInstruction(8, Strategy.DRIVE_BALL, 0), new PlayerInstruction(9, Strategy.CENTER, 0),
+                new PlayerInstruction(10, Strategy.GOALIE, 0));
+        assertThat(setUp.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
+        assertThat(cycle.roles().goalie()).isEqualTo(10);
+        // its first running frame plans the pass at once: no cool-down carried over
+        assertThat(cycle.onFrame(passSituation().tag(21), ALL).pass()).isEqualTo(new PassPlanner.PassPlan(6, 7));
+    }
 }

@@ -22,7 +22,7 @@ import org.smas.sim.series.SituationFile;
  * simulator's pass tracker, or until the carrier has had its chance. Both engines run the same words, so they
  * play the same series.
  */
-final class PassTest {
+public final class PassTest {
     /** The longest one scenario may last (the kick window plus a pass's 5 s limit fit well inside). */
     static final double SCENARIO_MINUTES = 0.25;
     /** Hang guard of the processes engine: a lockstep scenario takes well under a second of wall time. */
@@ -30,14 +30,14 @@ final class PassTest {
     private static final double TICK_S = 0.025;
 
     /** What one series gave: one record per scenario, the coach's count of planned passes, the wall time. */
-    record Run(List<ObjectNode> records, long planned, double wallSeconds) {
+    public record Run(List<ObjectNode> records, long planned, double wallSeconds) {
     }
 
     private PassTest() {
     }
 
     /** Plays the scenarios in order on {@code engine} with the coach options given. */
-    static Run play(List<PassScenario> scenarios, MatchEngineKind engine, List<String> coachArgs, Path workDir)
+    public static Run play(List<PassScenario> scenarios, MatchEngineKind engine, List<String> coachArgs, Path workDir)
             throws MatchFailure, IOException, InterruptedException {
         Files.createDirectories(workDir);
         Path file = workDir.resolve("situations.json");

@@ -120,6 +120,30 @@ class PlayerBrainTest {
     }
 
     @Test
+    void aGameSetUpAnewEndsEveryOrderAndThePassMadeInTheLastGameBlocksNothing() {
+        PlayerBrain passer = brain(9, TeamStyle.SMAS);
+        passer.instruct(Instructions.player(9, Strategy.GOALIE, 0));
+        passer.instruct(Instructions.pass(9, 7));
+        passer.instruct(Instructions.team(Strategy.TEAM_ASSIST, 8));
+        Situation far = Situation.of().ball(0.5, 0.5).robot(9, -0.6, -0.4, 0).robot(7, 1.0, 0, Math.PI);
+        // the pass order runs out unmade: the same pass would now be taken for the one already made
+        for (int tick = 1; tick <= 61; tick++) {
+            passer.decide(far.tick(tick).frame());
+        }
+        passer.instruct(Instructions.pass(9, 7));
+        assertThat(passer.currentRole()).isEqualTo(Strategy.GOALIE);
+
+        VisionFrame f = far.tick(62).frame();
+        passer.decide(new VisionFrame(f.tag(), 0, 0, f.objects(), f.tick(), -1, GameState.WAITING, false));
+        assertThat(passer.currentRole()).isEqualTo(Strategy.CENTER);
+        assertThat(passer.assisting()).isZero();
+        long orders = passer.passOrders();
+        passer.instruct(Instructions.pass(9, 7));
+        assertThat(passer.currentRole()).isEqualTo(Strategy.PASS);
+        assertThat(passer.passOrders()).isEqualTo(orders + 1);
+    }
+
+    @Test
     void assistIsTeamWideButNotForTheReceiverNorTheGoalie() {
         PlayerBrain helper = brain(8, TeamStyle.SMAS);
         PlayerBrain receiver = brain(7, TeamStyle.SMAS);
