@@ -29,6 +29,8 @@ import org.smas.sim.net.InstructionIntake;
 import org.smas.sim.plan.CoachPlan;
 import org.smas.sim.plan.PlanTracker;
 import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.series.SituationEnd;
+import org.smas.sim.series.SituationSeries;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.sim.stats.PassTracker;
 import org.smas.sim.world.Referee;
@@ -51,16 +53,19 @@ public final class MatchEngine implements AutoCloseable {
     private static final int SUBSCRIBER_REFRESH_TICKS = 20;
     /** Pass time limit (decided): a kicked pass must reach a robot within this many seconds. */
     private static final double PASS_LIMIT_SECONDS = 5;
+    /** Waiting frames that show a series' next arrangement before it runs (two: robots see it at rest). */
+    private static final int SETUP_FRAMES = 2;
 
     private final EngineSettings settings;
     private final MatchSetup setup;
     private final Roster roster;
-    private final Match match;
+    /** Replaced between the situations of a series, else the one match. */
+    private volatile Match match;
     private final int[] remoteIds;
     private final FrameTimes frameTimes = new FrameTimes();
     private final LatencyStats latency = new LatencyStats();
     private final ActionIntake intake;
-    private final PassTracker passes;
+    private volatile PassTracker passes;
     private final InstructionIntake instructions;
     private final PlanTracker plan = new PlanTracker();
     /** The copies that go on the record with the tick being played (match thread). */
@@ -84,6 +89,7 @@ public final class MatchEngine implements AutoCloseable {
     private long overruns;
     private Set<Integer> subscribed = Set.of();
     private GameState announcedState;
+    private SituationSeries series;
 
     public MatchEngine(EngineSettings settings, Roster roster) {
         this.settings = settings;
@@ -102,7 +108,7 @@ public final class MatchEngine implements AutoCloseable {
         this.intake.onAction(this::wake);
         this.instructions = new InstructionIntake(frameTimes);
         this.instructions.onCopy(this::wake);
-        this.passes = new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
+        this.passes = newPassTracker();
         this.tickNanos = setup.tickMs() * 1_000_000L;
         this.snapshot = buildSnapshot(GameState.WAITING);
     }
@@ -116,7 +122,28 @@ public final class MatchEngine implements AutoCloseable {
 
     /** Records the match (optional). */
     public void recordTo(MatchRecorder recorder) {
+        if (series != null) {
+            throw new IllegalStateException("a series is not recorded: a match log holds one match");
+        }
         this.recorder = recorder;
+    }
+
+    /**
+     * Plays these arranged situations one after another instead of one match (before running; not with a
+     * recorder: a match log holds one match).
+     */
+    public void playSeries(SituationSeries s) {
+        if (matchThread != null || recorder != null) {
+            throw new IllegalStateException("a series is set before the engine runs, and is not recorded");
+        }
+        this.series = s;
+        this.match = s.next(setup, roster);
+        this.snapshot = buildSnapshot(GameState.WAITING);
+    }
+
+    /** The series being played, or {@code null} for a match. */
+    public SituationSeries series() {
+        return series;
     }
 
     /** The intake to bind to the action port. */
@@ -248,6 +275,13 @@ public final class MatchEngine implements AutoCloseable {
                     continue;
                 }
                 playTick();
+                if (series != null) {
+                    deadline = pace(deadline);
+                    if (situationOver()) {
+                        announced = false;
+                    }
+                    continue;
+                }
                 if (match.finished()) {
                     state.compareAndSet(GameState.RUNNING, GameState.ENDED);
                     continue;
@@ -341,6 +375,36 @@ public final class MatchEngine implements AutoCloseable {
                 recordedCopies.add(new CoachInstruction(tick, frameTick, c.team(), c.players(), c.spots()));
             }
         });
+    }
+
+    /**
+     * Ends the series' current situation when it is over: sets the next one up and shows it in waiting frames,
+     * or ends the series after the last. Returns whether the situation ended.
+     */
+    private boolean situationOver() {
+        SituationEnd end = series.end(match, passes);
+        if (end == null) {
+            return false;
+        }
+        series.record(match, passes, end);
+        if (!series.hasNext()) {
+            state.compareAndSet(GameState.RUNNING, GameState.ENDED);
+            return true;
+        }
+        match = series.next(setup, roster);
+        passes = newPassTracker();
+        long deadline = System.nanoTime();
+        for (int i = 0; i < SETUP_FRAMES && state.get() == GameState.RUNNING; i++) {
+            broadcast(match.frame(), GameState.WAITING);
+            snapshot = buildSnapshot(GameState.WAITING);
+            fireAfterTick(snapshot);
+            deadline = pace(deadline);
+        }
+        return true;
+    }
+
+    private PassTracker newPassTracker() {
+        return new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
     }
 
     /** Waits for the next tick: the wall clock in real time, the remote robots' answers in lockstep. */
