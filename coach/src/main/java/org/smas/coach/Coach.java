@@ -119,7 +119,7 @@ public final class Coach implements AutoCloseable {
         }
         if (!config.faults().isNone()) {
             instructionFaults = new FaultInjector(config.faults(), FaultSpec.streamSeed(config.faultsSeed(),
-                    "instructions"), housekeeping);
+                    FaultSpec.INSTRUCTIONS_STREAM), housekeeping);
             broadcaster.injectFaults(instructionFaults);
             LOG.info("injecting faults {} (seed {}) into instructions", config.faults(), config.faultsSeed());
         } else {

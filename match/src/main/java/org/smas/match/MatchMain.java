@@ -32,7 +32,12 @@ import java.util.stream.Stream;
                 + "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops "
                 + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary.",
                 "In lockstep the match does not depend on timing: the waits for answers default to 20 s and the "
-                + "simulator's failsafe to 60 s, so only a hung process ends one early."},
+                + "simulator's failsafe to 60 s, so only a hung process ends one early.",
+                "Under --faults in lockstep a tick whose frame, instruction or action was lost waits for the "
+                + "missing answer (processes: --lockstep-timeout-ms of wall time each, so give a short one; "
+                + "inproc: not at all) and the robot keeps its previous command. --engine inproc injects loss and "
+                + "dup only, reproducibly (the same --seed and --faults-seed give the same log); the processes "
+                + "draw the fates in arrival order, so their matches under faults differ from run to run."},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:the match was played to its end", "1:a process failed or the match timed out",
                 "2:bad command line"})
@@ -106,7 +111,8 @@ public final class MatchMain implements Callable<Integer> {
     Path fclDir;
 
     @Option(names = "--faults", paramLabel = "SPEC", description = "inject network faults into vision frames, "
-            + "robot actions and coach instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,reorder=0.01")
+            + "robot actions and coach instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,reorder=0.01 "
+            + "(--engine inproc: loss and dup only)")
     String faults;
 
     @Option(names = "--faults-seed", paramLabel = "N", description = "seed of the injected faults (default ${DEFAULT-VALUE})")
@@ -114,7 +120,7 @@ public final class MatchMain implements Callable<Integer> {
 
     @Option(names = "--engine", paramLabel = "processes|inproc", converter = MatchEngineKind.Converter.class,
             description = "processes: the simulator, the coach and five RCS JVMs over UDP/TCP; inproc: the same "
-                    + "code in this JVM, linked in memory through the protocol codec (lockstep only; no panel) "
+                    + "code in this JVM, linked in memory through the protocol codec (lockstep only; no panel; faults: loss and dup) "
                     + "(default ${DEFAULT-VALUE})")
     MatchEngineKind engine = MatchEngineKind.PROCESSES;
 

@@ -9,7 +9,8 @@ import org.smas.sim.match.MatchSetup;
  * @param setup              the match
  * @param clock              tick pacing
  * @param failsafeMillis     a remote robot whose actions stop for longer stops moving
- * @param lockstepTimeoutMs  lockstep: longest wait for the remote robots' answers to a frame
+ * @param lockstepTimeoutMs  lockstep: longest wait for the remote robots' answers to a frame; 0 = no wait, for
+ *                           links that deliver every answer before the frame's publish returns (or never)
  * @param autoStart          start by itself once {@code startWhen} remote robots have subscribed to vision
  * @param startWhen          remote robots that must have subscribed before an automatic start
  * @param fclDir             fuzzy rule directory of the built-in teams, or {@code null} for the bundled rules
@@ -24,8 +25,8 @@ public record EngineSettings(MatchSetup setup, ClockMode clock, long failsafeMil
         if (failsafeMillis <= 0) {
             throw new IllegalArgumentException("failsafe time must be positive, got " + failsafeMillis + " ms");
         }
-        if (lockstepTimeoutMs <= 0) {
-            throw new IllegalArgumentException("lockstep timeout must be positive, got " + lockstepTimeoutMs + " ms");
+        if (lockstepTimeoutMs < 0) {
+            throw new IllegalArgumentException("lockstep timeout must be 0 or more, got " + lockstepTimeoutMs + " ms");
         }
         if (startWhen < 0) {
             throw new IllegalArgumentException("start-when must be >= 0, got " + startWhen);
@@ -33,6 +34,14 @@ public record EngineSettings(MatchSetup setup, ClockMode clock, long failsafeMil
         if (setup.lockstep() != (clock == ClockMode.LOCKSTEP)) {
             throw new IllegalArgumentException("match setup and clock disagree on lockstep");
         }
+    }
+
+    /**
+     * These settings without the lockstep wait: a missing answer is missing for good (it was lost), so the
+     * tick steps on at once with the robot's previous command, as the wait's end would.
+     */
+    public EngineSettings withoutLockstepWait() {
+        return new EngineSettings(setup, clock, failsafeMillis, 0, autoStart, startWhen, fclDir);
     }
 
     /** A headless in-process match that starts at once and runs as fast as it can. */

@@ -88,12 +88,12 @@ public final class Simulator implements AutoCloseable {
             actions = UdpTransport.bind(config.bind(), config.actionPort(),
                     (m, sender) -> actionTarget.get().onMessage(m, sender));
             if (!faults.isNone()) {
-                actionFaults = new FaultInjector(faults, FaultSpec.streamSeed(network.faultsSeed(), "actions"),
-                        actions.executor());
+                actionFaults = new FaultInjector(faults,
+                        FaultSpec.streamSeed(network.faultsSeed(), FaultSpec.ACTIONS_STREAM), actions.executor());
                 actionTarget.set(new FaultyMessageHandler(intake, actionFaults));
                 // frames leave from the vision socket: subscribers take frames only from the vision endpoint
                 faultyPublisher = new FaultyVisionPublisher(vision, FaultyUdpSender.over(vision.transport(), faults,
-                        FaultSpec.streamSeed(network.faultsSeed(), "vision")));
+                        FaultSpec.streamSeed(network.faultsSeed(), FaultSpec.VISION_STREAM)));
                 LOG.info("injecting faults {} (seed {}) into vision frames and robot actions", faults,
                         network.faultsSeed());
             }

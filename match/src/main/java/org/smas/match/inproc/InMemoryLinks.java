@@ -22,6 +22,9 @@ import org.smas.sim.net.FramePublisher;
  * a frame reaches the coach, the coach's answer and the frame reach every robot, and every robot's action
  * reaches the simulator's {@link ActionIntake} before {@link #publish} returns. So the lockstep simulator
  * never waits, and the match is the one the seven processes play.
+ *
+ * <p>Under injected faults ({@link LinkFaults}) each delivery arrives zero, one or two times: each frame to
+ * each receiver (the coach first, then the robots), each instruction to each robot, each action.
  */
 final class InMemoryLinks implements FramePublisher {
     /** The coach's side: its answer to a frame, or null (a {@code FrameDecider}). */
@@ -35,6 +38,7 @@ final class InMemoryLinks implements FramePublisher {
     private final List<RobotDecider> robots = new ArrayList<>();
     private final Set<Integer> subscribed = new LinkedHashSet<>();
     private ActionIntake simulator;
+    private LinkFaults faults = LinkFaults.none();
     private long messages;
     private long instructionsSent;
 
@@ -47,6 +51,11 @@ final class InMemoryLinks implements FramePublisher {
         this.simulator = intake;
     }
 
+    /** Deliveries lose and duplicate as {@code f} decides from now on. */
+    void injectFaults(LinkFaults f) {
+        this.faults = f;
+    }
+
     /** A robot that has its permit and subscribed to vision. */
     void addRobot(RobotDecider robot) {
         robots.add(robot);
@@ -57,7 +66,7 @@ final class InMemoryLinks implements FramePublisher {
     RobotDecider.ActionSink actionsFrom(InetSocketAddress from) {
         return action -> {
             Message m = carry(action);
-            if (simulator != null) {
+            for (int n = faults.actionCopies(); n > 0 && simulator != null; n--) {
                 simulator.onMessage(m, from);
             }
         };
@@ -67,13 +76,21 @@ final class InMemoryLinks implements FramePublisher {
     public void publish(VisionFrame frame) {
         // one datagram, read once: the decoded records are immutable, so every receiver can share them
         VisionFrame received = (VisionFrame) carry(frame);
-        CoachInstruction answer = coach.answer(received);
+        CoachInstruction answer = null;
+        for (int n = faults.frameCopies(); n > 0; n--) {
+            CoachInstruction a = coach.answer(received); // a duplicate gets none: the coach drops it as reordered
+            answer = answer == null ? a : answer;
+        }
         CoachInstruction heard = answer == null ? null : (CoachInstruction) carry(answer);
         for (RobotDecider r : robots) {
-            r.onFrame(received, false);
+            for (int n = faults.frameCopies(); n > 0; n--) {
+                r.onFrame(received, false);
+            }
             if (heard != null) {
-                r.onInstruction(heard);
-                instructionsSent++;
+                for (int n = faults.instructionCopies(); n > 0; n--) {
+                    r.onInstruction(heard);
+                }
+                instructionsSent++; // sent, as the coach counts it, whether or not the network delivers it
             }
         }
     }

@@ -48,6 +48,12 @@ import org.smas.protocol.ProtocolCodec;
  * the very command-line words {@link MatchCommands} gives the processes, so both deployments play the same
  * match: the same seed and options write the same match log, byte for byte.
  *
+ * <p>Under {@code --faults} (loss and dup only: {@link LinkFaults}) the links lose and duplicate the streams
+ * the processes fault, with the same per-stream seeds, in a fixed order (the coach, then the robots by id), so
+ * the same seed and faults seed write the same log. The processes draw in arrival order, which timing decides,
+ * so their logs under faults are not reproducible and differ from this one; the meaning is the same: a missing
+ * answer ends the simulator's wait (here at once) and the robot keeps its previous command.
+ *
  * <p>Thread-safe: every call builds its own parts, so matches can run side by side on a pool.
  */
 public final class InProcessMatch {
@@ -64,12 +70,9 @@ public final class InProcessMatch {
             throw new IllegalArgumentException("the inproc engine plays lockstep matches only (--clock lockstep); "
                     + "use --engine processes for real time");
         }
-        if (config.faults() != null) {
-            throw new IllegalArgumentException("--faults needs --engine processes (the inproc engine has no network "
-                    + "to fault)");
-        }
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-        SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+        LinkFaults.check(SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json"))).network()
+                .faults());
         if (config.remoteWest()) {
             CoachMain.configOf(commands.coachArgs());
         }
@@ -90,14 +93,16 @@ public final class InProcessMatch {
         private final MatchConfig config;
         private final MatchEngine engine;
         private final Team team;
+        private final LinkFaults faults;
         private final long t0 = System.nanoTime();
         private double wall;
         private double cpuSeconds;
 
-        private Session(MatchConfig config, MatchEngine engine, Team team) {
+        private Session(MatchConfig config, MatchEngine engine, Team team, LinkFaults faults) {
             this.config = config;
             this.engine = engine;
             this.team = team;
+            this.faults = faults;
         }
 
         /**
@@ -115,13 +120,16 @@ public final class InProcessMatch {
             }
             Files.createDirectories(config.logDir());
             MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-            SimConfig simConfig = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")))
-                    .config();
-            EngineSettings settings = simConfig.engineSettings();
+            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+            SimConfig simConfig = sim.config();
+            // every answer is in when a frame's publish returns, or was lost: waiting would only cost wall time
+            EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
+            LinkFaults faults = LinkFaults.of(sim.network().faults(), sim.network().faultsSeed());
             MatchEngine engine = new MatchEngine(settings,
                     roster.apply(TeamRoster.of(settings.setup(), simConfig.fclDir())));
             Team team = config.remoteWest() ? Team.coached(config, commands) : null;
             if (team != null) {
+                team.links.injectFaults(faults);
                 team.links.connectSimulator(engine.intake());
                 engine.publishTo(team.links);
             }
@@ -131,7 +139,7 @@ public final class InProcessMatch {
                         Simulator.version());
                 engine.recordTo(MatchRecorder.open(simConfig.record(), new ProtocolCodec(), header));
             }
-            return new Session(config, engine, team);
+            return new Session(config, engine, team, faults);
         }
 
         public MatchEngine engine() {
@@ -155,6 +163,7 @@ public final class InProcessMatch {
         /** The summary ({@code smas match --summary} format), written where the configuration says. */
         public MatchResult result() throws IOException {
             ObjectNode sim = JSON.valueToTree(org.smas.sim.stats.MatchSummary.of(engine));
+            sim.set("faults", faultsSummary());
             ObjectNode coach = team == null ? null : CoachReport.of(team.stats());
             ObjectNode summary = MatchSummary.merge(config, sim, coach, wall);
             summary.put("engine", "inproc");
@@ -166,6 +175,17 @@ public final class InProcessMatch {
                 JsonFiles.write(config.summary(), summary);
             }
             return new MatchResult(summary, List.of(), config.logDir(), wall);
+        }
+
+        /** As the simulator's summary has it, with the coach's instructions, which the processes only log. */
+        private ObjectNode faultsSummary() {
+            ObjectNode f = JSON.createObjectNode();
+            f.put("spec", faults.spec().toString());
+            f.put("seed", faults.seed());
+            f.set("vision_frames", JSON.valueToTree(faults.frames()));
+            f.set("actions", JSON.valueToTree(faults.actions()));
+            f.set("instructions", JSON.valueToTree(faults.instructions()));
+            return f;
         }
     }
 

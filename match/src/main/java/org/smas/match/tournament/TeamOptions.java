@@ -21,7 +21,8 @@ public final class TeamOptions {
     Path fclDir;
 
     @Option(names = "--faults", paramLabel = "SPEC", description = "inject network faults into vision frames, "
-            + "robot actions and coach instructions, e.g. loss=0.2,delay=5ms,jitter=3ms")
+            + "robot actions and coach instructions, e.g. loss=0.2,delay=5ms,jitter=3ms (--engine inproc: loss and dup "
+            + "only)")
     String faults;
 
     @Option(names = "--faults-seed", paramLabel = "N", description = "seed of the injected faults (default 1)")

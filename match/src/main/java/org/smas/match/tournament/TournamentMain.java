@@ -32,6 +32,10 @@ import picocli.CommandLine.Parameters;
                 + "matches.csv, aggregate.json, tournament.md, goals.png, passes.png, results.png.",
                 "Every match is a headless lockstep match, so the same seeds give the same aggregate however many "
                         + "--jobs play them and however they are sharded.",
+                "--faults: on the inproc engine loss and dup only, and reproducible like the rest (every match "
+                        + "draws its fates from --faults-seed); a lost frame, instruction or action costs the robot "
+                        + "that tick (it keeps its previous command). On the processes engine each loss costs "
+                        + "a lockstep wait of wall time and the fates follow arrival order.",
                 "",
                 "TEAM is coached, baseline or dmod, optionally followed by that side's own options (any of "
                         + "--mode, --fcl-dir, --faults, --faults-seed and the coach options below), which override "

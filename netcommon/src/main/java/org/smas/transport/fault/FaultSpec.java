@@ -20,6 +20,13 @@ public record FaultSpec(double loss, Duration delay, Duration jitter, double dup
     /** No faults at all. */
     public static final FaultSpec NONE = new FaultSpec(0, Duration.ZERO, Duration.ZERO, 0, 0);
 
+    /** The streams a match injects faults into, each with its own {@link #streamSeed}: frames to subscribers, */
+    public static final String VISION_STREAM = "vision";
+    /** robot actions into the simulator, */
+    public static final String ACTIONS_STREAM = "actions";
+    /** and coach instructions to the robots. */
+    public static final String INSTRUCTIONS_STREAM = "instructions";
+
     private static final String KEYS = "loss, delay, jitter, dup, reorder";
 
     public FaultSpec {

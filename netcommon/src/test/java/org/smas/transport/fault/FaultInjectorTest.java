@@ -47,6 +47,25 @@ class FaultInjectorTest {
     }
 
     @Test
+    void itLosesAndDuplicatesTheMessagesItsFatesSay() {
+        // the in-process engine draws from FaultFates directly: the same seed must deal the same fates
+        FaultSpec spec = FaultSpec.parse("loss=0.2,dup=0.1");
+        List<Integer> got = deliver(new FaultInjector(spec, 7, loop), 2_000);
+        FaultFates fates = new FaultFates(spec, 7);
+        List<Integer> expected = new ArrayList<>();
+        for (int i = 0; i < 2_000; i++) {
+            FaultFates.Fate fate = fates.next();
+            if (!fate.lost()) {
+                expected.add(i);
+                if (fate.duplicated()) {
+                    expected.add(i);
+                }
+            }
+        }
+        assertThat(got).isEqualTo(expected).hasSizeBetween(1_700, 1_900);
+    }
+
+    @Test
     void delayedMessagesArriveLateButInOrder() {
         FaultInjector f = new FaultInjector(FaultSpec.parse("delay=20ms,jitter=15ms"), 3, loop);
         long t0 = System.nanoTime();
