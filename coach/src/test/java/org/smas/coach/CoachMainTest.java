@@ -58,10 +58,11 @@ class CoachMainTest {
     }
 
     @Test
-    void passPolicyDefaultsToSmartAndDesignIsTheDesignsRule() {
+    void passPolicyDefaultsToRatedAndDesignIsTheDesignsRule() {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
-        assertThat(main.config().passPolicy()).isEqualTo(PassPolicy.SMART);
+        assertThat(main.config().passPolicy()).isEqualTo(PassPolicy.RATED);
+        assertThat(main.config().supporters()).isEqualTo(CoachConfig.DEFAULT_SUPPORTERS);
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--pass-policy", "design");
         assertThat(design.config().passPolicy()).isEqualTo(PassPolicy.DESIGN);

@@ -162,15 +162,35 @@ class DecisionCycleTest {
         }
         assertThat(cycle.roles().goalie()).isEqualTo(8);
 
-        // the next game is set up: every player hears its initial role, no pass, no assist
-        Decision setUp = cycle.onFrame(passSituation().state(GameState.WAITING).tag(20), ALL);
-        assertThat(setUp.players()).containsExactly(
-                new PlayerInstruction(6, Strategy.BACKUP, 0), new PlayerInstruction(7, Strategy.OFFSIDE, 0),
-                new PlayerInstruction(8, Strategy.DRIVE_BALL, 0), new PlayerInstruction(9, Strategy.CENTER, 0),
-                new PlayerInstruction(10, Strategy.GOALIE, 0));
-        assertThat(setUp.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
+        // the next game is set up: the swap is undone; players hear of it on its first running frame (what the
+        // coach says must not depend on how many waiting frames it saw)
+        cycle.onFrame(passSituation().state(GameState.WAITING).tag(20), ALL);
         assertThat(cycle.roles().goalie()).isEqualTo(10);
-        // its first running frame plans the pass at once: no cool-down carried over
-        assertThat(cycle.onFrame(passSituation().tag(21), ALL).pass()).isEqualTo(new PassPlanner.PassPlan(6, 7));
+        // that frame plans the pass at once (no cool-down carried over) and tells everyone else its initial role
+        Decision first = cycle.onFrame(passSituation().tag(21), ALL);
+        assertThat(first.pass()).isEqualTo(new PassPlanner.PassPlan(6, 7));
+        assertThat(first.players()).extracting(PlayerInstruction::robotId).containsExactly(6, 7, 8, 9, 10);
+        assertThat(first.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.PASS, 7));
+        assertThat(first.forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.CATCH_PASS, 6));
+    }
+
+    @Test
+    void aKickedPassIsCalledOffWhenAnOpponentReachesItsLineFirst() {
+        // the pass 6 → 7 is planned, then kicked: the ball rolls at 0.5 units/s towards 7
+        double ux = 0.6 / Math.hypot(0.6, 0.3), uy = 0.3 / Math.hypot(0.6, 0.3);
+        for (boolean blocked : new boolean[] {false, true}) {
+            DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+            assertThat(cycle.onFrame(passSituation().tag(1), ALL).pass()).isNotNull();
+            for (int t = 2; t <= 6; t++) {
+                double s = 0.0125 * (t - 1);
+                Frames f = Frames.frame().ball(s * ux, s * uy).robot(6, -0.05, 0).robot(7, 0.6, 0.3)
+                        .robot(10, -1.3, 0).robot(11, -1.0, 0.6);
+                if (blocked) {
+                    f.robot(12, 0.3, 0.15); // stands on the line, half way
+                }
+                cycle.onFrame(f.tag(t), ALL);
+            }
+            assertThat(cycle.passesEnded()).as("blocked " + blocked).isEqualTo(blocked ? 1 : 0);
+        }
     }
 }

@@ -69,10 +69,15 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
         return out;
     }
 
-    /** The match's configuration: a headless deterministic lockstep match with this side's options. */
+    /**
+     * The match's configuration: a headless deterministic lockstep match with this side's options. Each match
+     * draws its faults from its own seed (the side's faults seed and the match seed), so a tournament plays many
+     * loss patterns, not one.
+     */
     public MatchConfig config(Match m, Path logDir) {
         return MatchConfig.lockstep(m.seed(), minutes, logDir).with(b -> {
             m.spec().apply(b);
+            b.faultsSeed = org.smas.transport.fault.FaultSpec.streamSeed(b.faultsSeed, "match-" + m.seed());
             b.opponent = east;
         });
     }
