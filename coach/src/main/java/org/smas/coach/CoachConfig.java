@@ -47,7 +47,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
     public static final int DEFAULT_PASS_COOLDOWN_FRAMES = 20;
     /** Robots write a heartbeat every second of silence: five missed ones mean the peer is gone or is no robot. */
     public static final long DEFAULT_IDLE_MILLIS = 5000;
-    public static final int DEFAULT_SUPPORTERS = 1;
+    public static final int DEFAULT_SUPPORTERS = 0;
 
     public CoachConfig {
         Objects.requireNonNull(bindHost, "bindHost");

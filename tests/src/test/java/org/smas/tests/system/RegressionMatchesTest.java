@@ -8,7 +8,7 @@ import org.junit.jupiter.api.TestInfo;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.ValueSource;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchResult;
@@ -39,17 +39,22 @@ class RegressionMatchesTest {
     static final double MINUTES = 0.5;
     private static final boolean RERECORD = Boolean.getBoolean("smas.rerecord");
 
-    @ParameterizedTest(name = "seed {0}")
-    @ValueSource(longs = {1, 2, 3})
-    void matchReproducesItsStoredSummaryAndReplays(long seed, TestInfo info) throws Exception {
+    /**
+     * Seeds 1–3 with the coach's defaults; seed 5 with the design's pass rule, which passes often, so the record
+     * holds passes (kicked, completed and intercepted) and the coach's pass orders.
+     */
+    @ParameterizedTest(name = "seed {0} {1}")
+    @CsvSource({"1,", "2,", "3,", "5,design"})
+    void matchReproducesItsStoredSummaryAndReplays(long seed, String passPolicy, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
-        ObjectNode actual = playRecorded(seed, dir);
+        List<String> coach = passPolicy == null ? List.of() : List.of("--pass-policy", passPolicy);
+        ObjectNode actual = playRecorded(MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.coachArgs = coach), dir);
 
-        Path stored = storedFile(seed);
+        Path stored = storedFile(passPolicy == null ? "seed-" + seed : "seed-" + seed + "-" + passPolicy);
         if (RERECORD) {
             JsonFiles.write(stored, actual);
         } else {
-            JsonNode expected = expected(seed);
+            JsonNode expected = expected(stored.getFileName().toString());
             List<String> changes = JsonDiff.diff(expected, actual);
             assertThat(changes).as("seed %d differs from %s (expected → actual):%n  %s%n"
                             + "If the change is intended, re-record: mvn -B -pl tests verify -Dsmas.rerecord=true",
@@ -59,7 +64,7 @@ class RegressionMatchesTest {
         // the in-process engine plays the very same match
         Path inprocLog = dir.resolve("inproc.log");
         MatchResult inproc = MatchEngineKind.INPROC.runner().play(MatchConfig.lockstep(seed, MINUTES,
-                dir.resolve("inproc")).withRecord(inprocLog));
+                dir.resolve("inproc")).with(b -> b.coachArgs = coach).withRecord(inprocLog));
         assertThat(JsonDiff.diff(actual, RegressionRecord.of(inproc.summary(), MatchLogDigest.sha256(inprocLog))))
                 .as("the inproc engine's record of seed %d (processes → inproc)", seed).isEmpty();
 
@@ -86,31 +91,31 @@ class RegressionMatchesTest {
     private static ObjectNode playUnchecked(long seed, Path dir) {
         try {
             Files.createDirectories(dir);
-            return playRecorded(seed, dir);
+            return playRecorded(MatchConfig.lockstep(seed, MINUTES, dir), dir);
         } catch (Exception e) {
             throw new IllegalStateException(e);
         }
     }
 
-    private static ObjectNode playRecorded(long seed, Path dir) throws Exception {
+    private static ObjectNode playRecorded(MatchConfig config, Path dir) throws Exception {
         Path log = dir.resolve("match.log");
-        MatchResult r = SystemMatches.play(MatchConfig.lockstep(seed, MINUTES, dir).withRecord(log));
+        MatchResult r = SystemMatches.play(config.withRecord(log));
         SystemMatches.assertCleanLogs(r);
         return RegressionRecord.of(r.summary(), MatchLogDigest.sha256(log));
     }
 
     /** The stored summary in the source tree (where a re-record writes). */
-    static Path storedFile(long seed) {
+    static Path storedFile(String name) {
         String dir = System.getProperty("smas.regression.dir");
         Path base = dir != null && !dir.isBlank() ? Path.of(dir)
                 : SystemMatches.INSTALL.root().resolve("tests/src/test/resources/regression");
-        return base.resolve("seed-" + seed + ".json");
+        return base.resolve(name + ".json");
     }
 
-    private static JsonNode expected(long seed) throws Exception {
-        try (InputStream in = RegressionMatchesTest.class.getResourceAsStream("/regression/seed-" + seed + ".json")) {
-            assertThat(in).as("no stored summary for seed %d; record it: mvn -B -pl tests verify -Dsmas.rerecord=true",
-                    seed).isNotNull();
+    private static JsonNode expected(String file) throws Exception {
+        try (InputStream in = RegressionMatchesTest.class.getResourceAsStream("/regression/" + file)) {
+            assertThat(in).as("no stored summary %s; record it: mvn -B -pl tests verify -Dsmas.rerecord=true",
+                    file).isNotNull();
             return JsonFiles.MAPPER.readTree(in);
         }
     }
