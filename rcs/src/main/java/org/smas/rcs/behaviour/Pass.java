@@ -10,7 +10,8 @@ import org.smas.geom.Vec2;
  * the line from the aim point), run through the ball and kick once my heading is within the pass tolerance.
  * Otherwise — or while the receiver is farther than {@link PassAngleControl#MAX_PASS} from the ball, or the ball
  * is within shooting range of their goal (a shot beats a pass there) — keep driving the ball until the pass
- * lines up (a goalie keeps guarding instead).
+ * lines up (a goalie keeps guarding instead). An order makes at most one kick: when the ball is not seen leaving
+ * soon after it, the pass is over.
  */
 final class Pass {
     /** Largest heading error for the pass kick (the ball leaves along my heading). */
@@ -34,8 +35,13 @@ final class Pass {
     private final DriveBall driveBall;
     private final Goalie goalie;
     private final double shootRange;
+    /** Frames after the kick by which the ball must be seen leaving (the kick acts on the next tick). */
+    static final int KICK_SEEN_FRAMES = 3;
+
     private boolean kickSent;
     private boolean kicked;
+    private int sinceKick;
+    private boolean passKick;
 
     Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie, TeamStyle style) {
         this.shootRange = style.shootRange();
@@ -54,6 +60,7 @@ final class Pass {
     void start() {
         kickSent = false;
         kicked = false;
+        sinceKick = 0;
     }
 
     /**
@@ -61,8 +68,13 @@ final class Pass {
      * in view, or an opponent took the ball) and the robot should go back to its role.
      */
     boolean act(WorldView w, int receiverId, boolean isGoalie, Move out) {
+        passKick = false;
         if (kickSent && w.ballVelocity().r() > KICKED_SPEED) {
             kicked = true;
+            return true;
+        }
+        // one order, one kick: a kick the ball did not leave on (blocked at once) ends the pass, it is not repeated
+        if (kickSent && ++sinceKick > KICK_SEEN_FRAMES) {
             return true;
         }
         int i = w.teammateIndex(receiverId);
@@ -86,6 +98,12 @@ final class Pass {
         out.kick = pushing && BallControl.ballAtKicker(w)
                 && Math.abs(Angles.normalize(w.heading() + BallControl.KICK_BIAS - bearing)) < KICK_TOLERANCE;
         kickSent |= out.kick;
+        passKick = out.kick;
         return false;
+    }
+
+    /** Whether this frame's command is the pass kick (not a shot or push of the drive it falls back on). */
+    boolean passKick() {
+        return passKick;
     }
 }

@@ -121,7 +121,7 @@ public final class PlayerBrain {
     private void playCoached() {
         if (orders.passing()) {
             if (!pass.act(view, orders.passTo(), orders.role() == Strategy.GOALIE, move)) {
-                passKickTo = move.kick ? orders.passTo() : 0;
+                passKickTo = pass.passKick() ? orders.passTo() : 0;
                 return;
             }
             if (pass.kicked()) {
