@@ -26,10 +26,15 @@ public enum MatchEngineKind {
         return name().toLowerCase(Locale.ROOT);
     }
 
-    /** Refuses a configuration this engine cannot play, before anything starts. */
+    /**
+     * Refuses a configuration this engine cannot play, before anything starts: the simulator's and the coach's
+     * options are parsed as their processes would parse them, so a bad value fails here, not in a child process.
+     */
     public void check(MatchConfig config) {
         if (this == INPROC) {
             InProcessMatch.check(config);
+        } else {
+            InProcessMatch.checkOptions(config);
         }
     }
 

@@ -73,6 +73,13 @@ public final class InProcessMatch {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
         LinkFaults.check(SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json"))).network()
                 .faults());
+        checkOptions(config);
+    }
+
+    /** Refuses simulator and coach options their processes would refuse (any engine). */
+    public static void checkOptions(MatchConfig config) {
+        MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
+        SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
         if (config.remoteWest()) {
             CoachMain.configOf(commands.coachArgs());
         }
