@@ -72,6 +72,17 @@ class BadInputSystemTest {
                 InetSocketAddress actions = new InetSocketAddress("127.0.0.1", m.ports.action());
                 InetSocketAddress vision = new InetSocketAddress("127.0.0.1", m.ports.vision());
 
+                // a stranger commanding a permitted robot with well-formed actions, twenty a tick, so the socket's
+                // buffer is not what refuses them (a flood arriving at once can overflow it on a loaded machine)
+                for (int i = 0; i < 200; i++) {
+                    stranger.send(new RobotAction(Math.max(1, watch.tick() - 2), target, 0, 1, ActionOp.MOVE_AND_KICK, -1),
+                            actions);
+                    if (i % 20 == 19) {
+                        long now = watch.tick();
+                        await().atMost(LiveMatch.WAIT).until(() -> watch.tick() > now);
+                    }
+                }
+
                 // garbage datagrams at both simulator ports
                 byte[][] garbage = {ascii("CH 7;TAG x;ID 6 0 1 10;"), {(byte) 0xC3, (byte) 0xA9, 0, 10},
                         ascii("CH 9;TAG 1;"), ascii("x".repeat(6000)), ascii(";;;;"), new byte[0]};
@@ -83,12 +94,6 @@ class BadInputSystemTest {
                         sent++;
                     }
                 }
-                // a stranger commanding a permitted robot with well-formed actions
-                for (int i = 0; i < 200; i++) {
-                    stranger.send(new RobotAction(Math.max(1, watch.tick() - 2), target, 0, 1, ActionOp.MOVE_AND_KICK, -1),
-                            actions);
-                }
-
                 // a hundred connections at the coach
                 InetSocketAddress coachAt = new InetSocketAddress("127.0.0.1", m.ports.coach());
                 List<Socket> crowd = new ArrayList<>();
@@ -172,8 +177,8 @@ class BadInputSystemTest {
             assertThat(visionPort.path("malformed").asLong() + visionPort.path("non_ascii").asLong()
                     + visionPort.path("unknown_channel").asLong() + visionPort.path("oversized").asLong())
                     .isGreaterThanOrEqualTo(750);
-            // the stranger's 200 actions share the port with the garbage flood, so the kernel may drop many of
-            // them before the simulator reads them; every one that is read must be refused and counted
+            // every stranger's action the simulator reads must be refused and counted (a few may still be lost,
+            // or superseded within their tick by the next)
             long refused = s.path("control").path("refused_held_by_other_source").asLong();
             assertThat(refused).isGreaterThanOrEqualTo(50);
             assertThat(s.path("actions_dropped").path("not_permitted").asLong()).isEqualTo(refused
