@@ -14,9 +14,11 @@ import org.smas.protocol.TeamStrategy;
  *   <li>{@code ID p 3 r} orders a pass from p to r (planned at that instruction's tick; the same order repeated by a
  *       role refresh keeps its tick); it stands until p is told something else or the team strategy becomes
  *       none ({@code GS 0 0}, how the coach ends a pass);</li>
- *   <li>{@code SP r x y} puts r's support spot at (x, y); spots stand while the team assists the same robot
- *       ({@code GS 5 c}) and are cleared by {@code GS 0 0} or an assist of another robot.</li>
+ *   <li>{@code SP r x y} puts r's support spot at (x, y); as on the robot (docs/PROTOCOL.md 4.4), an instruction
+ *       for r without an {@code SP} for r ends r's spot, and spots stand while the team assists the same robot
+ *       ({@code GS 5 c}): {@code GS 0 0} or an assist of another robot clears them.</li>
  * </ul>
+ * An instruction that says nothing (a lockstep answer with only its frame tag) leaves the plan as it is.
  * One owner thread (the match thread, or the loader of a log).
  */
 public final class PlanTracker {
@@ -29,6 +31,9 @@ public final class PlanTracker {
 
     /** Takes in an instruction recorded (or received) at {@code tick}; returns the plan now in force. */
     public CoachPlan apply(CoachInstruction c, long tick) {
+        if (c.team() == null && c.players().isEmpty() && c.spots().isEmpty()) {
+            return plan; // nothing said: no new plan to build (every frame in lockstep)
+        }
         TeamStrategy team = c.team();
         if (team != null) {
             int target = team.strategy() == Strategy.TEAM_ASSIST ? team.object() : -1;
@@ -47,6 +52,9 @@ public final class PlanTracker {
             }
             if (passes && pass == null) {
                 pass = new CoachPlan.PlannedPass(p.robotId(), p.object(), tick);
+            }
+            if (c.spotFor(p.robotId()) == null) {
+                spots.remove(p.robotId());
             }
         }
         for (SupportSpot s : c.spots()) {
@@ -72,11 +80,13 @@ public final class PlanTracker {
      * when neither is that pass.
      */
     public long plannedTick(int passer, int receiver) {
-        for (CoachPlan.PlannedPass p : new CoachPlan.PlannedPass[] {pass, ended}) {
-            if (p != null && p.passer() == passer && p.receiver() == receiver) {
-                return p.plannedTick();
-            }
+        if (is(pass, passer, receiver)) {
+            return pass.plannedTick();
         }
-        return -1;
+        return is(ended, passer, receiver) ? ended.plannedTick() : -1;
+    }
+
+    private static boolean is(CoachPlan.PlannedPass p, int passer, int receiver) {
+        return p != null && p.passer() == passer && p.receiver() == receiver;
     }
 }

@@ -54,4 +54,18 @@ class PlanTrackerTest {
         tracker.apply(say(new TeamStrategy(0, 0), List.of(), List.of()), 9);
         assertThat(tracker.plan().isEmpty()).isTrue();
     }
+
+    @Test
+    void aPlayersInstructionWithoutItsSpotEndsItAndSilenceChangesNothing() {
+        tracker.apply(say(new TeamStrategy(5, 8), List.of(), List.of(new SupportSpot(9, 0.4, -0.3),
+                new SupportSpot(6, -0.2, 0.5))), 5);
+        // 9 is told its role without a spot (the coach dropped it from support), 6 keeps its spot
+        tracker.apply(say(null, List.of(new PlayerInstruction(9, 6, 0)), List.of()), 6);
+        assertThat(tracker.plan().spots()).extracting(SupportSpot::robotId).containsExactly(6);
+        // a refresh that carries the spot keeps it
+        tracker.apply(say(null, List.of(new PlayerInstruction(6, 1, 0)), List.of(new SupportSpot(6, -0.2, 0.5))), 7);
+        assertThat(tracker.plan().spots()).extracting(SupportSpot::robotId).containsExactly(6);
+        var before = tracker.plan();
+        assertThat(tracker.apply(say(null, List.of(), List.of()), 8)).isSameAs(before);
+    }
 }
