@@ -280,9 +280,4 @@ public final class DecisionCycle {
     public long passesEnded() {
         return passesEnded;
     }
-
-    /** Support spots sent (new, moved or renewed). */
-    public long spotsSent() {
-        return support.spotsSent();
-    }
 }

@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.Arrays;
+import java.util.function.IntPredicate;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Strategy;
@@ -71,7 +72,7 @@ final class SupportPlanner {
      * Spots for up to {@link #wanted()} supporters, best first; empty when we do not control the ball or it is
      * deep in our half. {@code eligible} says which of our slots may be sent (e.g. those with a live permit).
      */
-    Spot[] plan(WorldModel world, RoleBook roles, java.util.function.IntPredicate eligible) {
+    Spot[] plan(WorldModel world, RoleBook roles, IntPredicate eligible) {
         if (wanted == 0 || !world.ballKnown() || !world.weControlBall() || world.ballX() < MIN_BALL_X) {
             return new Spot[0];
         }

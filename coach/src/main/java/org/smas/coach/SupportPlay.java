@@ -26,7 +26,8 @@ final class SupportPlay {
     private final long[] sentAt = new long[ObjectIds.TEAM_SIZE];
     private int carrierSlot = -1;
     private int lostFor;
-    private long spotsSent;
+    /** Scratch: the slots this plan keeps. */
+    private final boolean[] keep = new boolean[ObjectIds.TEAM_SIZE];
 
     SupportPlay(SupportPlanner planner) {
         this.planner = planner;
@@ -59,12 +60,12 @@ final class SupportPlay {
         if (n % PLAN_EVERY != 0) {
             return Change.NONE;
         }
-        SupportPlanner.Spot[] spots = planner.plan(world, roles, id -> permitted.test(id));
+        SupportPlanner.Spot[] spots = planner.plan(world, roles, permitted);
         if (spots.length == 0 && !any) {
             return Change.NONE;
         }
         boolean changed = false;
-        boolean[] keep = new boolean[ObjectIds.TEAM_SIZE];
+        java.util.Arrays.fill(keep, false);
         for (SupportPlanner.Spot spot : spots) {
             int s = spot.slot();
             keep[s] = true;
@@ -75,7 +76,6 @@ final class SupportPlay {
                 y[s] = spot.y();
                 sentAt[s] = n;
                 instruct[s] = true;
-                spotsSent++;
                 changed = true;
             }
         }
@@ -121,11 +121,6 @@ final class SupportPlay {
 
     double spotY(int s) {
         return y[s];
-    }
-
-    /** Spot instructions sent so far. */
-    long spotsSent() {
-        return spotsSent;
     }
 
     private boolean anyActive() {

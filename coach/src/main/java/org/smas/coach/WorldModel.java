@@ -1,5 +1,6 @@
 package org.smas.coach;
 
+import org.smas.geom.BallTrack;
 import org.smas.geom.Field;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
@@ -30,9 +31,7 @@ public final class WorldModel {
     private double ballX;
     private double ballY;
     private boolean ballKnown;
-    private double ballVx;
-    private double ballVy;
-    private long ballTick = -1;
+    private final BallTrack ballTrack = new BallTrack();
     private long frameTag = -1;
     private long frames;
     private GameState state;
@@ -56,7 +55,7 @@ public final class WorldModel {
             double x = o.x() * mirror;
             double y = o.y() * mirror;
             if (id == ObjectIds.BALL) {
-                updateBallVelocity(x, y, frame.tick());
+                ballTrack.update(x, y, frame.tick());
                 ballX = x;
                 ballY = y;
                 ballKnown = true;
@@ -200,33 +199,13 @@ public final class WorldModel {
         return Math.sqrt(ourDistance2(slot, -Field.HALF_LENGTH, 0));
     }
 
-    /** Seconds per simulator tick (vision runs at 40 frames/s). */
-    private static final double TICK_SECONDS = 0.025;
-    /** A ball that jumps farther between frames was put back for a restart: it did not roll there. */
-    private static final double RESTART_JUMP = 0.1;
-
-    /** The ball's velocity from the last two frames that carried ticks (units/s); zero after a restart. */
-    private void updateBallVelocity(double x, double y, long tick) {
-        if (ballKnown && tick > ballTick && ballTick >= 0) {
-            double dt = (tick - ballTick) * TICK_SECONDS;
-            double dx = x - ballX, dy = y - ballY;
-            boolean jumped = dx * dx + dy * dy > RESTART_JUMP * RESTART_JUMP;
-            ballVx = jumped ? 0 : dx / dt;
-            ballVy = jumped ? 0 : dy / dt;
-        } else {
-            ballVx = 0;
-            ballVy = 0;
-        }
-        ballTick = tick;
-    }
-
-    /** The ball's velocity, team-relative (units/s). */
+    /** The ball's velocity, team-relative (units/s), from the frames it was seen in. */
     public double ballVx() {
-        return ballVx;
+        return ballTrack.vx();
     }
 
     public double ballVy() {
-        return ballVy;
+        return ballTrack.vy();
     }
 
     /** Slot of our known robot nearest the ball, or −1 (ties: lower slot). */

@@ -70,6 +70,9 @@ public final class MatchEngine implements AutoCloseable {
     private final PlanTracker plan = new PlanTracker();
     /** The copies that go on the record with the tick being played (match thread). */
     private final List<CoachInstruction> recordedCopies = new ArrayList<>();
+    /** The tick the copies being taken belong to, and the one sink that takes them (no lambda per tick). */
+    private long copyTick;
+    private final InstructionIntake.Sink takeCopy = this::takeCopy;
     private final List<MatchListener> listeners = new CopyOnWriteArrayList<>();
     private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
     private final CountDownLatch ended = new CountDownLatch(1);
@@ -367,14 +370,16 @@ public final class MatchEngine implements AutoCloseable {
      */
     private void takeCopies() {
         recordedCopies.clear();
-        long tick = match.tick();
-        instructions.drain((c, frameTick) -> {
-            plan.apply(c, tick);
-            boolean says = c.team() != null || !c.players().isEmpty() || !c.spots().isEmpty();
-            if (frameTick >= 0 && says) { // an empty lockstep answer decides nothing: not worth a line
-                recordedCopies.add(new CoachInstruction(tick, frameTick, c.team(), c.players(), c.spots()));
-            }
-        });
+        copyTick = match.tick();
+        instructions.drain(takeCopy);
+    }
+
+    private void takeCopy(CoachInstruction c, long frameTick) {
+        plan.apply(c, copyTick);
+        boolean says = c.team() != null || !c.players().isEmpty() || !c.spots().isEmpty();
+        if (frameTick >= 0 && says) { // an empty lockstep answer decides nothing: not worth a line
+            recordedCopies.add(new CoachInstruction(copyTick, frameTick, c.team(), c.players(), c.spots()));
+        }
     }
 
     /**

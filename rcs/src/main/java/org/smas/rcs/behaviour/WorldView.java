@@ -3,6 +3,7 @@ package org.smas.rcs.behaviour;
 import java.util.List;
 
 import org.smas.geom.Angles;
+import org.smas.geom.BallTrack;
 import org.smas.geom.Field;
 import org.smas.geom.Vec2;
 import org.smas.protocol.ObjectIds;
@@ -22,10 +23,6 @@ import org.smas.protocol.VisionFrame;
  * previous ball position to estimate the ball's velocity (the vision system has no velocity sensor).
  */
 public final class WorldView {
-    /** Seconds per vision frame when the frame carries no tick. */
-    static final double FRAME_SECONDS = 0.025;
-    /** A ball jump larger than this between frames is a restart, not motion. */
-    private static final double RESTART_JUMP = 0.15;
 
     private static final Vec2 OUR_GOAL = new Vec2(-Field.HALF_LENGTH, 0);
     private static final Vec2 THEIR_GOAL = new Vec2(Field.HALF_LENGTH, 0);
@@ -53,9 +50,7 @@ public final class WorldView {
     private int oppCount;
 
     private boolean ballSeen;
-    private boolean havePrevious;
-    private Vec2 previousBall = Vec2.ZERO;
-    private long previousTick = -1;
+    private final BallTrack ballTrack = new BallTrack();
 
     public WorldView(int robotId) {
         Side side = ObjectIds.sideOf(robotId);
@@ -121,17 +116,8 @@ public final class WorldView {
     }
 
     private void updateBallVelocity(long tick) {
-        if (havePrevious) {
-            double dt = tick >= 0 && previousTick >= 0 && tick > previousTick
-                    ? (tick - previousTick) * FRAME_SECONDS : FRAME_SECONDS;
-            Vec2 d = ballAbs.minus(previousBall);
-            ballVelocity = d.r2() > RESTART_JUMP * RESTART_JUMP ? Vec2.ZERO : d.times(1 / dt);
-        } else {
-            ballVelocity = Vec2.ZERO;
-        }
-        havePrevious = true;
-        previousBall = ballAbs;
-        previousTick = tick;
+        ballTrack.update(ballAbs.x(), ballAbs.y(), tick);
+        ballVelocity = new Vec2(ballTrack.vx(), ballTrack.vy());
     }
 
     /** A field point (as in frames and instructions) in my team frame. */

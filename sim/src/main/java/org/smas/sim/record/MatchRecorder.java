@@ -71,8 +71,8 @@ public final class MatchRecorder implements Closeable {
     }
 
     /**
-     * Records a decided tick: its frame, the command each robot got and the coach's instructions taken at it
-     * (their TAG is written as the tick; the frame tag they answer as the tick of that frame).
+     * Records a decided tick: its frame, the command each robot got and the coach's instructions taken at it, as
+     * the engine hands them over (TAG: this tick; frame tag: the tick of the frame they answer).
      */
     public synchronized void recordTick(Match match, List<CoachInstruction> instructions) {
         if (closed) {
@@ -88,8 +88,7 @@ public final class MatchRecorder implements Closeable {
             line.append('\n');
         }
         for (CoachInstruction c : instructions) {
-            codec.encodeTo(new InstructionCopy(new CoachInstruction(frame.tick(), c.frameTag(), c.team(),
-                    c.players(), c.spots())), line);
+            codec.encodeTo(new InstructionCopy(c), line);
             line.append('\n');
         }
         write();
