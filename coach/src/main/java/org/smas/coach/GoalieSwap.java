@@ -21,9 +21,9 @@ public final class GoalieSwap {
         /** The design: whenever a teammate is nearer our goal centre (plus the hysteresis margin). */
         DESIGN,
         /**
-         * The design's choice, handed over safely: only while the ball is no threat to our goal (it is far enough
-         * from it that the new goalie, at robot speed, reaches the goal centre before a kicked ball could) and
-         * the old goalie is not itself playing the ball near our goal.
+         * The design's choice, handed over safely: only while the ball is out of our defending zone (x &lt;
+         * {@link #DEFENDING_ZONE_X}, team-relative) and no threat to our goal (it is far enough from it that the new
+         * goalie, at robot speed, reaches the goal centre before a kicked ball could).
          */
         SAFE,
         /** Never: the initial goalie keeps the goal. */
@@ -44,6 +44,14 @@ public final class GoalieSwap {
 
     /** Seconds the new goalie needs beyond its run (turning, settling). */
     static final double SETTLE_S = 0.5;
+
+    /**
+     * No hand-over while the ball is deeper than this in our half (team-relative x). There the robot nearest our goal
+     * centre is nearly always the ball driver, chasing the ball into our goal mouth; making it goalie takes our
+     * ball-winner off the ball in a scramble at our goal, and the old goalie, now the driver, starts from behind
+     * it. Measured (seeds 1001–1100, 10 min): such swaps cost about 0.15 goals each.
+     */
+    static final double DEFENDING_ZONE_X = -0.5;
 
     /** Default margin: half a robot radius. */
     public static final double DEFAULT_MARGIN_RADII = 0.5;
@@ -72,10 +80,10 @@ public final class GoalieSwap {
     /**
      * The ball is no threat while the new goalie, {@code newGoalieD} from our goal centre, gets there before a
      * ball kicked now from where it is could (at the kick speed, which it only loses): then handing the goal over
-     * leaves it guarded throughout.
+     * leaves it guarded throughout. A ball in our defending zone is never safe (see {@link #DEFENDING_ZONE_X}).
      */
     static boolean safeHandOver(WorldModel world, double newGoalieD) {
-        if (!world.ballKnown()) {
+        if (!world.ballKnown() || world.ballX() < DEFENDING_ZONE_X) {
             return false;
         }
         double ballD = Math.hypot(world.ballX() + Field.HALF_LENGTH, world.ballY());

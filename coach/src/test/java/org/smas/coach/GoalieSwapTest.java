@@ -78,6 +78,28 @@ class GoalieSwapTest {
         assertThat(new GoalieSwap(0, GoalieSwap.Rule.OFF).decide(w, new RoleBook(Side.WEST), ALL)).isNull();
     }
 
+    /**
+     * The driver chases the ball into our goal mouth while the goalie stands at a post: the design hands the goal to
+     * the driver in the scramble, the safe rule waits until the ball is out of our defending zone, even though the
+     * driver is home long before a kicked ball could be.
+     */
+    @Test
+    void safeRuleWaitsUntilTheBallLeavesOurDefendingZone() {
+        double deep = GoalieSwap.DEFENDING_ZONE_X - 0.05, out = GoalieSwap.DEFENDING_ZONE_X + 0.05;
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.SAFE).decide(scramble(deep), new RoleBook(Side.WEST), ALL))
+                .isNull();
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.DESIGN).decide(scramble(deep), new RoleBook(Side.WEST), ALL))
+                .isEqualTo(new GoalieSwap.Swap(8, 10, Strategy.DRIVE_BALL, 0));
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.SAFE).decide(scramble(out), new RoleBook(Side.WEST), ALL))
+                .isEqualTo(new GoalieSwap.Swap(8, 10, Strategy.DRIVE_BALL, 0));
+    }
+
+    /** Goalie 10 at the lower post, driver 8 in the goal mouth, the ball at {@code ballX} on the centre line of our goal. */
+    private static WorldModel scramble(double ballX) {
+        return new WorldModel(Side.WEST).placeBall(ballX, 0.1).placeOurs(10, GOAL_X + 0.06, -0.24)
+                .placeOurs(8, GOAL_X + 0.06, 0.0);
+    }
+
     @Test
     void nearestAlreadyGoalieMeansNoSwap() {
         WorldModel w = new WorldModel(Side.WEST).placeOurs(10, GOAL_X + 0.1, 0).placeOurs(6, -0.5, 0);
