@@ -27,6 +27,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param passPolicy         which pattern matches become passes ({@link PassPolicy#DESIGN} = the pure §4 rule)
  * @param swapRule           when the goalie swap may hand the goal over ({@link GoalieSwap.Rule})
  * @param supporters         how many teammates support the ball carrier at open spots (0 = no support play)
+ * @param formation          the standing roles the players start from ({@link Formation})
  * @param faults             faults injected into the instructions sent to robots ({@code --faults})
  * @param faultsSeed         seed of the injected faults
  * @param idleMillis         close a robot connection that sent nothing (no request, no heartbeat) this long;
@@ -36,7 +37,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
                           Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
                           String secret, int passTimeoutFrames, int passCooldownFrames, FaultSpec faults,
                           long faultsSeed, long idleMillis, PassPolicy passPolicy, GoalieSwap.Rule swapRule,
-                          int supporters) {
+                          int supporters, Formation formation) {
 
     public static final int DEFAULT_PORT = 40000;
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
@@ -57,6 +58,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         Objects.requireNonNull(mode, "mode");
         Objects.requireNonNull(passPolicy, "passPolicy");
         Objects.requireNonNull(swapRule, "swapRule");
+        Objects.requireNonNull(formation, "formation");
         if (supporters < 0 || supporters > 3) {
             throw new IllegalArgumentException("supporters must be 0..3, got " + supporters);
         }
@@ -132,6 +134,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private PassPolicy passPolicy = PassPolicy.RATED;
         private GoalieSwap.Rule swapRule = GoalieSwap.Rule.DEFAULT;
         private int supporters = DEFAULT_SUPPORTERS;
+        private Formation formation = Formation.DEFAULT;
 
         private Builder() {
         }
@@ -222,10 +225,15 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder formation(Formation v) {
+            formation = v;
+            return this;
+        }
+
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
                     graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis,
-                    passPolicy, swapRule, supporters);
+                    passPolicy, swapRule, supporters, formation);
         }
     }
 }

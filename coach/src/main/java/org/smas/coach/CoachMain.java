@@ -94,6 +94,11 @@ public final class CoachMain implements Callable<Integer> {
             description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default ${DEFAULT-VALUE})")
     int supporters = CoachConfig.DEFAULT_SUPPORTERS;
 
+    @Option(names = "--formation", paramLabel = "design|sweeper", converter = FormationConverter.class,
+            description = "the standing roles: design = goalie, backup, offside, drive ball, center by player "
+                    + "number; sweeper = the same with player 1 as sweeper, goal-side of the ball (default sweeper)")
+    Formation formation = Formation.DEFAULT;
+
     @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,
             description = "inject faults into the instructions, e.g. loss=0.2,delay=5ms,jitter=3ms,dup=0.01,"
                     + "reorder=0.01 (default: none)")
@@ -149,7 +154,8 @@ public final class CoachMain implements Callable<Integer> {
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
                     .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).swapRule(swapRule).supporters(supporters).build();
+                    .passPolicy(passPolicy).swapRule(swapRule).supporters(supporters)
+                    .formation(formation).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
@@ -187,47 +193,51 @@ public final class CoachMain implements Callable<Integer> {
         return 0;
     }
 
-    static final class FaultSpecConverter implements CommandLine.ITypeConverter<FaultSpec> {
+    /** A converter that parses with a domain type's own {@code parse}: its message becomes picocli's. */
+    abstract static class ParsingConverter<T> implements CommandLine.ITypeConverter<T> {
+        private final java.util.function.Function<String, T> parse;
+
+        ParsingConverter(java.util.function.Function<String, T> parse) {
+            this.parse = parse;
+        }
+
         @Override
-        public FaultSpec convert(String value) {
+        public T convert(String value) {
             try {
-                return FaultSpec.parse(value);
+                return parse.apply(value);
             } catch (IllegalArgumentException e) {
                 throw new CommandLine.TypeConversionException(e.getMessage());
             }
         }
     }
 
-    static final class SwapRuleConverter implements CommandLine.ITypeConverter<GoalieSwap.Rule> {
-        @Override
-        public GoalieSwap.Rule convert(String value) {
-            try {
-                return GoalieSwap.Rule.parse(value);
-            } catch (IllegalArgumentException e) {
-                throw new CommandLine.TypeConversionException(e.getMessage());
-            }
+    static final class FaultSpecConverter extends ParsingConverter<FaultSpec> {
+        FaultSpecConverter() {
+            super(FaultSpec::parse);
         }
     }
 
-    static final class PassPolicyConverter implements CommandLine.ITypeConverter<PassPolicy> {
-        @Override
-        public PassPolicy convert(String value) {
-            try {
-                return PassPolicy.parse(value);
-            } catch (IllegalArgumentException e) {
-                throw new CommandLine.TypeConversionException(e.getMessage());
-            }
+    static final class SwapRuleConverter extends ParsingConverter<GoalieSwap.Rule> {
+        SwapRuleConverter() {
+            super(GoalieSwap.Rule::parse);
         }
     }
 
-    static final class EndpointConverter implements CommandLine.ITypeConverter<Endpoint> {
-        @Override
-        public Endpoint convert(String value) {
-            try {
-                return Endpoint.parse(value);
-            } catch (IllegalArgumentException e) {
-                throw new CommandLine.TypeConversionException(e.getMessage());
-            }
+    static final class PassPolicyConverter extends ParsingConverter<PassPolicy> {
+        PassPolicyConverter() {
+            super(PassPolicy::parse);
+        }
+    }
+
+    static final class FormationConverter extends ParsingConverter<Formation> {
+        FormationConverter() {
+            super(Formation::parse);
+        }
+    }
+
+    static final class EndpointConverter extends ParsingConverter<Endpoint> {
+        EndpointConverter() {
+            super(Endpoint::parse);
         }
     }
 

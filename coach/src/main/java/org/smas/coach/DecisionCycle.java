@@ -47,7 +47,7 @@ public final class DecisionCycle {
 
     public DecisionCycle(CoachConfig config) {
         this.world = new WorldModel(config.side());
-        this.roles = new RoleBook(config.side());
+        this.roles = new RoleBook(config.side(), config.formation());
         this.goalieSwap = new GoalieSwap(config.hysteresisRadii(), config.swapRule());
         this.refresh = new RoleRefresh(config.side());
         this.planner = new PassPlanner(config.passPolicy());

@@ -5,8 +5,8 @@ import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
 
 /**
- * The standing role of every player of our team (goalie, backup, offside, drive ball, center) with its
- * object. Starts from {@link Strategy#initialRole(int)} (id mod 5); the goalie swap exchanges entries.
+ * The standing role of every player of our team (goalie, backup or sweeper, offside, drive ball, center) with its
+ * object. Starts from the {@link Formation}'s initial roles (id mod 5); the goalie swap exchanges entries.
  * Temporary pass/catch instructions live in the pass plan, not here, so roles come back after a pass.
  * Confined to the decision thread; {@link #role(int)} is also read for the control panel's snapshot,
  * which tolerates a value one frame old.
@@ -14,18 +14,25 @@ import org.smas.protocol.Strategy;
 public final class RoleBook {
 
     private final int firstId;
+    private final Formation formation;
     private final int[] role = new int[ObjectIds.TEAM_SIZE];
     private final int[] object = new int[ObjectIds.TEAM_SIZE];
 
+    /** The design's roles. */
     public RoleBook(Side side) {
+        this(side, Formation.DESIGN);
+    }
+
+    public RoleBook(Side side, Formation formation) {
         this.firstId = ObjectIds.firstId(side);
+        this.formation = java.util.Objects.requireNonNull(formation, "formation");
         reset();
     }
 
-    /** Every player back to its initial role (id mod 5). */
+    /** Every player back to its initial role in the formation (id mod 5). */
     public void reset() {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
-            role[s] = Strategy.initialRole(firstId + s);
+            role[s] = formation.initialRole(firstId + s);
             object[s] = 0;
         }
     }

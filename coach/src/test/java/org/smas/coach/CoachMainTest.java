@@ -38,7 +38,8 @@ class CoachMainTest {
             "--faults|jitter=3|needs a unit",
             "--faults|dup=-0.1|dup must be a probability",
             "--idle-ms|-1|idle timeout must be",
-            "--pass-policy|clever|design, smart or rated"})
+            "--pass-policy|clever|design, smart or rated",
+            "--formation|diamond|formation must be design or sweeper"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
         assertThat(err.toString()).contains(message);
@@ -66,6 +67,16 @@ class CoachMainTest {
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--pass-policy", "design");
         assertThat(design.config().passPolicy()).isEqualTo(PassPolicy.DESIGN);
+    }
+
+    @Test
+    void formationDefaultsToTheSweeperAndDesignKeepsTheDesignsBackup() {
+        CoachMain main = new CoachMain();
+        new CommandLine(main).parseArgs();
+        assertThat(main.config().formation()).isEqualTo(Formation.SWEEPER);
+        CoachMain design = new CoachMain();
+        new CommandLine(design).parseArgs("--formation", "DESIGN");
+        assertThat(design.config().formation()).isEqualTo(Formation.DESIGN);
     }
 
     @Test

@@ -69,7 +69,7 @@ class CoachTest {
             assertThat(p.robotId()).isEqualTo(6);
             assertThat(p.connected()).isTrue();
             assertThat(p.name()).isEqualTo("fake");
-            assertThat(p.role()).isEqualTo(Strategy.BACKUP);
+            assertThat(p.role()).isEqualTo(Strategy.SWEEPER);
         });
         r.close();
         await().atMost(WAIT).until(() -> coach.permitsHeld() == 0);
@@ -89,7 +89,7 @@ class CoachTest {
         }
         assertThat(a.instructions()).extracting(CoachInstruction::frameTag).containsExactly(1L, 2L, 3L, 4L, 5L);
         // the first answer also welcomes both robots with their roles
-        assertThat(a.instructions().get(0).forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+        assertThat(a.instructions().get(0).forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
         assertThat(a.instructions().get(0).forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.OFFSIDE, 0));
         assertThat(a.instructions().get(1).players()).isEmpty();
         assertThat(coach.stats().frames()).isEqualTo(5);
@@ -125,7 +125,7 @@ class CoachTest {
             await().atMost(WAIT).until(() -> r.instructions().stream().anyMatch(i -> i.frameTag() == t));
         }
         assertThat(r.instructions()).allSatisfy(i ->
-                assertThat(i.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0)));
+                assertThat(i.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0)));
         assertThat(coach.stats().instructionsSent()).isGreaterThanOrEqualTo(4);
     }
 

@@ -47,7 +47,7 @@ class DecisionCycleTest {
         // the ball reaches the receiver
         Decision done = cycle.onFrame(Frames.frame().ball(0.58, 0.3).robot(6, -0.05, 0).robot(7, 0.6, 0.3)
                 .robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(31), ALL);
-        assertThat(done.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+        assertThat(done.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
         assertThat(done.forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.OFFSIDE, 0));
         assertThat(done.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
         assertThat(cycle.passesEnded()).isEqualTo(1);
@@ -68,7 +68,7 @@ class DecisionCycleTest {
             if (cycle.passesEnded() > endedBefore) {
                 ended.add(n);
                 endedBefore = cycle.passesEnded();
-                assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+                assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
             }
         }
         // planned on 0, ended on 10, quiet until 15, planned again on 15, ended 25, planned 30, ended ...
@@ -140,13 +140,31 @@ class DecisionCycleTest {
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
 
+    /** Player 1 starts as the formation says: sweeper by default, the design's backup under the design formation. */
+    @Test
+    void player1StartsAsTheFormationsRoleAndKeepsItAcrossANewGame() {
+        for (Formation f : Formation.values()) {
+            DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().formation(f).build());
+            cycle.welcome(6);
+            Decision d = cycle.onFrame(Frames.frame().tag(1), ALL);
+            int expected = f == Formation.SWEEPER ? Strategy.SWEEPER : Strategy.BACKUP;
+            assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, expected, 0));
+            assertThat(cycle.roles().role(6)).isEqualTo(expected);
+            assertThat(cycle.roles().role(7)).isEqualTo(Strategy.OFFSIDE);
+            cycle.roles().swap(6, 10);
+            cycle.roles().reset();
+            assertThat(cycle.roles().role(6)).isEqualTo(expected);
+            assertThat(cycle.roles().goalie()).isEqualTo(10);
+        }
+    }
+
     @Test
     void passEndsWhenAParticipantLosesItsPermit() {
         DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
         cycle.onFrame(passSituation().tag(1), ALL);
         Decision d = cycle.onFrame(passSituation().tag(2), id -> id != 7);
         assertThat(cycle.passesEnded()).isEqualTo(1);
-        assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.BACKUP, 0));
+        assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
 

@@ -25,7 +25,7 @@ class GoalieSwapTest {
     @Test
     void workedCaseSwapsExactlyOnceAndNotifiesBoth() {
         DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().hysteresisRadii(0)
-                .swapRule(GoalieSwap.Rule.DESIGN).build());
+                .swapRule(GoalieSwap.Rule.DESIGN).formation(Formation.DESIGN).build());
         List<Decision> swaps = new ArrayList<>();
         int expectedFrame = -1;
         int swapFrame = -1;

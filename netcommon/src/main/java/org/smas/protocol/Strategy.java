@@ -19,6 +19,8 @@ public final class Strategy {
     public static final int CATCH_PASS = 5;
     /** Player: center, waits for a fast break. */
     public static final int CENTER = 6;
+    /** Player: sweeper, stays goal-side of the ball on its line to our goal (a role the coach hands out). */
+    public static final int SWEEPER = 7;
 
     /** Team: no team strategy, everyone plays their own role. */
     public static final int TEAM_NONE = 0;
@@ -29,7 +31,7 @@ public final class Strategy {
     }
 
     public static boolean isPlayerStrategy(int s) {
-        return s >= GOALIE && s <= CENTER;
+        return s >= GOALIE && s <= SWEEPER;
     }
 
     public static boolean isTeamStrategy(int s) {
@@ -56,6 +58,7 @@ public final class Strategy {
             case DRIVE_BALL -> "drive-ball";
             case CATCH_PASS -> "catch-pass";
             case CENTER -> "center";
+            case SWEEPER -> "sweeper";
             default -> "strategy-" + s;
         };
     }

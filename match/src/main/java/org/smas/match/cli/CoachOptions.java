@@ -34,6 +34,10 @@ public final class CoachOptions {
             + "have the ball, 0..3 (0 = no support play)")
     String supporters;
 
+    @Option(names = "--formation", paramLabel = "design|sweeper", description = "coach: the standing roles "
+            + "(the coach's default: sweeper, player 1 goal-side of the ball; design = the design's backup)")
+    String formation;
+
     @Option(names = "--coach-arg", paramLabel = "ARG", description = "any other coach option, one word per use "
             + "(e.g. --coach-arg=--grace-ms --coach-arg=500)")
     List<String> extra = new ArrayList<>();
@@ -47,6 +51,7 @@ public final class CoachOptions {
         add(out, "--pass-timeout-frames", passTimeoutFrames);
         add(out, "--pass-cooldown-frames", passCooldownFrames);
         add(out, "--supporters", supporters);
+        add(out, "--formation", formation);
         out.addAll(extra);
         return out;
     }

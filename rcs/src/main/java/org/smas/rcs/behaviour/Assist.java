@@ -35,9 +35,10 @@ final class Assist {
 
     boolean act(WorldView w, int receiverId, int role, Move out) {
         int r = w.teammateIndex(receiverId);
-        // the goalie and the backup stay home (a pass can fail, and then the counter-attack comes); the ball
-        // driver keeps after the ball
-        if (role == Strategy.GOALIE || role == Strategy.BACKUP || role == Strategy.DRIVE_BALL || r < 0
+        // the goalie, the backup and the sweeper stay home (a pass can fail, and then the counter-attack comes); the
+        // ball driver keeps after the ball
+        if (role == Strategy.GOALIE || role == Strategy.BACKUP || role == Strategy.SWEEPER || role == Strategy.DRIVE_BALL
+                || r < 0
                 || w.nearestTeammateToBall()) {
             return false;
         }

@@ -34,6 +34,7 @@ public final class PlayerBrain {
     private final CatchPass catchPass;
     private final Assist assist;
     private final Support support;
+    private final Sweeper sweeper;
 
     private double lastHeading;
     /** Whether the current game has run: waiting after that sets a new game up. */
@@ -65,6 +66,7 @@ public final class PlayerBrain {
         this.catchPass = new CatchPass(avoidance, passAngle, style);
         this.assist = new Assist(avoidance);
         this.support = new Support(avoidance);
+        this.sweeper = new Sweeper(driveBall, avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
     }
 
@@ -154,6 +156,7 @@ public final class PlayerBrain {
             case Strategy.BACKUP -> backup.act(view, move);
             case Strategy.OFFSIDE -> offside.act(view, move);
             case Strategy.DRIVE_BALL -> driveBall.act(view, move);
+            case Strategy.SWEEPER -> sweeper.act(view, move);
             default -> center.act(view, move);
         }
     }

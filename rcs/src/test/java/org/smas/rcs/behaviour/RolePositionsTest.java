@@ -34,6 +34,42 @@ class RolePositionsTest {
         assertThat(Math.hypot(r.x - hx, r.y - hy)).isLessThan(0.03);
     }
 
+    /** Told to sweep, the same player stands goal-side of the ball on its line to our goal, not behind it. */
+    @Test
+    void sweeperWaitsGoalSideOfTheBallOnItsLineToOurGoal() {
+        PlayerBrain sweeper = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
+        sweeper.instruct(Instructions.player(6, Strategy.SWEEPER, 0));
+        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0);
+        Kinematics r = run(sweeper, s, new Kinematics(0.4, -0.3, 0), 200);
+        double dx = -Field.HALF_LENGTH - 0.2, dy = -0.2, len = Math.hypot(dx, dy);
+        double wx = 0.2 + dx / len * Sweeper.DISTANCE, wy = 0.2 + dy / len * Sweeper.DISTANCE;
+        assertThat(Math.hypot(r.x - wx, r.y - wy)).isLessThan(0.03);
+        assertThat(sweeper.currentRole()).isEqualTo(Strategy.SWEEPER);
+    }
+
+    /**
+     * The sweeper's spot is out of the goal area wherever the ball is; with the ball outside it, nearer our goal than the
+     * ball, and with room, exactly its distance from the ball.
+     */
+    @Test
+    void sweeperSpotIsGoalSideWithinReachAndOutOfTheGoalArea() {
+        org.smas.geom.Vec2 goal = Field.WEST_GOAL;
+        for (double x = -1.3; x <= 1.3; x += 0.1) {
+            for (double y = -0.7; y <= 0.7; y += 0.1) {
+                org.smas.geom.Vec2 ball = new org.smas.geom.Vec2(x, y);
+                org.smas.geom.Vec2 spot = Sweeper.spot(ball);
+                assertThat(spot.x()).as("ball %s", ball).isGreaterThanOrEqualTo(Sweeper.DEEPEST_X);
+                if (x >= Sweeper.DEEPEST_X) {
+                    assertThat(spot.distance(goal)).as("ball %s", ball).isLessThanOrEqualTo(ball.distance(goal) + 1e-9);
+                }
+                if (x >= Sweeper.DEEPEST_X + Sweeper.DISTANCE) {
+                    assertThat(spot.distance(ball)).as("ball %s", ball).isCloseTo(Sweeper.DISTANCE,
+                            org.assertj.core.data.Offset.offset(1e-9));
+                }
+            }
+        }
+    }
+
     @Test
     void offsideParksBesideTheirGoalieOnTheBallSide() {
         PlayerBrain blocker = new PlayerBrain(7, TeamStyle.SMAS, FuzzyRules.bundled());

@@ -1,0 +1,47 @@
+package org.smas.rcs.behaviour;
+
+import org.smas.geom.Field;
+import org.smas.geom.Vec2;
+
+/**
+ * Sweeper (role 7, handed out by the coach): nearest teammate to the ball → drive the ball; else stand goal-side
+ * of the ball on its line to our goal centre, {@link #DISTANCE} from the ball, never deeper than {@link #DEEPEST_X},
+ * with avoidance.
+ *
+ * <p>Why: a robot dribbling at top speed cannot be caught from behind (every robot has the same top speed), so a
+ * backup that holds just behind the ball is passed by a counter-attack and runs beside it to our goal. The sweeper
+ * waits on the dribbler's way instead: the ball runs into it, and then it is the nearest and drives it back.
+ */
+final class Sweeper {
+    /** How far goal-side of the ball the sweeper stands. */
+    static final double DISTANCE = 0.6;
+    /** Never deeper than this (team-relative x): the goal area is the goalie's. */
+    static final double DEEPEST_X = -1.15;
+    /** Nearer our goal centre than this, the ball is the goalie's to clear: the sweeper keeps this far from it. */
+    static final double GOAL_CLEARANCE = 0.2;
+
+    private final DriveBall driveBall;
+    private final ObstacleAvoidance avoidance;
+
+    Sweeper(DriveBall driveBall, ObstacleAvoidance avoidance) {
+        this.driveBall = driveBall;
+        this.avoidance = avoidance;
+    }
+
+    void act(WorldView w, Move out) {
+        if (w.nearestTeammateToBall()) {
+            driveBall.act(w, out);
+            return;
+        }
+        Vec2 target = BallControl.clampToField(w, w.fromMe(spot(w.ballAbs())));
+        avoidance.goTo(w, target, BallControl.arrivalSpeed(target.r()), out);
+    }
+
+    /** Where the sweeper waits for a ball at {@code ball} (team-relative). */
+    static Vec2 spot(Vec2 ball) {
+        Vec2 toGoal = Field.WEST_GOAL.minus(ball);
+        double d = Math.min(DISTANCE, Math.max(0, toGoal.r() - GOAL_CLEARANCE));
+        Vec2 spot = ball.plus(toGoal.withLength(d));
+        return spot.x() < DEEPEST_X ? new Vec2(DEEPEST_X, spot.y()) : spot;
+    }
+}
