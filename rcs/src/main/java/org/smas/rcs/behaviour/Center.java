@@ -8,27 +8,17 @@ import org.smas.geom.Vec2;
  * never deeper than x = −0.6 nor further up than x = 0.5, with avoidance. From there a loose ball or a pass
  * across the field finds it unmarked.
  */
-final class Center {
+final class Center extends HoldingRole {
     static final double BEHIND_BALL = 0.25;
     static final double MIN_X = -0.6;
     static final double MAX_X = 0.5;
 
-    private final DriveBall driveBall;
-    private final ObstacleAvoidance avoidance;
-
     Center(DriveBall driveBall, ObstacleAvoidance avoidance) {
-        this.driveBall = driveBall;
-        this.avoidance = avoidance;
+        super(driveBall, avoidance);
     }
 
-    void act(WorldView w, Move out) {
-        if (w.nearestTeammateToBall()) {
-            driveBall.act(w, out);
-            return;
-        }
-        Vec2 ball = w.ballAbs();
-        double x = Math.max(MIN_X, Math.min(MAX_X, ball.x() - BEHIND_BALL));
-        Vec2 target = w.fromMe(new Vec2(x, -0.5 * ball.y()));
-        avoidance.goTo(w, target, BallControl.arrivalSpeed(target.r()), out);
+    @Override
+    Vec2 spot(Vec2 ball) {
+        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() - BEHIND_BALL)), -0.5 * ball.y());
     }
 }

@@ -12,33 +12,21 @@ import org.smas.geom.Vec2;
  * backup that holds just behind the ball is passed by a counter-attack and runs beside it to our goal. The sweeper
  * waits on the dribbler's way instead: the ball runs into it, and then it is the nearest and drives it back.
  */
-final class Sweeper {
+final class Sweeper extends HoldingRole {
     /** How far goal-side of the ball the sweeper stands. */
     static final double DISTANCE = 0.6;
     /** Never deeper than this (team-relative x): the goal area is the goalie's. */
     static final double DEEPEST_X = -1.15;
-    /** Nearer our goal centre than this, the ball is the goalie's to clear: the sweeper keeps this far from it. */
+    /** The spot stays at least this far from our goal centre along the ball's line (the goalie stands there). */
     static final double GOAL_CLEARANCE = 0.2;
 
-    private final DriveBall driveBall;
-    private final ObstacleAvoidance avoidance;
-
     Sweeper(DriveBall driveBall, ObstacleAvoidance avoidance) {
-        this.driveBall = driveBall;
-        this.avoidance = avoidance;
-    }
-
-    void act(WorldView w, Move out) {
-        if (w.nearestTeammateToBall()) {
-            driveBall.act(w, out);
-            return;
-        }
-        Vec2 target = BallControl.clampToField(w, w.fromMe(spot(w.ballAbs())));
-        avoidance.goTo(w, target, BallControl.arrivalSpeed(target.r()), out);
+        super(driveBall, avoidance);
     }
 
     /** Where the sweeper waits for a ball at {@code ball} (team-relative). */
-    static Vec2 spot(Vec2 ball) {
+    @Override
+    Vec2 spot(Vec2 ball) {
         Vec2 toGoal = Field.WEST_GOAL.minus(ball);
         double d = Math.min(DISTANCE, Math.max(0, toGoal.r() - GOAL_CLEARANCE));
         Vec2 spot = ball.plus(toGoal.withLength(d));

@@ -54,10 +54,11 @@ class RolePositionsTest {
     @Test
     void sweeperSpotIsGoalSideWithinReachAndOutOfTheGoalArea() {
         org.smas.geom.Vec2 goal = Field.WEST_GOAL;
+        Sweeper sweeper = new Sweeper(null, null); // spot() is geometry only
         for (double x = -1.3; x <= 1.3; x += 0.1) {
             for (double y = -0.7; y <= 0.7; y += 0.1) {
                 org.smas.geom.Vec2 ball = new org.smas.geom.Vec2(x, y);
-                org.smas.geom.Vec2 spot = Sweeper.spot(ball);
+                org.smas.geom.Vec2 spot = sweeper.spot(ball);
                 assertThat(spot.x()).as("ball %s", ball).isGreaterThanOrEqualTo(Sweeper.DEEPEST_X);
                 if (x >= Sweeper.DEEPEST_X) {
                     assertThat(spot.distance(goal)).as("ball %s", ball).isLessThanOrEqualTo(ball.distance(goal) + 1e-9);
