@@ -15,8 +15,6 @@ final class ActivePass {
     /** The receiver has the ball when it is this close to it. */
     static final double RECEIVED_DISTANCE = 2 * Field.ROBOT_RADIUS;
 
-    /** Faster than a dribble (0.3 units/s): the pass was kicked. */
-    static final double KICKED_SPEED = 0.38;
     /** Below this the ball is as good as stopped: whoever is nearest plays it, the pass is judged as before. */
     static final double ROLLING_SPEED = 0.1;
     /** A kicked pass is called off when an opponent would reach its line this much (s) before it passes. */
@@ -74,7 +72,7 @@ final class ActivePass {
             return true;
         }
         double speed = Math.hypot(world.ballVx(), world.ballVy());
-        if (!kicked && speed > KICKED_SPEED) {
+        if (!kicked && speed > org.smas.geom.BallTrack.KICKED_SPEED) {
             kicked = true;
         }
         if (kicked && speed > ROLLING_SPEED && world.ballKnown() && world.ourKnown(rs)) {

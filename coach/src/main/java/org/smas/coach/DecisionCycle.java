@@ -8,7 +8,6 @@ import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.PlayerInstruction;
-import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
 import org.smas.protocol.SupportSpot;
 import org.smas.protocol.TeamStrategy;
@@ -195,8 +194,7 @@ public final class DecisionCycle {
 
     /** A support spot on the wire: field coordinates, as in vision frames. */
     private SupportSpot fieldSpot(int id, int slot) {
-        double mirror = world.side() == Side.WEST ? 1 : -1;
-        return new SupportSpot(id, mirror * support.spotX(slot), mirror * support.spotY(slot));
+        return new SupportSpot(id, world.toField(support.spotX(slot)), world.toField(support.spotY(slot)));
     }
 
     private TeamStrategy endPass(long n) {

@@ -54,7 +54,12 @@ final class SupportPlanner {
     record Spot(int slot, double x, double y, double score) {
     }
 
+    private static final Spot[] NONE = new Spot[0];
+
     private final int wanted;
+    /** Scratch for {@link #plan}: the slots already given a spot, and the spots chosen so far. */
+    private final boolean[] taken = new boolean[ObjectIds.TEAM_SIZE];
+    private final Spot[] chosen;
 
     /** @param wanted how many supporters at most (0 = no support play) */
     SupportPlanner(int wanted) {
@@ -62,6 +67,7 @@ final class SupportPlanner {
             throw new IllegalArgumentException("supporters must be 0..3, got " + wanted);
         }
         this.wanted = wanted;
+        this.chosen = new Spot[wanted];
     }
 
     int wanted() {
@@ -74,11 +80,10 @@ final class SupportPlanner {
      */
     Spot[] plan(WorldModel world, RoleBook roles, IntPredicate eligible) {
         if (wanted == 0 || !world.ballKnown() || !world.weControlBall() || world.ballX() < MIN_BALL_X) {
-            return new Spot[0];
+            return NONE;
         }
         int carrier = world.ourNearestToBall();
-        boolean[] taken = new boolean[ObjectIds.TEAM_SIZE];
-        Spot[] chosen = new Spot[wanted];
+        Arrays.fill(taken, false);
         int n = 0;
         double bx = world.ballX(), by = world.ballY();
         while (n < wanted) {

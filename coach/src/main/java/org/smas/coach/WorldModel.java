@@ -199,6 +199,11 @@ public final class WorldModel {
         return Math.sqrt(ourDistance2(slot, -Field.HALF_LENGTH, 0));
     }
 
+    /** A team-relative coordinate (x or y) in field coordinates, as vision frames and instructions carry them. */
+    public double toField(double teamCoordinate) {
+        return side == Side.WEST ? teamCoordinate : -teamCoordinate;
+    }
+
     /** The ball's velocity, team-relative (units/s), from the frames it was seen in. */
     public double ballVx() {
         return ballTrack.vx();

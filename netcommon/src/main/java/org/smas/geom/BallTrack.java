@@ -8,6 +8,8 @@ package org.smas.geom;
 public final class BallTrack {
     /** Seconds per vision frame, also used when a frame carries no tick. */
     public static final double FRAME_SECONDS = 0.025;
+    /** A ball faster than this (units/s) was kicked: no dribble pushes it faster than a robot runs (0.3). */
+    public static final double KICKED_SPEED = 0.38;
     /** A ball jump larger than this between frames is a restart, not motion. */
     static final double RESTART_JUMP = 0.15;
 

@@ -24,6 +24,11 @@ public record CoachInstruction(long tag, long frameTag, TeamStrategy team, List<
         this(tag, frameTag, team, players, List.of());
     }
 
+    /** Whether it orders nothing: no team strategy, no player, no spot (a lockstep answer that only acknowledges). */
+    public boolean saysNothing() {
+        return team == null && players.isEmpty() && spots.isEmpty();
+    }
+
     @Override
     public int channel() {
         return Channel.COACH;

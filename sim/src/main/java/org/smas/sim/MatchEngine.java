@@ -376,8 +376,7 @@ public final class MatchEngine implements AutoCloseable {
 
     private void takeCopy(CoachInstruction c, long frameTick) {
         plan.apply(c, copyTick);
-        boolean says = c.team() != null || !c.players().isEmpty() || !c.spots().isEmpty();
-        if (frameTick >= 0 && says) { // an empty lockstep answer decides nothing: not worth a line
+        if (frameTick >= 0 && !c.saysNothing()) { // an empty lockstep answer decides nothing: not worth a line
             recordedCopies.add(new CoachInstruction(copyTick, frameTick, c.team(), c.players(), c.spots()));
         }
     }

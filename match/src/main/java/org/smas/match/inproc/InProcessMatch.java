@@ -70,19 +70,17 @@ public final class InProcessMatch {
             throw new IllegalArgumentException("the inproc engine plays lockstep matches only (--clock lockstep); "
                     + "use --engine processes for real time");
         }
-        MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-        LinkFaults.check(SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json"))).network()
-                .faults());
-        checkOptions(config);
+        LinkFaults.check(checkOptions(config).network().faults());
     }
 
-    /** Refuses simulator and coach options their processes would refuse (any engine). */
-    public static void checkOptions(MatchConfig config) {
+    /** Refuses simulator and coach options their processes would refuse (any engine); returns the simulator's. */
+    public static SimMain.Parsed checkOptions(MatchConfig config) {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-        SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+        SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
         if (config.remoteWest()) {
             CoachMain.configOf(commands.coachArgs());
         }
+        return sim;
     }
 
     /** Plays the match to its end; writes the log and summary the configuration names. */

@@ -1,6 +1,7 @@
 package org.smas.rcs.behaviour;
 
 import org.smas.geom.Angles;
+import org.smas.geom.BallTrack;
 import org.smas.geom.Vec2;
 
 /**
@@ -18,8 +19,6 @@ final class Pass {
     static final double KICK_TOLERANCE = Math.PI / 24;
     /** A pass lines up tighter than a dribble before it touches the ball. */
     static final double LINED_UP = Math.PI / 16;
-    /** A ball faster than this after my kick has left: the pass is made (pushing moves it at ≤ 0.3). */
-    static final double KICKED_SPEED = 0.38;
     /** An opponent this close to the ball, and nearer than any of us, has taken it: the pass is off. */
     static final double LOST_REACH = 2 * org.smas.geom.Field.ROBOT_RADIUS;
 
@@ -69,7 +68,8 @@ final class Pass {
      */
     boolean act(WorldView w, int receiverId, boolean isGoalie, Move out) {
         passKick = false;
-        if (kickSent && w.ballVelocity().r() > KICKED_SPEED) {
+        // a ball faster than any push after my kick has left: the pass is made
+        if (kickSent && w.ballVelocity().r() > BallTrack.KICKED_SPEED) {
             kicked = true;
             return true;
         }

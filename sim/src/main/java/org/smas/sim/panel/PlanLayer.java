@@ -19,6 +19,9 @@ import org.smas.sim.plan.CoachPlan;
 final class PlanLayer {
     static final Color PASS = new Color(255, 235, 59, 220);
     static final Color SPOT = new Color(0, 229, 255, 200);
+    /** From a robot to its spot; strokes are immutable, so one serves every repaint. */
+    private static final BasicStroke TO_SPOT = new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10,
+            new float[] {3, 3}, 0);
 
     private PlanLayer() {
     }
@@ -43,7 +46,7 @@ final class PlanLayer {
         double y = f.y(spot.y());
         double r = f.length(Field.ROBOT_RADIUS) * 0.8;
         if (robot != null) {
-            g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {3, 3}, 0));
+            g.setStroke(TO_SPOT);
             g.setColor(SPOT);
             g.draw(new Line2D.Double(f.x(robot.x()), f.y(robot.y()), x, y));
         }

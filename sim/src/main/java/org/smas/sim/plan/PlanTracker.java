@@ -31,7 +31,7 @@ public final class PlanTracker {
 
     /** Takes in an instruction recorded (or received) at {@code tick}; returns the plan now in force. */
     public CoachPlan apply(CoachInstruction c, long tick) {
-        if (c.team() == null && c.players().isEmpty() && c.spots().isEmpty()) {
+        if (c.saysNothing()) {
             return plan; // nothing said: no new plan to build (every frame in lockstep)
         }
         TeamStrategy team = c.team();
