@@ -94,9 +94,10 @@ public final class CoachMain implements Callable<Integer> {
             description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default ${DEFAULT-VALUE})")
     int supporters = CoachConfig.DEFAULT_SUPPORTERS;
 
-    @Option(names = "--formation", paramLabel = "design|sweeper", converter = FormationConverter.class,
+    @Option(names = "--formation", paramLabel = "design|sweeper|forward", converter = FormationConverter.class,
             description = "the standing roles: design = goalie, backup, offside, drive ball, center by player "
-                    + "number; sweeper = the same with player 1 as sweeper, goal-side of the ball (default sweeper)")
+                    + "number; sweeper = the same with player 1 as sweeper, goal-side of the ball; forward = the "
+                    + "sweeper formation with player 4 as forward, just ahead of the ball (default forward)")
     Formation formation = Formation.DEFAULT;
 
     @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,

@@ -5,8 +5,9 @@ import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
 
 /**
- * The standing role of every player of our team (goalie, backup or sweeper, offside, drive ball, center) with its
- * object. Starts from the {@link Formation}'s initial roles (id mod 5); the goalie swap exchanges entries.
+ * The standing role of every player of our team (goalie, backup or sweeper, offside, drive ball, center or
+ * forward) with its object. Starts from the {@link Formation}'s initial roles (id mod 5); the goalie swap exchanges
+ * entries.
  * Temporary pass/catch instructions live in the pass plan, not here, so roles come back after a pass.
  * Confined to the decision thread; {@link #role(int)} is also read for the control panel's snapshot,
  * which tolerates a value one frame old.

@@ -19,7 +19,7 @@ import org.smas.protocol.Strategy;
  *   <li>spots stay off the carrier's own line to their goal (it may dribble or shoot there) and apart from
  *       each other.</li>
  * </ul>
- * Supporters are the ball driver and the center, not the carrier.
+ * Supporters are the ball driver and the center or forward, not the carrier.
  */
 final class SupportPlanner {
     /** Pass lengths the fan of candidate spots covers. */
@@ -45,10 +45,10 @@ final class SupportPlanner {
     static final double MIN_BALL_X = -0.9;
 
     /**
-     * The roles that may support: the ball driver and the center. The goalie and the backup stay home, and the
-     * offside player keeps blocking their keeper (measured: sending it costs goals).
+     * The roles that may support: the ball driver and the center or forward. The goalie and the backup stay home,
+     * and the offside player keeps blocking their keeper (measured: sending it costs goals).
      */
-    static final int SUPPORT_ROLES = (1 << Strategy.DRIVE_BALL) | (1 << Strategy.CENTER);
+    static final int SUPPORT_ROLES = (1 << Strategy.DRIVE_BALL) | (1 << Strategy.CENTER) | (1 << Strategy.FORWARD);
 
     /** One supporter's spot (team-relative), with its rating. */
     record Spot(int slot, double x, double y, double score) {

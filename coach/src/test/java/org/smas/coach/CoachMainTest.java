@@ -39,7 +39,7 @@ class CoachMainTest {
             "--faults|dup=-0.1|dup must be a probability",
             "--idle-ms|-1|idle timeout must be",
             "--pass-policy|clever|design, smart or rated",
-            "--formation|diamond|formation must be design or sweeper"})
+            "--formation|diamond|formation must be design, sweeper or forward"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
         assertThat(err.toString()).contains(message);
@@ -70,10 +70,13 @@ class CoachMainTest {
     }
 
     @Test
-    void formationDefaultsToTheSweeperAndDesignKeepsTheDesignsBackup() {
+    void formationDefaultsToTheForwardAndDesignKeepsTheDesignsBackup() {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
-        assertThat(main.config().formation()).isEqualTo(Formation.SWEEPER);
+        assertThat(main.config().formation()).isEqualTo(Formation.FORWARD);
+        CoachMain sweeper = new CoachMain();
+        new CommandLine(sweeper).parseArgs("--formation", "sweeper");
+        assertThat(sweeper.config().formation()).isEqualTo(Formation.SWEEPER);
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--formation", "DESIGN");
         assertThat(design.config().formation()).isEqualTo(Formation.DESIGN);

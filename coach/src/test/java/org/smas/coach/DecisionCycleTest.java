@@ -136,24 +136,32 @@ class DecisionCycleTest {
         assertThat(cycle.onFrame(Frames.frame().tag(1), ALL).isEmpty()).isTrue();
         cycle.welcome(9);
         Decision d = cycle.onFrame(Frames.frame().tag(2), ALL);
-        assertThat(d.players()).containsExactly(new PlayerInstruction(9, Strategy.CENTER, 0));
+        assertThat(d.players()).containsExactly(new PlayerInstruction(9, Strategy.FORWARD, 0));
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
 
-    /** Player 1 starts as the formation says: sweeper by default, the design's backup under the design formation. */
+    /**
+     * Players 1 and 4 start as the formation says: sweeper and forward by default, sweeper and center under the
+     * sweeper formation, the design's backup and center under the design formation.
+     */
     @Test
-    void player1StartsAsTheFormationsRoleAndKeepsItAcrossANewGame() {
+    void players1And4StartAsTheFormationsRolesAndKeepThemAcrossANewGame() {
         for (Formation f : Formation.values()) {
             DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().formation(f).build());
             cycle.welcome(6);
+            cycle.welcome(9);
             Decision d = cycle.onFrame(Frames.frame().tag(1), ALL);
-            int expected = f == Formation.SWEEPER ? Strategy.SWEEPER : Strategy.BACKUP;
-            assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, expected, 0));
-            assertThat(cycle.roles().role(6)).isEqualTo(expected);
+            int player1 = f == Formation.DESIGN ? Strategy.BACKUP : Strategy.SWEEPER;
+            int player4 = f == Formation.FORWARD ? Strategy.FORWARD : Strategy.CENTER;
+            assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, player1, 0));
+            assertThat(d.forRobot(9)).isEqualTo(new PlayerInstruction(9, player4, 0));
+            assertThat(cycle.roles().role(6)).isEqualTo(player1);
             assertThat(cycle.roles().role(7)).isEqualTo(Strategy.OFFSIDE);
+            assertThat(cycle.roles().role(8)).isEqualTo(Strategy.DRIVE_BALL);
             cycle.roles().swap(6, 10);
             cycle.roles().reset();
-            assertThat(cycle.roles().role(6)).isEqualTo(expected);
+            assertThat(cycle.roles().role(6)).isEqualTo(player1);
+            assertThat(cycle.roles().role(9)).isEqualTo(player4);
             assertThat(cycle.roles().goalie()).isEqualTo(10);
         }
     }

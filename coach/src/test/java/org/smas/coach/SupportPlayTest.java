@@ -62,7 +62,7 @@ class SupportPlayTest {
         Decision d = cycle.onFrame(attack().tag(0), ALL);
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_ASSIST, 8));
         assertThat(d.spots()).extracting(SupportSpot::robotId).containsExactly(9);
-        assertThat(d.forRobot(9)).isEqualTo(new PlayerInstruction(9, Strategy.CENTER, 0));
+        assertThat(d.forRobot(9)).isEqualTo(new PlayerInstruction(9, Strategy.FORWARD, 0));
         // the same frames again: nothing moved, nothing is said
         for (int t = 1; t < SupportPlay.PLAN_EVERY * 2; t++) {
             assertThat(cycle.onFrame(attack().tag(t), ALL).spots()).isEmpty();
@@ -74,7 +74,7 @@ class SupportPlayTest {
             end = cycle.onFrame(attack().robot(12, 0.02, 0.02).tag(t++), ALL);
         }
         assertThat(end.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
-        assertThat(end.forRobot(9)).isEqualTo(new PlayerInstruction(9, Strategy.CENTER, 0));
+        assertThat(end.forRobot(9)).isEqualTo(new PlayerInstruction(9, Strategy.FORWARD, 0));
         assertThat(end.spots()).isEmpty();
     }
 

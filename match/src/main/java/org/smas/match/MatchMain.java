@@ -172,10 +172,18 @@ public final class MatchMain implements Callable<Integer> {
             engine.check(config);
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());
+            if (keepLogs == null) {
+                deleteTree(logDir);
+            }
             return 2;
         }
         if (engine == MatchEngineKind.INPROC) {
-            return playInProcess(config);
+            // one JVM, no process logs: the temporary directory holds only the simulator's summary
+            int rc = playInProcess(config);
+            if (keepLogs == null) {
+                deleteTree(logDir);
+            }
+            return rc;
         }
         MatchLauncher launcher = new MatchLauncher(Installation.locate(), System.out::println);
         System.out.println("smas match: logs in " + logDir.toAbsolutePath());

@@ -21,6 +21,8 @@ public final class Strategy {
     public static final int CENTER = 6;
     /** Player: sweeper, stays goal-side of the ball on its line to our goal (a role the coach hands out). */
     public static final int SWEEPER = 7;
+    /** Player: forward, leads the attack just ahead of the ball (a role the coach hands out). */
+    public static final int FORWARD = 8;
 
     /** Team: no team strategy, everyone plays their own role. */
     public static final int TEAM_NONE = 0;
@@ -31,7 +33,7 @@ public final class Strategy {
     }
 
     public static boolean isPlayerStrategy(int s) {
-        return s >= GOALIE && s <= SWEEPER;
+        return s >= GOALIE && s <= FORWARD;
     }
 
     public static boolean isTeamStrategy(int s) {
@@ -59,6 +61,7 @@ public final class Strategy {
             case CATCH_PASS -> "catch-pass";
             case CENTER -> "center";
             case SWEEPER -> "sweeper";
+            case FORWARD -> "forward";
             default -> "strategy-" + s;
         };
     }

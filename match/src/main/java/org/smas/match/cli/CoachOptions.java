@@ -34,8 +34,9 @@ public final class CoachOptions {
             + "have the ball, 0..3 (0 = no support play)")
     String supporters;
 
-    @Option(names = "--formation", paramLabel = "design|sweeper", description = "coach: the standing roles "
-            + "(the coach's default: sweeper, player 1 goal-side of the ball; design = the design's backup)")
+    @Option(names = "--formation", paramLabel = "design|sweeper|forward", description = "coach: the standing roles "
+            + "(the coach's default: forward, player 1 sweeper goal-side of the ball and player 4 forward just ahead "
+            + "of it; sweeper = the sweeper with the design's center; design = the design's backup and center)")
     String formation;
 
     @Option(names = "--coach-arg", paramLabel = "ARG", description = "any other coach option, one word per use "

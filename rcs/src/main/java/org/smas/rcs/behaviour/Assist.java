@@ -5,7 +5,7 @@ import org.smas.geom.Vec2;
 import org.smas.protocol.Strategy;
 
 /**
- * Assist (team strategy {@code GS 5 x}; the design left it unfinished). The offside and center players (not
+ * Assist (team strategy {@code GS 5 x}; the design left it unfinished). The offside, center and forward players (not
  * the receiver x, not the ball carrier) help the pass to x in one of two ways, decided by each robot alone from the
  * same frame so the team agrees without talking:
  * <ul>

@@ -3,8 +3,8 @@ package org.smas.rcs.behaviour;
 import org.smas.geom.Vec2;
 
 /**
- * A positional role (backup, center, sweeper): the teammate nearest the ball drives it; everyone else holds the
- * role's spot, reached with avoidance and slowing on arrival. Only where the spot is differs between the roles.
+ * A positional role (backup, center, sweeper, forward): the teammate nearest the ball drives it; everyone else holds
+ * the role's spot, reached with avoidance and slowing on arrival. Only where the spot is differs between the roles.
  */
 abstract class HoldingRole {
     private final DriveBall driveBall;

@@ -127,7 +127,8 @@ final class Orders {
                 catchFrames = 0;
                 spotFrames = 0;
             }
-            case Strategy.BACKUP, Strategy.OFFSIDE, Strategy.DRIVE_BALL, Strategy.CENTER, Strategy.SWEEPER -> role = s;
+            case Strategy.BACKUP, Strategy.OFFSIDE, Strategy.DRIVE_BALL, Strategy.CENTER, Strategy.SWEEPER,
+                 Strategy.FORWARD -> role = s;
             default -> {
                 // unknown codes are ignored: a newer coach may know more roles
             }

@@ -35,6 +35,7 @@ public final class PlayerBrain {
     private final Assist assist;
     private final Support support;
     private final Sweeper sweeper;
+    private final Forward forward;
 
     private double lastHeading;
     /** Whether the current game has run: waiting after that sets a new game up. */
@@ -67,6 +68,7 @@ public final class PlayerBrain {
         this.assist = new Assist(avoidance);
         this.support = new Support(avoidance);
         this.sweeper = new Sweeper(driveBall, avoidance);
+        this.forward = new Forward(driveBall, avoidance);
         this.lastHeading = ObjectIds.sideOf(robotId).attackSign() > 0 ? 0 : Math.PI;
     }
 
@@ -157,6 +159,7 @@ public final class PlayerBrain {
             case Strategy.OFFSIDE -> offside.act(view, move);
             case Strategy.DRIVE_BALL -> driveBall.act(view, move);
             case Strategy.SWEEPER -> sweeper.act(view, move);
+            case Strategy.FORWARD -> forward.act(view, move);
             default -> center.act(view, move);
         }
     }

@@ -71,6 +71,35 @@ class RolePositionsTest {
         }
     }
 
+    /** Told to play forward, player 4 leads the attack just ahead of the ball on the far side, not behind it. */
+    @Test
+    void forwardWaitsJustAheadOfTheBallOnTheFarSide() {
+        PlayerBrain forward = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        forward.instruct(Instructions.player(9, Strategy.FORWARD, 0));
+        Situation s = Situation.of().ball(-0.1, 0.3).robot(8, -0.16, 0.3, 0);
+        Kinematics r = run(forward, s, new Kinematics(-0.5, -0.4, 0), 200);
+        assertThat(Math.hypot(r.x - (-0.1 + Forward.AHEAD), r.y - (-0.15))).isLessThan(0.03);
+        assertThat(forward.currentRole()).isEqualTo(Strategy.FORWARD);
+    }
+
+    /** The forward's spot is ahead of the ball by its distance wherever there is room, and inside its x range. */
+    @Test
+    void forwardSpotIsAheadOfTheBallWithinItsRange() {
+        Forward forward = new Forward(null, null); // spot() is geometry only
+        for (double x = -1.3; x <= 1.3; x += 0.1) {
+            for (double y = -0.7; y <= 0.7; y += 0.1) {
+                org.smas.geom.Vec2 ball = new org.smas.geom.Vec2(x, y);
+                org.smas.geom.Vec2 spot = forward.spot(ball);
+                assertThat(spot.x()).as("ball %s", ball).isBetween(Forward.MIN_X, Forward.MAX_X);
+                assertThat(spot.y()).as("ball %s", ball).isCloseTo(-0.5 * y, org.assertj.core.data.Offset.offset(1e-12));
+                if (x + Forward.AHEAD >= Forward.MIN_X && x + Forward.AHEAD <= Forward.MAX_X) {
+                    assertThat(spot.x() - x).as("ball %s", ball).isCloseTo(Forward.AHEAD,
+                            org.assertj.core.data.Offset.offset(1e-9));
+                }
+            }
+        }
+    }
+
     @Test
     void offsideParksBesideTheirGoalieOnTheBallSide() {
         PlayerBrain blocker = new PlayerBrain(7, TeamStyle.SMAS, FuzzyRules.bundled());

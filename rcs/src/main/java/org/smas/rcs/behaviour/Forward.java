@@ -1,0 +1,35 @@
+package org.smas.rcs.behaviour;
+
+import org.smas.geom.Vec2;
+
+/**
+ * Forward (role 8, handed out by the coach): nearest teammate to the ball → drive the ball; else lead the attack
+ * {@link #AHEAD} in front of the ball, at the ball's y mirrored and halved (the center's lateral rule), never deeper
+ * than {@link #MIN_X} nor further up than {@link #MAX_X}, with avoidance.
+ *
+ * <p>Why: the center waits behind the ball, where it only ever trails the play. Just ahead of the ball the forward
+ * runs in front of our dribbler at the same speed, in the way of the opponents that come to meet it, and is a
+ * receiver ahead of the ball. The distance is measured, not derived: on seeds 1101–1300 (10 minutes) 0.25–0.30
+ * ahead gained 1.3–1.9 goals a match over the center, 0.2 lost 1.8 (the forward then gets in our dribbler's way)
+ * and 0.35 or more gained little (docs/COACHING.md).
+ */
+final class Forward extends HoldingRole {
+    /** How far ahead of the ball (along x) the forward waits. */
+    static final double AHEAD = 0.28;
+    /** Never deeper than this (team-relative x), like the center. */
+    static final double MIN_X = -0.6;
+    /** Never further up than this: beyond it stand their goalie and our blocker. */
+    static final double MAX_X = 0.9;
+    /** The forward's y is the ball's times this (the far side of the field, halved). */
+    static final double MIRROR_Y = -0.5;
+
+    Forward(DriveBall driveBall, ObstacleAvoidance avoidance) {
+        super(driveBall, avoidance);
+    }
+
+    /** Where the forward waits for a ball at {@code ball} (team-relative). */
+    @Override
+    Vec2 spot(Vec2 ball) {
+        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() + AHEAD)), MIRROR_Y * ball.y());
+    }
+}
