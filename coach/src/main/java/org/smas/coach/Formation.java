@@ -9,30 +9,39 @@ import org.smas.protocol.Strategy;
  * play.
  */
 public enum Formation {
-    /** The design's roles: player 1 is the backup, holding just behind the ball. */
-    DESIGN,
+    /** The design's roles: player 1 is the backup, holding just behind the ball, player 4 the center. */
+    DESIGN(Strategy.BACKUP, Strategy.CENTER),
     /**
      * Player 1 plays sweeper instead: goal-side of the ball, on the dribbler's way to our goal. Measured on seeds
-     * 1001–1100 (10 min): goal difference +1.6 a match over the design's roles (docs/PASSES.md).
+     * 1001–1100 (10 min): goal difference +1.6 a match over the design's roles (docs/COACHING.md).
      */
-    SWEEPER,
+    SWEEPER(Strategy.SWEEPER, Strategy.CENTER),
     /**
      * The sweeper formation with player 4 as forward instead of center: just ahead of the ball rather than behind
-     * it. Measured on seeds 1101–1300 (10 min): goal difference +1.3 a match over the sweeper formation, and the
-     * driver finds the blocker with a pass about once a match (docs/COACHING.md).
+     * it. Measured (10 min): goal difference +1.3 a match over the sweeper formation on the tuning seeds 1101–1300,
+     * +0.95, −0.04 and +0.75 on three other ranges; the driver finds the blocker with a pass about once a match
+     * (docs/COACHING.md).
      */
-    FORWARD;
+    FORWARD(Strategy.SWEEPER, Strategy.FORWARD);
 
     /** The formation a coach plays unless told otherwise. */
     public static final Formation DEFAULT = FORWARD;
 
+    private final int player1;
+    private final int player4;
+
+    Formation(int player1, int player4) {
+        this.player1 = player1;
+        this.player4 = player4;
+    }
+
     /** The standing role of {@code robotId} at the start of a game. */
     public int initialRole(int robotId) {
-        int role = Strategy.initialRole(robotId);
-        if (this != DESIGN && role == Strategy.BACKUP) {
-            return Strategy.SWEEPER;
-        }
-        return this == FORWARD && role == Strategy.CENTER ? Strategy.FORWARD : role;
+        return switch (robotId % 5) {
+            case 1 -> player1;
+            case 4 -> player4;
+            default -> Strategy.initialRole(robotId);
+        };
     }
 
     public static Formation parse(String s) {
