@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.function.IntPredicate;
+import org.smas.geom.BallTrack;
 import org.smas.geom.Field;
 
 /**
@@ -72,7 +73,7 @@ final class ActivePass {
             return true;
         }
         double speed = Math.hypot(world.ballVx(), world.ballVy());
-        if (!kicked && speed > org.smas.geom.BallTrack.KICKED_SPEED) {
+        if (!kicked && speed > BallTrack.KICKED_SPEED) {
             kicked = true;
         }
         if (kicked && speed > ROLLING_SPEED && world.ballKnown() && world.ourKnown(rs)) {

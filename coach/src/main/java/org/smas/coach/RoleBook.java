@@ -1,5 +1,6 @@
 package org.smas.coach;
 
+import java.util.Objects;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.protocol.Strategy;
@@ -26,7 +27,7 @@ public final class RoleBook {
 
     public RoleBook(Side side, Formation formation) {
         this.firstId = ObjectIds.firstId(side);
-        this.formation = java.util.Objects.requireNonNull(formation, "formation");
+        this.formation = Objects.requireNonNull(formation, "formation");
         reset();
     }
 

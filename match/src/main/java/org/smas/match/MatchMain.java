@@ -172,17 +172,13 @@ public final class MatchMain implements Callable<Integer> {
             engine.check(config);
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());
-            if (keepLogs == null) {
-                deleteTree(logDir);
-            }
+            dropTemporaryLogs(logDir);
             return 2;
         }
         if (engine == MatchEngineKind.INPROC) {
             // one JVM, no process logs: the temporary directory holds only the simulator's summary
             int rc = playInProcess(config);
-            if (keepLogs == null) {
-                deleteTree(logDir);
-            }
+            dropTemporaryLogs(logDir);
             return rc;
         }
         MatchLauncher launcher = new MatchLauncher(Installation.locate(), System.out::println);
@@ -204,9 +200,7 @@ public final class MatchMain implements Callable<Integer> {
             }
         }
         printSummary(result.summary());
-        if (keepLogs == null) {
-            deleteTree(logDir);
-        }
+        dropTemporaryLogs(logDir);
         return 0;
     }
 
@@ -238,6 +232,13 @@ public final class MatchMain implements Callable<Integer> {
 
     static List<String> split(String opts) {
         return opts == null || opts.isBlank() ? List.of() : Arrays.asList(opts.trim().split("\\s+"));
+    }
+
+    /** Deletes the log directory unless the user asked to keep it (--keep-logs). */
+    private void dropTemporaryLogs(Path logDir) throws IOException {
+        if (keepLogs == null) {
+            deleteTree(logDir);
+        }
     }
 
     private static void deleteTree(Path dir) throws IOException {

@@ -27,6 +27,12 @@ final class Assist {
     static final double SUPPORT_Y = 0.35;
     private static final double MAX_SUPPORT_X = Field.HALF_LENGTH - 0.3;
 
+    /**
+     * The standing roles that assist: the blocker and the center or forward. The goalie, the backup and the sweeper
+     * stay home (a pass can fail, and then the counter-attack comes); the ball driver keeps after the ball.
+     */
+    static final int ASSIST_ROLES = (1 << Strategy.OFFSIDE) | (1 << Strategy.CENTER) | (1 << Strategy.FORWARD);
+
     private final ObstacleAvoidance avoidance;
 
     Assist(ObstacleAvoidance avoidance) {
@@ -35,11 +41,7 @@ final class Assist {
 
     boolean act(WorldView w, int receiverId, int role, Move out) {
         int r = w.teammateIndex(receiverId);
-        // the goalie, the backup and the sweeper stay home (a pass can fail, and then the counter-attack comes); the
-        // ball driver keeps after the ball
-        if (role == Strategy.GOALIE || role == Strategy.BACKUP || role == Strategy.SWEEPER || role == Strategy.DRIVE_BALL
-                || r < 0
-                || w.nearestTeammateToBall()) {
+        if ((ASSIST_ROLES & (1 << role)) == 0 || r < 0 || w.nearestTeammateToBall()) {
             return false;
         }
         // assisting the ball carrier is support play: the coach names spots (SP), the others play their roles

@@ -19,6 +19,6 @@ final class Center extends HoldingRole {
 
     @Override
     Vec2 spot(Vec2 ball) {
-        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() - BEHIND_BALL)), -0.5 * ball.y());
+        return farSide(ball, -BEHIND_BALL, MIN_X, MAX_X);
     }
 }

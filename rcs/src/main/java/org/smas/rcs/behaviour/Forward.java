@@ -20,8 +20,6 @@ final class Forward extends HoldingRole {
     static final double MIN_X = -0.6;
     /** Never further up than this: beyond it stand their goalie and our blocker. */
     static final double MAX_X = 0.9;
-    /** The forward's y is the ball's times this (the far side of the field, halved). */
-    static final double MIRROR_Y = -0.5;
 
     Forward(DriveBall driveBall, ObstacleAvoidance avoidance) {
         super(driveBall, avoidance);
@@ -30,6 +28,6 @@ final class Forward extends HoldingRole {
     /** Where the forward waits for a ball at {@code ball} (team-relative). */
     @Override
     Vec2 spot(Vec2 ball) {
-        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() + AHEAD)), MIRROR_Y * ball.y());
+        return farSide(ball, AHEAD, MIN_X, MAX_X);
     }
 }
