@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.function.IntPredicate;
+import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 
@@ -87,7 +88,7 @@ public final class GoalieSwap {
             return false;
         }
         double ballD = Math.hypot(world.ballX() + Field.HALF_LENGTH, world.ballY());
-        return newGoalieD / PassPhysics.ROBOT_SPEED + SETTLE_S < ballD / PassPhysics.KICK_SPEED;
+        return newGoalieD / BallPhysics.ROBOT_SPEED + SETTLE_S < ballD / BallPhysics.KICK_SPEED;
     }
 
     /** Margin in field units. */

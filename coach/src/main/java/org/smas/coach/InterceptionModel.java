@@ -1,5 +1,6 @@
 package org.smas.coach;
 
+import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 
@@ -41,7 +42,7 @@ final class InterceptionModel {
      */
     static Lane lane(WorldModel world, double bx, double by, double tx, double ty, double rx, double ry,
                      int carrierSlot, int receiverSlot, double kickDelayS) {
-        return lane(world, bx, by, tx, ty, rx, ry, carrierSlot, receiverSlot, kickDelayS, PassPhysics.KICK_SPEED);
+        return lane(world, bx, by, tx, ty, rx, ry, carrierSlot, receiverSlot, kickDelayS, BallPhysics.KICK_SPEED);
     }
 
     /** As above for a ball that leaves at {@code speed} (a ball already rolling: delay 0, its current speed). */
@@ -54,13 +55,13 @@ final class InterceptionModel {
         }
         double ux = dx / length, uy = dy / length;
         double margin = Double.POSITIVE_INFINITY;
-        double maxS = Math.min(length + 0.3, speed * speed / (2 * PassPhysics.DECELERATION) - 0.01);
+        double maxS = Math.min(length + 0.3, BallPhysics.stopDistance(speed) - 0.01);
         for (double s = STEP; s <= maxS; s += STEP) {
             double px = bx + s * ux, py = by + s * uy;
             if (Math.abs(px) > Field.HALF_LENGTH - WALL_CLEARANCE || Math.abs(py) > Field.HALF_WIDTH - WALL_CLEARANCE) {
                 return null;
             }
-            double tb = kickDelayS + PassPhysics.ballTime(s, speed);
+            double tb = kickDelayS + BallPhysics.ballTime(s, speed);
             for (int o = 0; o < ObjectIds.TEAM_SIZE; o++) {
                 if (world.theirKnown(o)) {
                     margin = Math.min(margin, reachTime(world.theirX(o), world.theirY(o), px, py) - tb);
@@ -80,7 +81,7 @@ final class InterceptionModel {
     /** Seconds a robot at (x, y) needs to touch a ball at (px, py), counted from the kick. */
     static double reachTime(double x, double y, double px, double py) {
         double dx = px - x, dy = py - y;
-        return REACTION_S + Math.max(0, Math.sqrt(dx * dx + dy * dy) - TOUCH) / PassPhysics.ROBOT_SPEED;
+        return REACTION_S + Math.max(0, Math.sqrt(dx * dx + dy * dy) - TOUCH) / BallPhysics.ROBOT_SPEED;
     }
 
     /** Seconds the nearest opponent needs to reach (x, y) (infinite when none is seen). */

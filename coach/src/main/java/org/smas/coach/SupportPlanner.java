@@ -2,6 +2,7 @@ package org.smas.coach;
 
 import java.util.Arrays;
 import java.util.function.IntPredicate;
+import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Strategy;
@@ -119,7 +120,7 @@ final class SupportPlanner {
             for (double a = -MAX_ANGLE_DEG; a <= MAX_ANGLE_DEG + 1e-9; a += ANGLE_STEP_DEG) {
                 double rad = Math.toRadians(a);
                 double x = bx + d * Math.cos(rad), y = by + d * Math.sin(rad);
-                double run = distance(x - sx, y - sy) / PassPhysics.ROBOT_SPEED;
+                double run = distance(x - sx, y - sy) / BallPhysics.ROBOT_SPEED;
                 double base = -GOAL_WEIGHT * distance(Field.HALF_LENGTH - x, y) - RUN_WEIGHT * run;
                 // the interception model is the costly part: skip spots that cannot beat the best even at full margin
                 if ((best != null && base + MARGIN_CAP_S <= best.score()) || !standable(x, y)

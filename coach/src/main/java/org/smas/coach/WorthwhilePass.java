@@ -1,5 +1,6 @@
 package org.smas.coach;
 
+import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 
@@ -76,8 +77,8 @@ final class WorthwhilePass {
         for (int i = 1; i <= SAMPLES; i++) {
             double f = (double) i / SAMPLES;
             double px = bx + f * dx, py = by + f * dy;
-            double robot = Math.max(0, Math.hypot(x - px, y - py) - R - Field.BALL_RADIUS) / PassPhysics.ROBOT_SPEED;
-            if (robot < PassPhysics.ballTime(f * length) + MARGIN_S) {
+            double robot = Math.max(0, Math.hypot(x - px, y - py) - R - Field.BALL_RADIUS) / BallPhysics.ROBOT_SPEED;
+            if (robot < BallPhysics.ballTime(f * length) + MARGIN_S) {
                 return true;
             }
         }

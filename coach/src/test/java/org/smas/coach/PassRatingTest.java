@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.util.function.IntPredicate;
 import org.junit.jupiter.api.Test;
+import org.smas.geom.BallPhysics;
 import org.smas.protocol.Side;
 
 class PassRatingTest {
@@ -58,7 +59,7 @@ class PassRatingTest {
     @Test
     void ballTimeFollowsTheRollingDeceleration() {
         // s = v t − a t² / 2 with v = 0.5, a = 0.1: 1 s rolls 0.45, and 1.25 is never reached before it stops
-        assertThat(PassPhysics.ballTime(0.45)).isCloseTo(1.0, within(1e-12));
-        assertThat(PassPhysics.ballTime(1.3)).isInfinite();
+        assertThat(BallPhysics.ballTime(0.45)).isCloseTo(1.0, within(1e-12));
+        assertThat(BallPhysics.ballTime(1.3)).isInfinite();
     }
 }

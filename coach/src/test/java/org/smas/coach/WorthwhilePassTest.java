@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.util.function.IntPredicate;
 import org.junit.jupiter.api.Test;
+import org.smas.geom.BallPhysics;
 import org.smas.protocol.Side;
 
 class WorthwhilePassTest {
@@ -75,8 +76,8 @@ class WorthwhilePassTest {
     @Test
     void ballTimeFollowsTheKickAndTheFriction() {
         // s = 0.5 t − 0.05 t²: 0.45 units take 1 s; the full 1.25 units take 5 s
-        assertThat(PassPhysics.ballTime(0.45)).isCloseTo(1.0, within(1e-9));
-        assertThat(PassPhysics.ballTime(1.25)).isCloseTo(5.0, within(1e-9));
+        assertThat(BallPhysics.ballTime(0.45)).isCloseTo(1.0, within(1e-9));
+        assertThat(BallPhysics.ballTime(1.25)).isCloseTo(5.0, within(1e-9));
     }
 
     @Test

@@ -6,8 +6,9 @@ import org.smas.geom.Vec2;
 /**
  * Catch a pass (instruction {@code ID me 5 p}). When the order comes I predict the passer's path with the
  * same fuzzy correction the passer uses ({@link PassAngleControl}, same inputs) and move to the nearest point of
- * it (no nearer the ball than the passer's aim point), fixed for this order. Once the ball rolls my way I move to the nearest point of its actual line,
- * and when it is close I drive into it so it sticks (dribbles) instead of bouncing off.
+ * it (no nearer the ball than the passer's aim point), fixed for this order. Once the ball rolls my way I run to
+ * the first point of its actual line I can reach before it ({@link BallInterception}), and when it is close I
+ * drive into it so it sticks (dribbles) instead of bouncing off.
  */
 final class CatchPass {
     private static final double R = Field.ROBOT_RADIUS;
@@ -15,8 +16,10 @@ final class CatchPass {
     static final double CAUGHT = 1.6 * R;
     /** Ball speed above which its actual line is used instead of the prediction. */
     static final double ROLLING = 0.15;
-    /** Distance at which I go straight at an incoming ball. */
+    /** Distance at which I go straight at a ball coming at me. */
     static final double MEET = 0.25;
+    /** Nearer than this to the meeting point I slow down (farther, I run at top speed). */
+    static final double ARRIVED = 0.03;
 
     private final ObstacleAvoidance avoidance;
     private final PassAngleControl passAngle;
@@ -70,23 +73,24 @@ final class CatchPass {
         Vec2 me = w.me();
         Vec2 v = w.ballVelocity();
         Vec2 fromBall = me.minus(ball);
-        Vec2 spot;
         if (v.r() > ROLLING && v.dot(fromBall) > 0) {
-            if (toBall.r() < MEET) {
+            Vec2 meeting = BallInterception.meetingPoint(me, ball, v);
+            // close, with the ball coming at me (I meet it before it reaches me): drive into it
+            if (toBall.r() < MEET && me.distance(meeting) < toBall.r()) {
                 out.set(toBall.t(), 1, false);
                 return false;
             }
-            Vec2 u = v.unit();
-            spot = ball.plus(u.times(fromBall.dot(u)));
-        } else {
-            if (meetingPoint == null) {
-                Vec2 u = Vec2.polar(1, passAngle.passBearing(w, ball, me));
-                double s = Math.max(PassAngleControl.AIM_FRACTION * fromBall.r(), fromBall.dot(u));
-                meetingPoint = ball.plus(u.times(s));
-            }
-            spot = meetingPoint;
+            // else run at top speed to where I get ahead of it (not at a ball rolling across), slow only on arrival
+            Vec2 target = BallControl.clampToField(w, w.fromMe(meeting));
+            avoidance.goTo(w, target, target.r() < ARRIVED ? BallControl.arrivalSpeed(target.r()) : 1, out);
+            return false;
         }
-        Vec2 target = BallControl.clampToField(w, w.fromMe(spot));
+        if (meetingPoint == null) {
+            Vec2 u = Vec2.polar(1, passAngle.passBearing(w, ball, me));
+            double s = Math.max(PassAngleControl.AIM_FRACTION * fromBall.r(), fromBall.dot(u));
+            meetingPoint = ball.plus(u.times(s));
+        }
+        Vec2 target = BallControl.clampToField(w, w.fromMe(meetingPoint));
         avoidance.goTo(w, target, BallControl.arrivalSpeed(target.r()), out);
         return false;
     }
