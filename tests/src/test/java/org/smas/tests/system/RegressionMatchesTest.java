@@ -40,11 +40,11 @@ class RegressionMatchesTest {
     private static final boolean RERECORD = Boolean.getBoolean("smas.rerecord");
 
     /**
-     * Seeds 1–3 with the coach's defaults; seeds 45 and 55 with the design's pass rule, so the records hold passes
-     * (seed 45: one completed, seed 55: one intercepted, and a goal) and the coach's pass orders.
+     * Seeds 1–3 with the coach's defaults; seeds 45 and 56 with the design's pass rule, so the records hold passes
+     * (seed 45: one completed, seed 56: one intercepted, and a goal) and the coach's pass orders.
      */
     @ParameterizedTest(name = "seed {0} {1}")
-    @CsvSource({"1,", "2,", "3,", "45,design", "55,design"})
+    @CsvSource({"1,", "2,", "3,", "45,design", "56,design"})
     void matchReproducesItsStoredSummaryAndReplays(long seed, String passPolicy, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
         List<String> coach = passPolicy == null ? List.of() : List.of("--pass-policy", passPolicy);
