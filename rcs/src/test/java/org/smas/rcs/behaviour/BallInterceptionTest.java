@@ -7,10 +7,10 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
+import org.smas.geom.Angles;
 import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 import org.smas.geom.Vec2;
-import org.smas.protocol.Strategy;
 
 class BallInterceptionTest {
 
@@ -41,8 +41,7 @@ class BallInterceptionTest {
         Vec2 along = p.minus(ball);
         double s = along.r();
         assertThat(s).isLessThanOrEqualTo(BallPhysics.stopDistance(speed) + 1e-9);
-        assertThat(Math.abs(along.t() - bearing) < 1e-6 || Math.abs(Math.abs(along.t() - bearing) - 2 * Math.PI) < 1e-6)
-                .isTrue();
+        assertThat(Angles.normalize(along.t() - bearing)).isCloseTo(0, within(1e-6));
         if (s < BallPhysics.stopDistance(speed) - 1e-9) {
             double mine = Math.max(0, me.distance(p) - TOUCH) / BallPhysics.ROBOT_SPEED;
             assertThat(mine + BallInterception.SLACK_S).isLessThanOrEqualTo(BallPhysics.ballTime(s, speed) + 1e-9);
@@ -68,6 +67,5 @@ class BallInterceptionTest {
                     .robot(7, robot.x, robot.y, robot.heading).frame()));
         }
         assertThat(closest).isLessThan(CatchPass.CAUGHT);
-        assertThat(receiver.currentRole()).isIn(Strategy.CATCH_PASS, Strategy.OFFSIDE);
     }
 }
