@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.Locale;
+import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Strategy;
 
 /**
@@ -37,7 +38,7 @@ public enum Formation {
 
     /** The standing role of {@code robotId} at the start of a game. */
     public int initialRole(int robotId) {
-        return switch (robotId % 5) {
+        return switch (ObjectIds.playerNumber(robotId)) {
             case 1 -> player1;
             case 4 -> player4;
             default -> Strategy.initialRole(robotId);

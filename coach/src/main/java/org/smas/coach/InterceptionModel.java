@@ -14,9 +14,6 @@ import org.smas.protocol.ObjectIds;
  * raters): a pass is as safe as the smallest time an opponent loses to the ball over its path.
  */
 final class InterceptionModel {
-    private static final double R = Field.ROBOT_RADIUS;
-    /** A robot touches the ball when their centres are this close. */
-    static final double TOUCH = R + Field.BALL_RADIUS;
     /** From the coach's decision to the kick: the instruction's frame, lining up, the kick's frame. */
     static final double KICK_DELAY_S = 0.15;
     /** Everyone else sees the kick a frame or two late. */
@@ -81,7 +78,7 @@ final class InterceptionModel {
     /** Seconds a robot at (x, y) needs to touch a ball at (px, py), counted from the kick. */
     static double reachTime(double x, double y, double px, double py) {
         double dx = px - x, dy = py - y;
-        return REACTION_S + Math.max(0, Math.sqrt(dx * dx + dy * dy) - TOUCH) / BallPhysics.ROBOT_SPEED;
+        return REACTION_S + BallPhysics.touchSeconds(Math.sqrt(dx * dx + dy * dy));
     }
 
     /** Seconds the nearest opponent needs to reach (x, y) (infinite when none is seen). */

@@ -77,7 +77,7 @@ final class WorthwhilePass {
         for (int i = 1; i <= SAMPLES; i++) {
             double f = (double) i / SAMPLES;
             double px = bx + f * dx, py = by + f * dy;
-            double robot = Math.max(0, Math.hypot(x - px, y - py) - R - Field.BALL_RADIUS) / BallPhysics.ROBOT_SPEED;
+            double robot = BallPhysics.touchSeconds(Math.hypot(x - px, y - py));
             if (robot < BallPhysics.ballTime(f * length) + MARGIN_S) {
                 return true;
             }

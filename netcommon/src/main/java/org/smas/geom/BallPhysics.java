@@ -9,8 +9,8 @@ public final class BallPhysics {
     public static final double KICK_SPEED = 0.5;
     public static final double DECELERATION = 0.1;
     public static final double ROBOT_SPEED = 0.3;
-    /** How far a kicked ball rolls before it stops. */
-    public static final double MAX_ROLL = stopDistance(KICK_SPEED);
+    /** A robot touches the ball when their centres are this close. */
+    public static final double TOUCH = Field.ROBOT_RADIUS + Field.BALL_RADIUS;
 
     private BallPhysics() {
     }
@@ -18,6 +18,11 @@ public final class BallPhysics {
     /** How far a ball rolling at {@code speed} goes before it stops. */
     public static double stopDistance(double speed) {
         return speed * speed / (2 * DECELERATION);
+    }
+
+    /** Seconds a robot running straight at top speed needs to touch a ball whose centre is this far from its own. */
+    public static double touchSeconds(double centreDistance) {
+        return Math.max(0, centreDistance - TOUCH) / ROBOT_SPEED;
     }
 
     /** Seconds a kicked ball needs to roll {@code s} units; infinite beyond where it stops. */

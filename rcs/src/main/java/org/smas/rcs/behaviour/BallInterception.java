@@ -1,7 +1,6 @@
 package org.smas.rcs.behaviour;
 
 import org.smas.geom.BallPhysics;
-import org.smas.geom.Field;
 import org.smas.geom.Vec2;
 
 /**
@@ -23,11 +22,12 @@ final class BallInterception {
         double speed = velocity.r();
         Vec2 u = velocity.unit();
         double stop = BallPhysics.stopDistance(speed);
+        // plain numbers in the loop: it runs every frame of a catch, and only the answer needs a vector
         for (double s = STEP; s < stop; s += STEP) {
-            Vec2 p = ball.plus(u.times(s));
-            double mine = Math.max(0, me.distance(p) - Field.ROBOT_RADIUS - Field.BALL_RADIUS) / BallPhysics.ROBOT_SPEED;
+            double px = ball.x() + u.x() * s, py = ball.y() + u.y() * s;
+            double mine = BallPhysics.touchSeconds(StrictMath.hypot(me.x() - px, me.y() - py));
             if (mine + SLACK_S <= BallPhysics.ballTime(s, speed)) {
-                return p;
+                return new Vec2(px, py);
             }
         }
         return ball.plus(u.times(stop));

@@ -9,25 +9,22 @@ import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
 import org.smas.geom.Angles;
 import org.smas.geom.BallPhysics;
-import org.smas.geom.Field;
 import org.smas.geom.Vec2;
 
 class BallInterceptionTest {
-
-    private static final double TOUCH = Field.ROBOT_RADIUS + Field.BALL_RADIUS;
 
     @Test
     void aRobotOnTheBallsLineStepsTowardsTheBall() {
         Vec2 p = BallInterception.meetingPoint(new Vec2(0.6, 0), new Vec2(0, 0), new Vec2(0.5, 0));
         assertThat(p.y()).isCloseTo(0, within(1e-12));
-        assertThat(p.x()).isBetween(0.0, 0.6 - TOUCH);
+        assertThat(p.x()).isBetween(0.0, 0.6 - BallPhysics.TOUCH);
     }
 
     @Test
     void aBallNobodyGetsAheadOfIsMetWhereItStops() {
         // far behind the ball: it stops 1.25 units on, and that is where to go
         Vec2 p = BallInterception.meetingPoint(new Vec2(-1.0, 0.5), new Vec2(0, 0), new Vec2(0.5, 0));
-        assertThat(p.x()).isCloseTo(BallPhysics.MAX_ROLL, within(1e-9));
+        assertThat(p.x()).isCloseTo(BallPhysics.stopDistance(BallPhysics.KICK_SPEED), within(1e-9));
     }
 
     @Property(tries = 300)
@@ -43,7 +40,7 @@ class BallInterceptionTest {
         assertThat(s).isLessThanOrEqualTo(BallPhysics.stopDistance(speed) + 1e-9);
         assertThat(Angles.normalize(along.t() - bearing)).isCloseTo(0, within(1e-6));
         if (s < BallPhysics.stopDistance(speed) - 1e-9) {
-            double mine = Math.max(0, me.distance(p) - TOUCH) / BallPhysics.ROBOT_SPEED;
+            double mine = Math.max(0, me.distance(p) - BallPhysics.TOUCH) / BallPhysics.ROBOT_SPEED;
             assertThat(mine + BallInterception.SLACK_S).isLessThanOrEqualTo(BallPhysics.ballTime(s, speed) + 1e-9);
         }
     }

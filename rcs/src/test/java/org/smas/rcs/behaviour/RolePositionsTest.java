@@ -1,9 +1,12 @@
 package org.smas.rcs.behaviour;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.offset;
+import static org.assertj.core.api.Assertions.within;
 
 import org.junit.jupiter.api.Test;
 import org.smas.geom.Field;
+import org.smas.geom.Vec2;
 import org.smas.protocol.Strategy;
 
 /** Where the positional roles go, checked by moving the robot with the simulator's kinematics. */
@@ -53,19 +56,19 @@ class RolePositionsTest {
      */
     @Test
     void sweeperSpotIsGoalSideWithinReachAndOutOfTheGoalArea() {
-        org.smas.geom.Vec2 goal = Field.WEST_GOAL;
+        Vec2 goal = Field.WEST_GOAL;
         Sweeper sweeper = new Sweeper(null, null); // spot() is geometry only
         for (double x = -1.3; x <= 1.3; x += 0.1) {
             for (double y = -0.7; y <= 0.7; y += 0.1) {
-                org.smas.geom.Vec2 ball = new org.smas.geom.Vec2(x, y);
-                org.smas.geom.Vec2 spot = sweeper.spot(ball);
+                Vec2 ball = new Vec2(x, y);
+                Vec2 spot = sweeper.spot(ball);
                 assertThat(spot.x()).as("ball %s", ball).isGreaterThanOrEqualTo(Sweeper.DEEPEST_X);
                 if (x >= Sweeper.DEEPEST_X) {
                     assertThat(spot.distance(goal)).as("ball %s", ball).isLessThanOrEqualTo(ball.distance(goal) + 1e-9);
                 }
                 if (x >= Sweeper.DEEPEST_X + Sweeper.DISTANCE) {
                     assertThat(spot.distance(ball)).as("ball %s", ball).isCloseTo(Sweeper.DISTANCE,
-                            org.assertj.core.data.Offset.offset(1e-9));
+                            offset(1e-9));
                 }
             }
         }
@@ -88,13 +91,13 @@ class RolePositionsTest {
         Forward forward = new Forward(null, null); // spot() is geometry only
         for (double x = -1.3; x <= 1.3; x += 0.1) {
             for (double y = -0.7; y <= 0.7; y += 0.1) {
-                org.smas.geom.Vec2 ball = new org.smas.geom.Vec2(x, y);
-                org.smas.geom.Vec2 spot = forward.spot(ball);
+                Vec2 ball = new Vec2(x, y);
+                Vec2 spot = forward.spot(ball);
                 assertThat(spot.x()).as("ball %s", ball).isBetween(Forward.MIN_X, Forward.MAX_X);
-                assertThat(spot.y()).as("ball %s", ball).isCloseTo(-0.5 * y, org.assertj.core.data.Offset.offset(1e-12));
+                assertThat(spot.y()).as("ball %s", ball).isCloseTo(-0.5 * y, offset(1e-12));
                 if (x + Forward.AHEAD >= Forward.MIN_X && x + Forward.AHEAD <= Forward.MAX_X) {
                     assertThat(spot.x() - x).as("ball %s", ball).isCloseTo(Forward.AHEAD,
-                            org.assertj.core.data.Offset.offset(1e-9));
+                            offset(1e-9));
                 }
             }
         }
@@ -114,8 +117,8 @@ class RolePositionsTest {
         PlayerBrain center = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         Situation s = Situation.of().ball(0.2, 0.4).robot(8, 0.15, 0.4, 0);
         Kinematics r = run(center, s, new Kinematics(-0.15, -0.5, 0), 200);
-        assertThat(r.y).isCloseTo(-0.2, org.assertj.core.api.Assertions.within(0.03));
-        assertThat(r.x).isCloseTo(0.2 - Center.BEHIND_BALL, org.assertj.core.api.Assertions.within(0.03));
+        assertThat(r.y).isCloseTo(-0.2, within(0.03));
+        assertThat(r.x).isCloseTo(0.2 - Center.BEHIND_BALL, within(0.03));
     }
 
     @Test
@@ -138,8 +141,8 @@ class RolePositionsTest {
         Situation s2 = Situation.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
                 .robot(12, 0.9, 0.5, Math.PI).robot(10, -1.3, 0, 0).robot(6, 0.8, 0.7, 0).robot(11, 1.3, -0.6, 0);
         Kinematics support = run(far, s2, new Kinematics(0.0, -0.3, 0), 200);
-        assertThat(support.x).isCloseTo(0.6 + Assist.SUPPORT_AHEAD, org.assertj.core.api.Assertions.within(0.04));
-        assertThat(support.y).isCloseTo(-Assist.SUPPORT_Y, org.assertj.core.api.Assertions.within(0.04));
+        assertThat(support.x).isCloseTo(0.6 + Assist.SUPPORT_AHEAD, within(0.04));
+        assertThat(support.y).isCloseTo(-Assist.SUPPORT_Y, within(0.04));
     }
 
     @Test
