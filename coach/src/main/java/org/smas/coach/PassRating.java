@@ -11,8 +11,12 @@ import org.smas.geom.Field;
  * field until then, and the catch gains ground over where the ball is now ({@link InterceptionModel}).
  */
 final class PassRating {
-    /** Seconds every opponent must lose to the ball at every point before the catch. */
-    static final double MARGIN_S = 0.2;
+    /**
+     * Seconds every opponent must lose to the ball at every point before the catch. 0.1 s since the carrier plans
+     * only passes it can kick at once ({@link #LINE_UP}): 0.05 s and 0 s gave more passes and 1.2–1.9 goals a
+     * match less (seeds 5001–5200, docs/PASSES.md).
+     */
+    static final double MARGIN_S = 0.1;
     static final double MIN_LENGTH = 0.25;
     static final double MAX_LENGTH = 1.0;
     /** The catch must be this much nearer their goal than the ball is. */
@@ -23,8 +27,12 @@ final class PassRating {
     static final double SHOOT_RANGE = 1.0;
     /** The carrier must be this close to the ball (centre distance) to kick soon. */
     static final double CARRIER_REACH = 4 * Field.ROBOT_RADIUS;
-    /** Largest angle between carrier→ball and ball→receiver: the passer kicks from behind the ball. */
-    static final double LINE_UP = Math.PI / 5;
+    /**
+     * Largest angle between carrier→ball and ball→receiver: the carrier is already behind the ball on the pass line
+     * and kicks within a few frames. A carrier that must walk round the ball first stops driving it, and the
+     * opponents close in meanwhile (with 36° half the planned passes were never kicked).
+     */
+    static final double LINE_UP = Math.toRadians(6);
 
     /** The rating: the smallest time (s) an opponent loses to the ball before the catch, and where it is caught. */
     record Rating(double marginS, double catchX, double catchY, double catchS) {

@@ -47,8 +47,8 @@ final class CatchPass {
 
     /**
      * Whether the pass cannot come yet: the ball is not rolling my way, and I am out of pass range or the ball is
-     * within shooting range of their goal. Then I keep playing my role (a blocker keeps blocking) — the passer
-     * applies the same tests to the same frame.
+     * within shooting range of their goal. Then I keep playing my role (a blocker keeps blocking) until the kick
+     * comes: the passer kicks within shooting range too, once the coach has planned the pass outside it.
      */
     boolean waiting(WorldView w) {
         Vec2 v = w.ballVelocity();

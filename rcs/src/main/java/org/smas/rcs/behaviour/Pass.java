@@ -9,14 +9,22 @@ import org.smas.geom.Vec2;
  * {@link PassAngleControl} (Equation 3); the aim point lies on it at 0.66 of the ball–receiver distance. Close
  * to the ball and behind it within {@link #PASS_WINDOW} of that bearing: line up (the point behind the ball on
  * the line from the aim point), run through the ball and kick once my heading is within the pass tolerance.
- * Otherwise — or while the receiver is farther than {@link PassAngleControl#MAX_PASS} from the ball, or the ball
- * is within shooting range of their goal (a shot beats a pass there) — keep driving the ball until the pass
- * lines up (a goalie keeps guarding instead). An order makes at most one kick: when the ball is not seen leaving
- * soon after it, the pass is over.
+ * Otherwise — or while the receiver is farther than {@link PassAngleControl#MAX_PASS} from the ball — keep driving
+ * the ball until the pass lines up (a goalie keeps guarding instead). An order makes at most one kick: when the
+ * ball is not seen leaving soon after it, the pass is over.
+ *
+ * <p>The coach plans a pass only outside shooting range, with me already behind the ball on the pass line; a
+ * dribbled ball enters shooting range within a few frames, so I do not test the range again (I used to, and then
+ * kept driving: half the planned passes were never kicked, the ball was dribbled up to the receiver instead).
  */
 final class Pass {
-    /** Largest heading error for the pass kick (the ball leaves along my heading). */
-    static final double KICK_TOLERANCE = Math.PI / 24;
+    /**
+     * Largest heading error for the pass kick (the ball leaves along my heading). 12°, not the 7.5° a shot needs:
+     * the receiver runs onto the ball's actual line ({@link BallInterception}), while each push of a dribble turns
+     * the ball a little, so a tighter aim is met only after many frames of pushing (measured: 7.5° left most
+     * lined-up frames without a kick).
+     */
+    static final double KICK_TOLERANCE = Math.toRadians(12);
     /** A pass lines up tighter than a dribble before it touches the ball. */
     static final double LINED_UP = Math.PI / 16;
     /** An opponent this close to the ball, and nearer than any of us, has taken it: the pass is off. */
@@ -33,7 +41,6 @@ final class Pass {
     private final PassAngleControl passAngle;
     private final DriveBall driveBall;
     private final Goalie goalie;
-    private final double shootRange;
     /** Frames after the kick by which the ball must be seen leaving (the kick acts on the next tick). */
     static final int KICK_SEEN_FRAMES = 3;
 
@@ -42,8 +49,7 @@ final class Pass {
     private int sinceKick;
     private boolean passKick;
 
-    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie, TeamStyle style) {
-        this.shootRange = style.shootRange();
+    Pass(BallControl ballControl, PassAngleControl passAngle, DriveBall driveBall, Goalie goalie) {
         this.ballControl = ballControl;
         this.passAngle = passAngle;
         this.driveBall = driveBall;
@@ -84,7 +90,6 @@ final class Pass {
         Vec2 aim = passAngle.aimPoint(w, w.ballAbs(), w.teammateAbs(i));
         double bearing = aim.minus(w.ballAbs()).t();
         if (!kickSent && (w.ball().r() > BallControl.CLOSE || !PassAngleControl.inRange(w.ballAbs(), w.teammateAbs(i))
-                || w.ballAbs().distance(org.smas.geom.Field.EAST_GOAL) < shootRange
                 || Math.abs(Angles.normalize(bearing - w.ball().t())) > PASS_WINDOW)) {
             // not lined up yet, or too far: the goalie guards its goal, anyone else keeps the attack going
             if (isGoalie) {

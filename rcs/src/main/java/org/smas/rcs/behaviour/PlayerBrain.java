@@ -63,7 +63,7 @@ public final class PlayerBrain {
         this.backup = new Backup(driveBall, avoidance);
         this.offside = new Offside(avoidance);
         this.center = new Center(driveBall, avoidance);
-        this.pass = new Pass(ballControl, passAngle, driveBall, goalie, style);
+        this.pass = new Pass(ballControl, passAngle, driveBall, goalie);
         this.catchPass = new CatchPass(avoidance, passAngle, style);
         this.assist = new Assist(avoidance);
         this.support = new Support(avoidance);
