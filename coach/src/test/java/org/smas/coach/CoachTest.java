@@ -102,7 +102,7 @@ class CoachTest {
         Coach coach = coach(CoordinationMode.SYNCHRONIZED);
         FakeRobot six = robot(coach, 6);
         FakeRobot seven = robot(coach, 7);
-        vision.send(Frames.frame().ball(0, 0).robot(6, -0.05, 0).robot(7, 0.6, 0.3).robot(11, -1.0, 0.6).tag(1));
+        vision.send(Frames.frame().ball(0, 0).robot(6, -0.045, -0.022).robot(7, 0.6, 0.3).robot(11, -1.0, 0.6).tag(1));
         await().atMost(WAIT).until(() -> !seven.instructions().isEmpty());
         CoachInstruction i = seven.instructions().get(0);
         assertThat(i.frameTag()).isEqualTo(1);

@@ -19,7 +19,7 @@ class DecisionCycleTest {
 
     /** Carrier 6 on the ball, 7 free ahead, goalie 10 at home, an opponent far behind. */
     private static Frames passSituation() {
-        return Frames.frame().ball(0, 0).robot(6, -0.05, 0).robot(7, 0.6, 0.3).robot(10, -1.3, 0)
+        return Frames.frame().ball(0, 0).robot(6, -0.045, -0.022).robot(7, 0.6, 0.3).robot(10, -1.3, 0)
                 .robot(11, -1.0, 0.6);
     }
 
@@ -45,7 +45,7 @@ class DecisionCycleTest {
         }
         assertThat(cycle.passesPlanned()).isEqualTo(1);
         // the ball reaches the receiver
-        Decision done = cycle.onFrame(Frames.frame().ball(0.58, 0.3).robot(6, -0.05, 0).robot(7, 0.6, 0.3)
+        Decision done = cycle.onFrame(Frames.frame().ball(0.58, 0.3).robot(6, -0.045, -0.022).robot(7, 0.6, 0.3)
                 .robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(31), ALL);
         assertThat(done.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
         assertThat(done.forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.OFFSIDE, 0));
@@ -183,7 +183,7 @@ class DecisionCycleTest {
         assertThat(cycle.onFrame(passSituation().tag(1), ALL).pass()).isNotNull();
         // while the pass is on, 8 comes nearer our goal than goalie 10 and takes the goal over
         for (int t = 2; t < 20; t++) {
-            cycle.onFrame(Frames.frame().ball(0, 0).robot(6, -0.05, 0).robot(7, 0.6, 0.3).robot(8, -1.35, 0)
+            cycle.onFrame(Frames.frame().ball(0, 0).robot(6, -0.045, -0.022).robot(7, 0.6, 0.3).robot(8, -1.35, 0)
                     .robot(10, -0.2, 0.6).robot(11, -1.0, 0.6).tag(t), ALL);
         }
         assertThat(cycle.roles().goalie()).isEqualTo(8);
@@ -209,7 +209,7 @@ class DecisionCycleTest {
             assertThat(cycle.onFrame(passSituation().tag(1), ALL).pass()).isNotNull();
             for (int t = 2; t <= 6; t++) {
                 double s = 0.0125 * (t - 1);
-                Frames f = Frames.frame().ball(s * ux, s * uy).robot(6, -0.05, 0).robot(7, 0.6, 0.3)
+                Frames f = Frames.frame().ball(s * ux, s * uy).robot(6, -0.045, -0.022).robot(7, 0.6, 0.3)
                         .robot(10, -1.3, 0).robot(11, -1.0, 0.6);
                 if (blocked) {
                     f.robot(12, 0.3, 0.15); // stands on the line, half way

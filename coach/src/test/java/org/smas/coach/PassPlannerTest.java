@@ -106,7 +106,7 @@ class PassPlannerTest {
     void eastTeamPlansInItsOwnDirection() {
         // wire coordinates: east attacks −x; carrier 11 at the ball, 12 ahead of it towards the west goal
         DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().side(Side.EAST).build());
-        Decision d = cycle.onFrame(Frames.frame().ball(0, 0).robot(11, 0.05, 0).robot(12, -0.6, -0.3)
+        Decision d = cycle.onFrame(Frames.frame().ball(0, 0).robot(11, 0.045, 0.022).robot(12, -0.6, -0.3)
                 .robot(15, 1.3, 0).robot(6, 1.0, -0.6).tag(1), ALL);
         assertThat(d.pass()).isEqualTo(new PassPlanner.PassPlan(11, 12));
     }

@@ -14,9 +14,9 @@ class PassRatingTest {
     private final PassPlanner rated = new PassPlanner(PassPolicy.RATED);
     private final PassRating rating = new PassRating();
 
-    /** Ball at the centre, carrier 6 just behind it, 7 up ahead 0.67 away and open, everyone else far off. */
+    /** Ball at the centre, carrier 6 just behind it on the pass line, 7 up ahead 0.67 away and open, everyone else far off. */
     private static WorldModel openPass() {
-        return new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(6, -0.05, 0).placeOurs(7, 0.6, 0.3)
+        return new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(6, -0.045, -0.022).placeOurs(7, 0.6, 0.3)
                 .placeOurs(10, -1.3, 0).placeTheirs(11, -1.0, 0.6);
     }
 
@@ -30,6 +30,17 @@ class PassRatingTest {
         assertThat(r.catchS()).isLessThan(Math.hypot(0.6, 0.3));
         assertThat(r.catchY() / r.catchX()).isCloseTo(0.5, within(1e-9));
         assertThat(r.marginS()).isGreaterThan(PassRating.MARGIN_S);
+    }
+
+    @Test
+    void aCarrierThatMustWalkRoundTheBallFirstPlansNoPass() {
+        // the same open pass, the carrier straight behind the ball towards their goal: 27° off the pass line
+        WorldModel w = openPass().placeOurs(6, -0.05, 0);
+        assertThat(rated.plan(w, ALL)).isNull();
+        // lined up within a few degrees it is on
+        double a = Math.atan2(0.3, 0.6) + Math.toRadians(4);
+        assertThat(rated.plan(w.placeOurs(6, -0.05 * Math.cos(a), -0.05 * Math.sin(a)), ALL))
+                .isEqualTo(new PassPlanner.PassPlan(6, 7));
     }
 
     @Test

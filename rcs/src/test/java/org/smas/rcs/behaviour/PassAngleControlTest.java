@@ -96,9 +96,11 @@ class PassAngleControlTest {
         Command kick = aligned.decide(worked().robot(9, at.x(), at.y(), -0.1584).frame());
         assertThat(kick.kick()).isTrue();
 
-        PlayerBrain straight = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
-        straight.instruct(Instructions.pass(9, 7));
-        Command noKick = straight.decide(worked().robot(9, -0.06, 0, 0).frame());
+        // bent as far the other way from the direct line (the opponent's side): more than the pass tolerance off
+        PlayerBrain mirrored = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
+        mirrored.instruct(Instructions.pass(9, 7));
+        Vec2 other = Vec2.polar(-0.06, 0.1584);
+        Command noKick = mirrored.decide(worked().robot(9, other.x(), other.y(), 0.1584).frame());
         assertThat(noKick.kick()).isFalse();
     }
 }

@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.util.List;
 
 import org.junit.jupiter.api.Test;
+import org.smas.geom.Field;
 import org.smas.protocol.GameState;
 import org.smas.protocol.Strategy;
 import org.smas.protocol.VisionFrame;
@@ -117,6 +118,25 @@ class PlayerBrainTest {
         passer.instruct(Instructions.player(9, Strategy.CENTER, 0));
         passer.instruct(Instructions.pass(9, 7));
         assertThat(passer.currentRole()).isEqualTo(Strategy.PASS);
+    }
+
+    @Test
+    void aPlannedPassIsKickedInShootingRangeToo() {
+        // the coach plans outside shooting range; a few frames of dribbling later the ball is inside it: the passer
+        // still kicks to the receiver (it used to fall back on driving the ball there, and the pass was never made)
+        double bearing = Math.atan2(0.3, 0.75);
+        Situation s = Situation.of().ball(0.45, 0.0).tick(1)
+                .robot(9, 0.45 - 0.06 * Math.cos(bearing), -0.06 * Math.sin(bearing), bearing - BallControl.KICK_BIAS)
+                .robot(7, 1.2, 0.3, Math.PI).robot(15, 1.3, 0.0, Math.PI);
+        assertThat(Math.hypot(Field.HALF_LENGTH - 0.45, 0.0)).isLessThan(TeamStyle.SMAS.shootRange());
+        PlayerBrain passer = brain(9, TeamStyle.SMAS);
+        passer.instruct(Instructions.pass(9, 7));
+        Command kick = passer.decide(s.frame());
+        assertThat(passer.currentRole()).isEqualTo(Strategy.PASS);
+        assertThat(kick.kick()).isTrue();
+        assertThat(passer.passKickTo()).isEqualTo(7);
+        // without the order the same robot does not shoot from there: the ball would miss the goal mouth
+        assertThat(brain(9, TeamStyle.SMAS).decide(s.frame()).kick()).isFalse();
     }
 
     @Test
