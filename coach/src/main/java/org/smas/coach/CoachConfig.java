@@ -22,9 +22,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param hysteresisRadii    goalie-swap margin in robot radii (0 = the design)
  * @param graceMillis        how long a dropped robot's id stays reserved for its reconnect
  * @param secret             team secret robots must present, or {@code null} for none
- * @param passTimeoutFrames  frames after which a planned pass is given up
- * @param passCooldownFrames frames after a pass ends before another is planned
- * @param passPolicy         which pattern matches become passes ({@link PassPolicy#DESIGN} = the pure §4 rule)
+ * @param passes             how the coach passes: policy, the rated policy's margin, timeout, cool-down
  * @param swapRule           when the goalie swap may hand the goal over ({@link GoalieSwap.Rule})
  * @param supporters         how many teammates support the ball carrier at open spots (0 = no support play)
  * @param formation          the standing roles the players start from ({@link Formation})
@@ -35,17 +33,15 @@ import org.smas.transport.fault.FaultSpec;
  */
 public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint sim, String advertiseHost,
                           Side side, CoordinationMode mode, double hysteresisRadii, long graceMillis,
-                          String secret, int passTimeoutFrames, int passCooldownFrames, FaultSpec faults,
-                          long faultsSeed, long idleMillis, PassPolicy passPolicy, GoalieSwap.Rule swapRule,
-                          int supporters, Formation formation) {
+                          String secret, PassRules passes, FaultSpec faults, long faultsSeed, long idleMillis,
+                          GoalieSwap.Rule swapRule, int supporters, Formation formation) {
 
     public static final int DEFAULT_PORT = 40000;
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
     public static final Endpoint DEFAULT_SIM = new Endpoint("127.0.0.1", 40002);
     public static final long DEFAULT_GRACE_MILLIS = 3000;
-    /** 4 s at 40 frames/s: time to line up behind the ball and roll it 0.5 m/s across half the field. */
-    public static final int DEFAULT_PASS_TIMEOUT_FRAMES = 160;
-    public static final int DEFAULT_PASS_COOLDOWN_FRAMES = 20;
+    public static final int DEFAULT_PASS_TIMEOUT_FRAMES = PassRules.DEFAULT_TIMEOUT_FRAMES;
+    public static final int DEFAULT_PASS_COOLDOWN_FRAMES = PassRules.DEFAULT_COOLDOWN_FRAMES;
     /** Robots write a heartbeat every second of silence: five missed ones mean the peer is gone or is no robot. */
     public static final long DEFAULT_IDLE_MILLIS = 5000;
     public static final int DEFAULT_SUPPORTERS = 0;
@@ -56,7 +52,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         Objects.requireNonNull(sim, "sim");
         Objects.requireNonNull(side, "side");
         Objects.requireNonNull(mode, "mode");
-        Objects.requireNonNull(passPolicy, "passPolicy");
+        Objects.requireNonNull(passes, "passes");
         Objects.requireNonNull(swapRule, "swapRule");
         Objects.requireNonNull(formation, "formation");
         if (supporters < 0 || supporters > 3) {
@@ -70,9 +66,6 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         }
         if (graceMillis < 0) {
             throw new IllegalArgumentException("grace period must be ≥ 0 ms, got " + graceMillis);
-        }
-        if (passTimeoutFrames < 1 || passCooldownFrames < 0) {
-            throw new IllegalArgumentException("pass timeout must be ≥ 1 frame and cool-down ≥ 0 frames");
         }
         if (advertiseHost != null && advertiseHost.isBlank()) {
             advertiseHost = null;
@@ -132,6 +125,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private long faultsSeed = 1;
         private long idleMillis = DEFAULT_IDLE_MILLIS;
         private PassPolicy passPolicy = PassPolicy.RATED;
+        private double passMarginS = PassRules.DEFAULT_MARGIN_S;
         private GoalieSwap.Rule swapRule = GoalieSwap.Rule.DEFAULT;
         private int supporters = DEFAULT_SUPPORTERS;
         private Formation formation = Formation.DEFAULT;
@@ -215,6 +209,11 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder passMarginS(double v) {
+            passMarginS = v;
+            return this;
+        }
+
         public Builder swapRule(GoalieSwap.Rule v) {
             swapRule = v;
             return this;
@@ -232,8 +231,8 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
 
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
-                    graceMillis, secret, passTimeoutFrames, passCooldownFrames, faults, faultsSeed, idleMillis,
-                    passPolicy, swapRule, supporters, formation);
+                    graceMillis, secret, new PassRules(passPolicy, passMarginS, passTimeoutFrames, passCooldownFrames),
+                    faults, faultsSeed, idleMillis, swapRule, supporters, formation);
         }
     }
 }

@@ -90,6 +90,11 @@ public final class CoachMain implements Callable<Integer> {
             description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those the interception model expects to arrive (default rated)")
     PassPolicy passPolicy = PassPolicy.RATED;
 
+    @Option(names = "--pass-margin", paramLabel = "SECONDS",
+            description = "rated policy: seconds every opponent must lose to the ball at every point up to the catch, "
+                    + "-1..2 (lower: more passes, more of them at risk; default ${DEFAULT-VALUE})")
+    double passMargin = PassRules.DEFAULT_MARGIN_S;
+
     @Option(names = "--supporters", paramLabel = "N",
             description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default ${DEFAULT-VALUE})")
     int supporters = CoachConfig.DEFAULT_SUPPORTERS;
@@ -155,7 +160,7 @@ public final class CoachMain implements Callable<Integer> {
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
                     .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).swapRule(swapRule).supporters(supporters)
+                    .passPolicy(passPolicy).passMarginS(passMargin).swapRule(swapRule).supporters(supporters)
                     .formation(formation).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());

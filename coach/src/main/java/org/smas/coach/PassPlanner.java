@@ -41,7 +41,7 @@ public final class PassPlanner {
      */
     private final boolean keeperExempt;
     private final WorthwhilePass worthwhile = new WorthwhilePass();
-    private final PassRating rating = new PassRating();
+    private final PassRating rating;
 
     /** The pure §4 pattern match. */
     public PassPlanner() {
@@ -50,8 +50,14 @@ public final class PassPlanner {
 
     /** With {@link PassPolicy#SMART} a match is planned only when {@link WorthwhilePass} finds it worth it. */
     public PassPlanner(PassPolicy policy) {
+        this(policy, PassRules.DEFAULT_MARGIN_S);
+    }
+
+    /** @param ratedMarginS under {@link PassPolicy#RATED}, the margin {@link PassRating} asks of every opponent */
+    public PassPlanner(PassPolicy policy, double ratedMarginS) {
         this.policy = java.util.Objects.requireNonNull(policy, "policy");
         this.keeperExempt = policy != PassPolicy.DESIGN;
+        this.rating = new PassRating(ratedMarginS);
     }
 
     /**

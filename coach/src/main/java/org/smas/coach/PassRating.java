@@ -11,12 +11,6 @@ import org.smas.geom.Field;
  * field until then, and the catch gains ground over where the ball is now ({@link InterceptionModel}).
  */
 final class PassRating {
-    /**
-     * Seconds every opponent must lose to the ball at every point before the catch. 0.1 s since the carrier plans
-     * only passes it can kick at once ({@link #LINE_UP}): 0.05 s and 0 s gave more passes and 1.2–1.9 goals a
-     * match less (seeds 5001–5200, docs/PASSES.md).
-     */
-    static final double MARGIN_S = 0.1;
     static final double MIN_LENGTH = 0.25;
     static final double MAX_LENGTH = 1.0;
     /** The catch must be this much nearer their goal than the ball is. */
@@ -38,10 +32,25 @@ final class PassRating {
     record Rating(double marginS, double catchX, double catchY, double catchS) {
     }
 
+    /** Seconds every opponent must lose to the ball at every point before the catch ({@link PassRules#marginS}). */
+    private final double marginS;
+
+    PassRating() {
+        this(PassRules.DEFAULT_MARGIN_S);
+    }
+
+    PassRating(double marginS) {
+        this.marginS = marginS;
+    }
+
+    double marginS() {
+        return marginS;
+    }
+
     /** Whether the pass from the carrier to the receiver should be made. */
     boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
         Rating r = rate(world, carrierSlot, receiverSlot);
-        return r != null && r.marginS() >= MARGIN_S;
+        return r != null && r.marginS() >= marginS;
     }
 
     /** The rating, or {@code null} when the pass is not on at all (geometry, no catch, no gain). */

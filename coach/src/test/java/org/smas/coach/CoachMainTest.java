@@ -39,6 +39,8 @@ class CoachMainTest {
             "--faults|dup=-0.1|dup must be a probability",
             "--idle-ms|-1|idle timeout must be",
             "--pass-policy|clever|design, smart or rated",
+            "--pass-margin|3|pass margin must be -1.0..2.0 seconds",
+            "--pass-margin|NaN|pass margin must be",
             "--formation|diamond|formation must be design, sweeper or forward"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
@@ -62,11 +64,11 @@ class CoachMainTest {
     void passPolicyDefaultsToRatedAndDesignIsTheDesignsRule() {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
-        assertThat(main.config().passPolicy()).isEqualTo(PassPolicy.RATED);
+        assertThat(main.config().passes().policy()).isEqualTo(PassPolicy.RATED);
         assertThat(main.config().supporters()).isEqualTo(CoachConfig.DEFAULT_SUPPORTERS);
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--pass-policy", "design");
-        assertThat(design.config().passPolicy()).isEqualTo(PassPolicy.DESIGN);
+        assertThat(design.config().passes().policy()).isEqualTo(PassPolicy.DESIGN);
     }
 
     @Test

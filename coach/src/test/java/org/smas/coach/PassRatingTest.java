@@ -29,7 +29,7 @@ class PassRatingTest {
         // the receiver meets the ball before it arrives where the receiver stands: short of 0.67 along the line
         assertThat(r.catchS()).isLessThan(Math.hypot(0.6, 0.3));
         assertThat(r.catchY() / r.catchX()).isCloseTo(0.5, within(1e-9));
-        assertThat(r.marginS()).isGreaterThan(PassRating.MARGIN_S);
+        assertThat(r.marginS()).isGreaterThan(PassRules.DEFAULT_MARGIN_S);
     }
 
     @Test
@@ -48,8 +48,21 @@ class PassRatingTest {
         WorldModel w = openPass().placeTheirs(12, 0.25, 0.25);
         PassRating.Rating r = rating.rate(w, w.ourSlot(6), w.ourSlot(7));
         assertThat(r).isNotNull();
-        assertThat(r.marginS()).isLessThan(PassRating.MARGIN_S);
+        assertThat(r.marginS()).isLessThan(PassRules.DEFAULT_MARGIN_S);
         assertThat(rated.plan(w, ALL)).isNull();
+    }
+
+    @Test
+    void theMarginIsTheCoachsChoice() {
+        WorldModel w = openPass().placeTheirs(12, 0.25, 0.25);
+        double margin = rating.rate(w, w.ourSlot(6), w.ourSlot(7)).marginS();
+        assertThat(new PassPlanner(PassPolicy.RATED, margin + 0.01).plan(w, ALL)).isNull();
+        assertThat(new PassPlanner(PassPolicy.RATED, margin - 0.01).plan(w, ALL))
+                .isEqualTo(new PassPlanner.PassPlan(6, 7));
+        CoachConfig config = CoachConfig.builder().passMarginS(margin - 0.01).build();
+        assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, -0.045, -0.022)
+                .robot(7, 0.6, 0.3).robot(10, -1.3, 0).robot(11, -1.0, 0.6).robot(12, 0.25, 0.25).tag(1), ALL).pass())
+                .isEqualTo(new PassPlanner.PassPlan(6, 7));
     }
 
     @Test

@@ -14,6 +14,10 @@ public final class CoachOptions {
     @Option(names = "--pass-policy", paramLabel = "design|smart|rated", description = "coach: which passes to plan")
     String passPolicy;
 
+    @Option(names = "--pass-margin", paramLabel = "SECONDS", description = "coach, rated policy: seconds every "
+            + "opponent must lose to the ball up to the catch")
+    String passMargin;
+
     @Option(names = "--goalie-swap", paramLabel = "design|safe|off", description = "coach: when the goalie may be "
             + "swapped (the coach's default: safe)")
     String goalieSwap;
@@ -47,6 +51,7 @@ public final class CoachOptions {
     public List<String> args() {
         List<String> out = new ArrayList<>();
         add(out, "--pass-policy", passPolicy);
+        add(out, "--pass-margin", passMargin);
         add(out, "--goalie-swap", goalieSwap);
         add(out, "--hysteresis", hysteresis);
         add(out, "--pass-timeout-frames", passTimeoutFrames);
