@@ -8,8 +8,8 @@ import org.smas.geom.Field;
  * The pass the coach has planned and not yet closed, so that it does not plan a new one every frame.
  * A pass ends when the receiver has the ball (within two robot radii of it), when passer or receiver loses its
  * permit, or after a timeout; before the kick also when we lose control of the ball, and once the ball rolls as
- * soon as it cannot arrive (an opponent reaches its line first: the pass is called off); then a cool-down keeps the planner
- * quiet for a few frames, and passer and receiver go back to their standing roles.
+ * soon as it cannot arrive (an opponent reaches its line first: the pass is called off); then a cool-down keeps the
+ * planner quiet for a few frames, and passer and receiver go back to their standing roles.
  */
 final class ActivePass {
 

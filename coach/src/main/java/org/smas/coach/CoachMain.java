@@ -30,10 +30,12 @@ public final class CoachMain implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--port", paramLabel = "PORT", description = "permit server TCP port (default ${DEFAULT-VALUE}; 0 = any free)")
+    @Option(names = "--port", paramLabel = "PORT",
+            description = "permit server TCP port (default ${DEFAULT-VALUE}; 0 = any free)")
     int port = CoachConfig.DEFAULT_PORT;
 
-    @Option(names = "--bind", paramLabel = "HOST", description = "address the permit server listens on (default ${DEFAULT-VALUE})")
+    @Option(names = "--bind", paramLabel = "HOST",
+            description = "address the permit server listens on (default ${DEFAULT-VALUE})")
     String bind = "127.0.0.1";
 
     @Option(names = "--vision", paramLabel = "HOST:PORT", converter = EndpointConverter.class,
@@ -75,7 +77,8 @@ public final class CoachMain implements Callable<Integer> {
             + "travels")
     String secret;
 
-    @Option(names = "--secret-file", paramLabel = "FILE", description = "read the team secret from the first line of FILE")
+    @Option(names = "--secret-file", paramLabel = "FILE",
+            description = "read the team secret from the first line of FILE")
     java.nio.file.Path secretFile;
 
     @Option(names = "--pass-timeout-frames", paramLabel = "N",
@@ -87,7 +90,8 @@ public final class CoachMain implements Callable<Integer> {
     int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
 
     @Option(names = "--pass-policy", paramLabel = "design|smart|rated", converter = PassPolicyConverter.class,
-            description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those the interception model expects to arrive (default rated)")
+            description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those "
+                    + "the interception model expects to arrive (default rated)")
     PassPolicy passPolicy = PassPolicy.RATED;
 
     @Option(names = "--pass-margin", paramLabel = "SECONDS",
@@ -96,7 +100,8 @@ public final class CoachMain implements Callable<Integer> {
     double passMargin = PassRules.DEFAULT_MARGIN_S;
 
     @Option(names = "--supporters", paramLabel = "N",
-            description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default ${DEFAULT-VALUE})")
+            description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default "
+                    + "${DEFAULT-VALUE})")
     int supporters = CoachConfig.DEFAULT_SUPPORTERS;
 
     @Option(names = "--formation", paramLabel = "design|sweeper|forward", converter = FormationConverter.class,
@@ -110,7 +115,8 @@ public final class CoachMain implements Callable<Integer> {
                     + "reorder=0.01 (default: none)")
     FaultSpec faults = FaultSpec.NONE;
 
-    @Option(names = "--faults-seed", paramLabel = "N", description = "seed of the injected faults (default ${DEFAULT-VALUE})")
+    @Option(names = "--faults-seed", paramLabel = "N",
+            description = "seed of the injected faults (default ${DEFAULT-VALUE})")
     long faultsSeed = 1;
 
     @Option(names = "--idle-ms", paramLabel = "MS",

@@ -38,7 +38,8 @@ public final class GoalieSwap {
                 case "design" -> DESIGN;
                 case "safe" -> SAFE;
                 case "off" -> OFF;
-                default -> throw new IllegalArgumentException("goalie swap must be design, safe or off, not '" + s + "'");
+                default -> throw new IllegalArgumentException(
+                        "goalie swap must be design, safe or off, not '" + s + "'");
             };
         }
     }
@@ -57,7 +58,9 @@ public final class GoalieSwap {
     /** Default margin: half a robot radius. */
     public static final double DEFAULT_MARGIN_RADII = 0.5;
 
-    /** One swap: {@code newGoalie} is now goalie, {@code oldGoalie} took {@code oldGoalieRole}/{@code oldGoalieObject}. */
+    /**
+     * One swap: {@code newGoalie} is now goalie, {@code oldGoalie} took {@code oldGoalieRole}/{@code oldGoalieObject}.
+     */
     public record Swap(int newGoalie, int oldGoalie, int oldGoalieRole, int oldGoalieObject) {
     }
 

@@ -80,7 +80,8 @@ public final class PassPlanner {
                 continue;
             }
             double cx = world.ourX(s), cy = world.ourY(s);
-            if (cx > bx && goodPosition(world, cx, cy, keeperExempt) && clearPassingArea(world, bx, by, cx, cy, keeperExempt)
+            if (cx > bx && goodPosition(world, cx, cy, keeperExempt)
+                    && clearPassingArea(world, bx, by, cx, cy, keeperExempt)
                     && worth(world, carrierSlot, s)) {
                 return new PassPlan(carrier, id);
             }

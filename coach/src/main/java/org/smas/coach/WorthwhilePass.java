@@ -13,8 +13,8 @@ import org.smas.protocol.ObjectIds;
  *       half and not already in shooting range (there the carrier shoots);</li>
  *   <li>it can be kicked now: the carrier is at the ball and behind it on the pass line;</li>
  *   <li>it is short enough to arrive with pace, and long enough to be a pass;</li>
- *   <li>nobody else gets there first: every opponent needs clearly longer to reach any point of the path than the ball, the receiver is unmarked, and the
- *       other teammates are off the path.</li>
+ *   <li>nobody else gets there first: every opponent needs clearly longer to reach any point of the path than the
+ *       ball, the receiver is unmarked, and the other teammates are off the path.</li>
  * </ul>
  */
 final class WorthwhilePass {
