@@ -40,8 +40,6 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
     public static final Endpoint DEFAULT_VISION = new Endpoint("127.0.0.1", 40001);
     public static final Endpoint DEFAULT_SIM = new Endpoint("127.0.0.1", 40002);
     public static final long DEFAULT_GRACE_MILLIS = 3000;
-    public static final int DEFAULT_PASS_TIMEOUT_FRAMES = PassRules.DEFAULT_TIMEOUT_FRAMES;
-    public static final int DEFAULT_PASS_COOLDOWN_FRAMES = PassRules.DEFAULT_COOLDOWN_FRAMES;
     /** Robots write a heartbeat every second of silence: five missed ones mean the peer is gone or is no robot. */
     public static final long DEFAULT_IDLE_MILLIS = 5000;
     public static final int DEFAULT_SUPPORTERS = 0;
@@ -119,8 +117,8 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private double hysteresisRadii = GoalieSwap.DEFAULT_MARGIN_RADII;
         private long graceMillis = DEFAULT_GRACE_MILLIS;
         private String secret;
-        private int passTimeoutFrames = DEFAULT_PASS_TIMEOUT_FRAMES;
-        private int passCooldownFrames = DEFAULT_PASS_COOLDOWN_FRAMES;
+        private int passTimeoutFrames = PassRules.DEFAULT_TIMEOUT_FRAMES;
+        private int passCooldownFrames = PassRules.DEFAULT_COOLDOWN_FRAMES;
         private FaultSpec faults = FaultSpec.NONE;
         private long faultsSeed = 1;
         private long idleMillis = DEFAULT_IDLE_MILLIS;

@@ -83,11 +83,11 @@ public final class CoachMain implements Callable<Integer> {
 
     @Option(names = "--pass-timeout-frames", paramLabel = "N",
             description = "frames after which a planned pass is given up (default ${DEFAULT-VALUE})")
-    int passTimeoutFrames = CoachConfig.DEFAULT_PASS_TIMEOUT_FRAMES;
+    int passTimeoutFrames = PassRules.DEFAULT_TIMEOUT_FRAMES;
 
     @Option(names = "--pass-cooldown-frames", paramLabel = "N",
             description = "frames after a pass before the next is planned (default ${DEFAULT-VALUE})")
-    int passCooldownFrames = CoachConfig.DEFAULT_PASS_COOLDOWN_FRAMES;
+    int passCooldownFrames = PassRules.DEFAULT_COOLDOWN_FRAMES;
 
     @Option(names = "--pass-policy", paramLabel = "design|smart|rated", converter = PassPolicyConverter.class,
             description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those "

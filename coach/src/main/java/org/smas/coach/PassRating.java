@@ -43,10 +43,6 @@ final class PassRating {
         this.marginS = marginS;
     }
 
-    double marginS() {
-        return marginS;
-    }
-
     /** Whether the pass from the carrier to the receiver should be made. */
     boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
         Rating r = rate(world, carrierSlot, receiverSlot);

@@ -26,9 +26,6 @@ public record PassRules(PassPolicy policy, double marginS, int timeoutFrames, in
     static final double MIN_MARGIN_S = -1;
     static final double MAX_MARGIN_S = 2;
 
-    public static final PassRules DEFAULT =
-            new PassRules(PassPolicy.RATED, DEFAULT_MARGIN_S, DEFAULT_TIMEOUT_FRAMES, DEFAULT_COOLDOWN_FRAMES);
-
     public PassRules {
         Objects.requireNonNull(policy, "policy");
         if (!(marginS >= MIN_MARGIN_S && marginS <= MAX_MARGIN_S)) {

@@ -14,7 +14,7 @@ class PassRatingTest {
     private final PassPlanner rated = new PassPlanner(PassPolicy.RATED);
     private final PassRating rating = new PassRating();
 
-    /** Ball at the centre, carrier 6 just behind it on the pass line, 7 up ahead 0.67 away and open, everyone else far off. */
+    /** Ball at the centre, carrier 6 behind it on the pass line, 7 up ahead 0.67 away and open, the rest far off. */
     private static WorldModel openPass() {
         return new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(6, -0.045, -0.022).placeOurs(7, 0.6, 0.3)
                 .placeOurs(10, -1.3, 0).placeTheirs(11, -1.0, 0.6);
