@@ -124,6 +124,7 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
         private long idleMillis = DEFAULT_IDLE_MILLIS;
         private PassPolicy passPolicy = PassPolicy.RATED;
         private double passMarginS = PassRules.DEFAULT_MARGIN_S;
+        private double passLineUpDeg = PassRules.DEFAULT_LINE_UP_DEG;
         private GoalieSwap.Rule swapRule = GoalieSwap.Rule.DEFAULT;
         private int supporters = DEFAULT_SUPPORTERS;
         private Formation formation = Formation.DEFAULT;
@@ -207,6 +208,11 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
             return this;
         }
 
+        public Builder passLineUpDeg(double v) {
+            passLineUpDeg = v;
+            return this;
+        }
+
         public Builder passMarginS(double v) {
             passMarginS = v;
             return this;
@@ -229,7 +235,8 @@ public record CoachConfig(String bindHost, int port, Endpoint vision, Endpoint s
 
         public CoachConfig build() {
             return new CoachConfig(bindHost, port, vision, sim, advertiseHost, side, mode, hysteresisRadii,
-                    graceMillis, secret, new PassRules(passPolicy, passMarginS, passTimeoutFrames, passCooldownFrames),
+                    graceMillis, secret, new PassRules(passPolicy, passMarginS, passLineUpDeg,
+                            passTimeoutFrames, passCooldownFrames),
                     faults, faultsSeed, idleMillis, swapRule, supporters, formation);
         }
     }

@@ -99,6 +99,11 @@ public final class CoachMain implements Callable<Integer> {
                     + "-1..2 (lower: more passes, more of them at risk; default ${DEFAULT-VALUE})")
     double passMargin = PassRules.DEFAULT_MARGIN_S;
 
+    @Option(names = "--pass-line-up", paramLabel = "DEGREES",
+            description = "rated policy: largest angle between the carrier's line to the ball and the pass, 0..90 "
+                    + "(higher: more passes, the carrier turns more before kicking; default ${DEFAULT-VALUE})")
+    double passLineUp = PassRules.DEFAULT_LINE_UP_DEG;
+
     @Option(names = "--supporters", paramLabel = "N",
             description = "teammates sent to open spots while we have the ball, 0..3 (0 = no support play; default "
                     + "${DEFAULT-VALUE})")
@@ -166,8 +171,8 @@ public final class CoachMain implements Callable<Integer> {
                     .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
                     .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
                     .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).passMarginS(passMargin).swapRule(swapRule).supporters(supporters)
-                    .formation(formation).build();
+                    .passPolicy(passPolicy).passMarginS(passMargin).passLineUpDeg(passLineUp).swapRule(swapRule)
+                    .supporters(supporters).formation(formation).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }

@@ -49,7 +49,7 @@ public final class DecisionCycle {
         this.roles = new RoleBook(config.side(), config.formation());
         this.goalieSwap = new GoalieSwap(config.hysteresisRadii(), config.swapRule());
         this.refresh = new RoleRefresh(config.side());
-        this.planner = new PassPlanner(config.passes().policy(), config.passes().marginS());
+        this.planner = new PassPlanner(config.passes().policy(), config.passes().marginS(), config.passes().lineUpDeg());
         this.pass = new ActivePass(config.passes().timeoutFrames(), config.passes().cooldownFrames());
         this.support = new SupportPlay(new SupportPlanner(config.supporters()));
         this.mode = config.mode();

@@ -55,9 +55,14 @@ public final class PassPlanner {
 
     /** @param ratedMarginS under {@link PassPolicy#RATED}, the margin {@link PassRating} asks of every opponent */
     public PassPlanner(PassPolicy policy, double ratedMarginS) {
+        this(policy, ratedMarginS, PassRules.DEFAULT_LINE_UP_DEG);
+    }
+
+    /** @param ratedLineUpDeg under {@link PassPolicy#RATED}, the line-up {@link PassRating} asks of the carrier */
+    public PassPlanner(PassPolicy policy, double ratedMarginS, double ratedLineUpDeg) {
         this.policy = java.util.Objects.requireNonNull(policy, "policy");
         this.keeperExempt = policy != PassPolicy.DESIGN;
-        this.rating = new PassRating(ratedMarginS);
+        this.rating = new PassRating(ratedMarginS, ratedLineUpDeg);
     }
 
     /**

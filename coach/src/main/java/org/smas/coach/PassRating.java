@@ -21,12 +21,6 @@ final class PassRating {
     static final double SHOOT_RANGE = 1.0;
     /** The carrier must be this close to the ball (centre distance) to kick soon. */
     static final double CARRIER_REACH = 4 * Field.ROBOT_RADIUS;
-    /**
-     * Largest angle between carrier→ball and ball→receiver: the carrier is already behind the ball on the pass line
-     * and kicks within a few frames. A carrier that must walk round the ball first stops driving it, and the
-     * opponents close in meanwhile (with 36° half the planned passes were never kicked).
-     */
-    static final double LINE_UP = Math.toRadians(6);
 
     /** The rating: the smallest time (s) an opponent loses to the ball before the catch, and where it is caught. */
     record Rating(double marginS, double catchX, double catchY, double catchS) {
@@ -34,13 +28,21 @@ final class PassRating {
 
     /** Seconds every opponent must lose to the ball at every point before the catch ({@link PassRules#marginS}). */
     private final double marginS;
+    /**
+     * Cosine of the largest angle between carrier→ball and ball→receiver ({@link PassRules#lineUpDeg}): the carrier is
+     * already behind the ball on the pass line and kicks within a few frames. A carrier that must walk round the ball
+     * first stops driving it, and the opponents close in meanwhile (with 36° half the planned passes were never
+     * kicked).
+     */
+    private final double cosLineUp;
 
     PassRating() {
-        this(PassRules.DEFAULT_MARGIN_S);
+        this(PassRules.DEFAULT_MARGIN_S, PassRules.DEFAULT_LINE_UP_DEG);
     }
 
-    PassRating(double marginS) {
+    PassRating(double marginS, double lineUpDeg) {
         this.marginS = marginS;
+        this.cosLineUp = Math.cos(Math.toRadians(lineUpDeg));
     }
 
     /** Whether the pass from the carrier to the receiver should be made. */
@@ -66,7 +68,7 @@ final class PassRating {
         double cx = world.ourX(carrierSlot), cy = world.ourY(carrierSlot);
         double ax = bx - cx, ay = by - cy;
         double reach = Math.sqrt(ax * ax + ay * ay);
-        if (reach > CARRIER_REACH || (ax * ux + ay * uy) < Math.cos(LINE_UP) * reach) {
+        if (reach > CARRIER_REACH || (ax * ux + ay * uy) < cosLineUp * reach) {
             return null;
         }
         InterceptionModel.Lane lane = InterceptionModel.lane(world, bx, by, rx, ry, rx, ry, carrierSlot, receiverSlot,

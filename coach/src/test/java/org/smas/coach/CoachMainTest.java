@@ -41,6 +41,8 @@ class CoachMainTest {
             "--pass-policy|clever|design, smart or rated",
             "--pass-margin|3|pass margin must be -1.0..2.0 seconds",
             "--pass-margin|NaN|pass margin must be",
+            "--pass-line-up|91|pass line-up must be 0.0..90.0 degrees",
+            "--pass-line-up|-1|pass line-up must be",
             "--formation|diamond|formation must be design, sweeper or forward"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
@@ -66,6 +68,11 @@ class CoachMainTest {
         new CommandLine(main).parseArgs();
         assertThat(main.config().passes().policy()).isEqualTo(PassPolicy.RATED);
         assertThat(main.config().supporters()).isEqualTo(CoachConfig.DEFAULT_SUPPORTERS);
+        assertThat(main.config().passes().lineUpDeg()).isEqualTo(PassRules.DEFAULT_LINE_UP_DEG);
+        CoachMain loose = new CoachMain();
+        new CommandLine(loose).parseArgs("--pass-line-up", "12", "--pass-margin", "0");
+        assertThat(loose.config().passes().lineUpDeg()).isEqualTo(12);
+        assertThat(loose.config().passes().marginS()).isZero();
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--pass-policy", "design");
         assertThat(design.config().passes().policy()).isEqualTo(PassPolicy.DESIGN);

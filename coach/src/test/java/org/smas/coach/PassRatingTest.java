@@ -44,6 +44,22 @@ class PassRatingTest {
     }
 
     @Test
+    void theLineUpIsTheCoachsChoice() {
+        // the carrier 8° off the pass line: within the default 9°, not within 6°
+        double a = Math.atan2(0.3, 0.6) + Math.toRadians(8);
+        WorldModel w = openPass().placeOurs(6, -0.05 * Math.cos(a), -0.05 * Math.sin(a));
+        assertThat(rated.plan(w, ALL)).isEqualTo(new PassPlanner.PassPlan(6, 7));
+        assertThat(new PassPlanner(PassPolicy.RATED, PassRules.DEFAULT_MARGIN_S, 6).plan(w, ALL)).isNull();
+        double x = -0.05 * Math.cos(a), y = -0.05 * Math.sin(a);
+        CoachConfig config = CoachConfig.builder().passLineUpDeg(6).build();
+        assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, x, y).robot(7, 0.6, 0.3)
+                .robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(1), ALL).pass()).isNull();
+        assertThat(new DecisionCycle(CoachConfig.builder().build()).onFrame(Frames.frame().ball(0, 0).robot(6, x, y)
+                .robot(7, 0.6, 0.3).robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(1), ALL).pass())
+                .isEqualTo(new PassPlanner.PassPlan(6, 7));
+    }
+
+    @Test
     void anOpponentThatReachesThePathFirstSpoilsIt() {
         WorldModel w = openPass().placeTheirs(12, 0.25, 0.25);
         PassRating.Rating r = rating.rate(w, w.ourSlot(6), w.ourSlot(7));

@@ -18,6 +18,10 @@ public final class CoachOptions {
             + "opponent must lose to the ball up to the catch")
     String passMargin;
 
+    @Option(names = "--pass-line-up", paramLabel = "DEGREES", description = "coach, rated policy: largest angle "
+            + "between the carrier's line to the ball and the pass")
+    String passLineUp;
+
     @Option(names = "--goalie-swap", paramLabel = "design|safe|off", description = "coach: when the goalie may be "
             + "swapped (the coach's default: safe)")
     String goalieSwap;
@@ -52,6 +56,7 @@ public final class CoachOptions {
         List<String> out = new ArrayList<>();
         add(out, "--pass-policy", passPolicy);
         add(out, "--pass-margin", passMargin);
+        add(out, "--pass-line-up", passLineUp);
         add(out, "--goalie-swap", goalieSwap);
         add(out, "--hysteresis", hysteresis);
         add(out, "--pass-timeout-frames", passTimeoutFrames);

@@ -4,14 +4,16 @@ import org.smas.geom.Vec2;
 
 /**
  * Forward (role 8, handed out by the coach): nearest teammate to the ball → drive the ball; else lead the attack
- * {@link #AHEAD} in front of the ball, at the ball's y mirrored and halved (the center's lateral rule), never deeper
- * than {@link #MIN_X} nor further up than {@link #MAX_X}, with avoidance.
+ * {@link #AHEAD} in front of the ball on the ball's own line across the field (the ball's y), never deeper than
+ * {@link #MIN_X} nor further up than {@link #MAX_X}, with avoidance.
  *
  * <p>Why: the center waits behind the ball, where it only ever trails the play. Just ahead of the ball the forward
- * runs in front of our dribbler at the same speed, in the way of the opponents that come to meet it, and is a
- * receiver ahead of the ball. The distance is measured, not derived: on seeds 1101–1300 (10 minutes) 0.25–0.30
- * ahead gained 1.3–1.9 goals a match over the center, 0.2 lost 1.8 (the forward then gets in our dribbler's way)
- * and 0.35 or more gained little (docs/COACHING.md).
+ * runs in front of our dribbler at the same speed, in the way of the opponents that come to meet it, and whenever
+ * the dribble pushes the ball into it, it is the carrier already behind the ball on the way up. The distance is
+ * measured, not derived: on seeds 1101–1300 (10 minutes) 0.25–0.30 ahead gained 1.3–1.9 goals a match over the
+ * center, 0.2 lost 1.8 (the forward then gets in our dribbler's way) and 0.35 or more gained little; 0.35 on the
+ * ball's line lost 1.4 (docs/COACHING.md). The line is measured too: at the ball's y rather than at half of it on
+ * the far side the team scored 0.28 and 0.81 goals a match more on seeds 6001–6100 and 5001–5100 (docs/PASSES.md).
  */
 final class Forward extends HoldingRole {
     /** How far ahead of the ball (along x) the forward waits. */
@@ -25,9 +27,9 @@ final class Forward extends HoldingRole {
         super(driveBall, avoidance);
     }
 
-    /** Where the forward waits for a ball at {@code ball} (team-relative). */
+    /** Where the forward waits for a ball at {@code ball} (team-relative): ahead of it on its line. */
     @Override
     Vec2 spot(Vec2 ball) {
-        return farSide(ball, AHEAD, MIN_X, MAX_X);
+        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() + AHEAD)), ball.y());
     }
 }

@@ -28,7 +28,7 @@ abstract class HoldingRole {
     abstract Vec2 spot(Vec2 ball);
 
     /**
-     * The center's and the forward's spot: {@code aheadX} ahead of the ball (negative: behind), x kept within
+     * The center's spot: {@code aheadX} ahead of the ball (negative: behind), x kept within
      * {@code minX…maxX}, on the far side of the field at half the ball's y, where a pass across finds it unmarked.
      */
     static Vec2 farSide(Vec2 ball, double aheadX, double minX, double maxX) {

@@ -42,17 +42,29 @@ class RolePositionsTest {
     void sweeperWaitsGoalSideOfTheBallOnItsLineToOurGoal() {
         PlayerBrain sweeper = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         sweeper.instruct(Instructions.player(6, Strategy.SWEEPER, 0));
-        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0);
-        Kinematics r = run(sweeper, s, new Kinematics(0.4, -0.3, 0), 200);
-        double dx = -Field.HALF_LENGTH - 0.2, dy = -0.2, len = Math.hypot(dx, dy);
-        double wx = 0.2 + dx / len * Sweeper.DISTANCE, wy = 0.2 + dy / len * Sweeper.DISTANCE;
+        Situation s = Situation.of().ball(0.0, 0.2).robot(8, -0.05, 0.2, 0);
+        Kinematics r = run(sweeper, s, new Kinematics(0.2, -0.3, 0), 200);
+        double dx = -Field.HALF_LENGTH, dy = -0.2, len = Math.hypot(dx, dy);
+        double wx = dx / len * Sweeper.DISTANCE, wy = 0.2 + dy / len * Sweeper.DISTANCE;
         assertThat(Math.hypot(r.x - wx, r.y - wy)).isLessThan(0.03);
         assertThat(sweeper.currentRole()).isEqualTo(Strategy.SWEEPER);
     }
 
+    /** With the ball deep in their half the sweeper does not follow it up: it holds in our half, goal-side of it. */
+    @Test
+    void sweeperHoldsInOurHalfWhileTheBallIsDeepInTheirs() {
+        PlayerBrain sweeper = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
+        sweeper.instruct(Instructions.player(6, Strategy.SWEEPER, 0));
+        Situation s = Situation.of().ball(0.9, 0.3).robot(8, 0.85, 0.3, 0);
+        Kinematics r = run(sweeper, s, new Kinematics(0.1, -0.3, 0), 200);
+        assertThat(r.x).isCloseTo(Sweeper.MAX_X, offset(0.03));
+        assertThat(r.y).isBetween(0.0, 0.3);
+    }
+
     /**
-     * The sweeper's spot is out of the goal area wherever the ball is; with the ball outside it, nearer our goal than the
-     * ball, and with room, exactly its distance from the ball.
+     * The sweeper's spot is out of the goal area and in our half wherever the ball is; with the ball outside the goal
+     * area, nearer our goal than the ball; with room and the ball in our half, exactly its distance from the ball;
+     * with the ball well up, at its furthest x.
      */
     @Test
     void sweeperSpotIsGoalSideWithinReachAndOutOfTheGoalArea() {
@@ -62,11 +74,14 @@ class RolePositionsTest {
             for (double y = -0.7; y <= 0.7; y += 0.1) {
                 Vec2 ball = new Vec2(x, y);
                 Vec2 spot = sweeper.spot(ball);
-                assertThat(spot.x()).as("ball %s", ball).isGreaterThanOrEqualTo(Sweeper.DEEPEST_X);
+                assertThat(spot.x()).as("ball %s", ball).isBetween(Sweeper.DEEPEST_X, Sweeper.MAX_X);
+                if (x >= Sweeper.MAX_X + Sweeper.DISTANCE) {
+                    assertThat(spot.x()).as("ball %s", ball).isEqualTo(Sweeper.MAX_X);
+                }
                 if (x >= Sweeper.DEEPEST_X) {
                     assertThat(spot.distance(goal)).as("ball %s", ball).isLessThanOrEqualTo(ball.distance(goal) + 1e-9);
                 }
-                if (x >= Sweeper.DEEPEST_X + Sweeper.DISTANCE) {
+                if (x >= Sweeper.DEEPEST_X + Sweeper.DISTANCE && x <= Sweeper.MAX_X) {
                     assertThat(spot.distance(ball)).as("ball %s", ball).isCloseTo(Sweeper.DISTANCE,
                             offset(1e-9));
                 }
@@ -74,14 +89,14 @@ class RolePositionsTest {
         }
     }
 
-    /** Told to play forward, player 4 leads the attack just ahead of the ball on the far side, not behind it. */
+    /** Told to play forward, player 4 leads the attack just ahead of the ball on the ball's line, not behind it. */
     @Test
-    void forwardWaitsJustAheadOfTheBallOnTheFarSide() {
+    void forwardWaitsJustAheadOfTheBallOnItsLine() {
         PlayerBrain forward = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         forward.instruct(Instructions.player(9, Strategy.FORWARD, 0));
         Situation s = Situation.of().ball(-0.1, 0.3).robot(8, -0.16, 0.3, 0);
         Kinematics r = run(forward, s, new Kinematics(-0.5, -0.4, 0), 200);
-        assertThat(Math.hypot(r.x - (-0.1 + Forward.AHEAD), r.y - (-0.15))).isLessThan(0.03);
+        assertThat(Math.hypot(r.x - (-0.1 + Forward.AHEAD), r.y - 0.3)).isLessThan(0.03);
         assertThat(forward.currentRole()).isEqualTo(Strategy.FORWARD);
     }
 
@@ -94,7 +109,7 @@ class RolePositionsTest {
                 Vec2 ball = new Vec2(x, y);
                 Vec2 spot = forward.spot(ball);
                 assertThat(spot.x()).as("ball %s", ball).isBetween(Forward.MIN_X, Forward.MAX_X);
-                assertThat(spot.y()).as("ball %s", ball).isCloseTo(-0.5 * y, offset(1e-12));
+                assertThat(spot.y()).as("ball %s", ball).isCloseTo(y, offset(1e-12));
                 if (x + Forward.AHEAD >= Forward.MIN_X && x + Forward.AHEAD <= Forward.MAX_X) {
                     assertThat(spot.x() - x).as("ball %s", ball).isCloseTo(Forward.AHEAD,
                             offset(1e-9));
