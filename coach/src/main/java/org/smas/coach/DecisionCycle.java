@@ -49,8 +49,9 @@ public final class DecisionCycle {
         this.roles = new RoleBook(config.side(), config.formation());
         this.goalieSwap = new GoalieSwap(config.hysteresisRadii(), config.swapRule());
         this.refresh = new RoleRefresh(config.side());
-        this.planner = new PassPlanner(config.passes().policy(), config.passes().marginS(), config.passes().lineUpDeg());
-        this.pass = new ActivePass(config.passes().timeoutFrames(), config.passes().cooldownFrames());
+        PassRules rules = config.passes();
+        this.planner = new PassPlanner(rules.policy(), rules.marginS(), rules.lineUpDeg());
+        this.pass = new ActivePass(rules.timeoutFrames(), rules.cooldownFrames());
         this.support = new SupportPlay(new SupportPlanner(config.supporters()));
         this.mode = config.mode();
     }

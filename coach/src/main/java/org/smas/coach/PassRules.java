@@ -24,7 +24,7 @@ public record PassRules(PassPolicy policy, double marginS, double lineUpDeg, int
      * 0.1 s and 6° that give 2.8–3.0 passes a match (docs/PASSES.md, "Five passes a match").
      */
     public static final double DEFAULT_MARGIN_S = -0.1;
-    /** See {@link #DEFAULT_MARGIN_S}; 6° with −0.1 s gave 3.8 passes a match, 12° with −0.2 s as many as 9°. */
+    /** See {@link #DEFAULT_MARGIN_S}; 6° with −0.1 s gave 3.8 passes a match on seeds 7001–7200. */
     public static final double DEFAULT_LINE_UP_DEG = 9;
     /** 4 s at 40 frames/s: time to line up behind the ball and roll it 0.5 m/s across half the field. */
     public static final int DEFAULT_TIMEOUT_FRAMES = 160;

@@ -33,8 +33,8 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
     /** The teams a tournament's west side can be, as the user names them. */
     public static final List<String> TEAMS = List.of("coached", "baseline", "dmod");
     /** Coach flags that take one value and that a side's own value replaces. */
-    private static final Set<String> SINGLE_VALUED = Set.of("--pass-policy", "--pass-margin", "--pass-line-up", "--goalie-swap",
-            "--hysteresis", "--pass-timeout-frames", "--pass-cooldown-frames");
+    private static final Set<String> SINGLE_VALUED = Set.of("--pass-policy", "--pass-margin", "--pass-line-up",
+            "--goalie-swap", "--hysteresis", "--pass-timeout-frames", "--pass-cooldown-frames");
 
     public TeamSpec {
         Objects.requireNonNull(label);

@@ -12,8 +12,10 @@ import org.smas.geom.Vec2;
  * the dribble pushes the ball into it, it is the carrier already behind the ball on the way up. The distance is
  * measured, not derived: on seeds 1101–1300 (10 minutes) 0.25–0.30 ahead gained 1.3–1.9 goals a match over the
  * center, 0.2 lost 1.8 (the forward then gets in our dribbler's way) and 0.35 or more gained little; 0.35 on the
- * ball's line lost 1.4 (docs/COACHING.md). The line is measured too: at the ball's y rather than at half of it on
- * the far side the team scored 0.28 and 0.81 goals a match more on seeds 6001–6100 and 5001–5100 (docs/PASSES.md).
+ * ball's line lost 1.4 (seeds 6001–6100, passes at 0 s). The line is measured too: at the ball's y rather than at
+ * half of it on the far side it gained nothing that held by itself (+0.28, +0.81, +0.22 goals a match on three
+ * tuning ranges, −1.41 on the report seeds), but it makes the coach's passes cheaper: its body stands in the risky
+ * lanes (docs/COACHING.md, docs/PASSES.md).
  */
 final class Forward extends HoldingRole {
     /** How far ahead of the ball (along x) the forward waits. */
