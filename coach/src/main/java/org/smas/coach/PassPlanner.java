@@ -50,15 +50,13 @@ public final class PassPlanner {
 
     /** With {@link PassPolicy#SMART} a match is planned only when {@link WorthwhilePass} finds it worth it. */
     public PassPlanner(PassPolicy policy) {
-        this(policy, PassRules.DEFAULT_MARGIN_S);
+        this(policy, PassRules.DEFAULT_MARGIN_S, PassRules.DEFAULT_LINE_UP_DEG);
     }
 
-    /** @param ratedMarginS under {@link PassPolicy#RATED}, the margin {@link PassRating} asks of every opponent */
-    public PassPlanner(PassPolicy policy, double ratedMarginS) {
-        this(policy, ratedMarginS, PassRules.DEFAULT_LINE_UP_DEG);
-    }
-
-    /** @param ratedLineUpDeg under {@link PassPolicy#RATED}, the line-up {@link PassRating} asks of the carrier */
+    /**
+     * @param ratedMarginS   under {@link PassPolicy#RATED}, the margin {@link PassRating} asks of every opponent
+     * @param ratedLineUpDeg under {@link PassPolicy#RATED}, the line-up {@link PassRating} asks of the carrier
+     */
     public PassPlanner(PassPolicy policy, double ratedMarginS, double ratedLineUpDeg) {
         this.policy = java.util.Objects.requireNonNull(policy, "policy");
         this.keeperExempt = policy != PassPolicy.DESIGN;

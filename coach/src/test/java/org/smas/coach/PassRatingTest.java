@@ -72,8 +72,9 @@ class PassRatingTest {
     void theMarginIsTheCoachsChoice() {
         WorldModel w = openPass().placeTheirs(12, 0.25, 0.25);
         double margin = rating.rate(w, w.ourSlot(6), w.ourSlot(7)).marginS();
-        assertThat(new PassPlanner(PassPolicy.RATED, margin + 0.01).plan(w, ALL)).isNull();
-        assertThat(new PassPlanner(PassPolicy.RATED, margin - 0.01).plan(w, ALL))
+        double lineUp = PassRules.DEFAULT_LINE_UP_DEG;
+        assertThat(new PassPlanner(PassPolicy.RATED, margin + 0.01, lineUp).plan(w, ALL)).isNull();
+        assertThat(new PassPlanner(PassPolicy.RATED, margin - 0.01, lineUp).plan(w, ALL))
                 .isEqualTo(new PassPlanner.PassPlan(6, 7));
         CoachConfig config = CoachConfig.builder().passMarginS(margin - 0.01).build();
         assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, -0.045, -0.022)

@@ -19,6 +19,7 @@ final class Center extends HoldingRole {
 
     @Override
     Vec2 spot(Vec2 ball) {
-        return farSide(ball, -BEHIND_BALL, MIN_X, MAX_X);
+        // on the far side of the field at half the ball's y, where a pass across finds it unmarked
+        return ahead(ball, -BEHIND_BALL, MIN_X, MAX_X, -0.5 * ball.y());
     }
 }

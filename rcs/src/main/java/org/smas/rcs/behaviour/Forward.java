@@ -32,6 +32,6 @@ final class Forward extends HoldingRole {
     /** Where the forward waits for a ball at {@code ball} (team-relative): ahead of it on its line. */
     @Override
     Vec2 spot(Vec2 ball) {
-        return new Vec2(Math.max(MIN_X, Math.min(MAX_X, ball.x() + AHEAD)), ball.y());
+        return ahead(ball, AHEAD, MIN_X, MAX_X, ball.y());
     }
 }

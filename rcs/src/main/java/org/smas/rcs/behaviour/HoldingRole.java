@@ -28,10 +28,10 @@ abstract class HoldingRole {
     abstract Vec2 spot(Vec2 ball);
 
     /**
-     * The center's spot: {@code aheadX} ahead of the ball (negative: behind), x kept within
-     * {@code minX…maxX}, on the far side of the field at half the ball's y, where a pass across finds it unmarked.
+     * The center's and the forward's spot: {@code aheadX} ahead of the ball (negative: behind), x kept within
+     * {@code minX…maxX}, at {@code y}.
      */
-    static Vec2 farSide(Vec2 ball, double aheadX, double minX, double maxX) {
-        return new Vec2(Math.max(minX, Math.min(maxX, ball.x() + aheadX)), -0.5 * ball.y());
+    static Vec2 ahead(Vec2 ball, double aheadX, double minX, double maxX, double y) {
+        return new Vec2(Math.max(minX, Math.min(maxX, ball.x() + aheadX)), y);
     }
 }
