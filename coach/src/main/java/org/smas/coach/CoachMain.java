@@ -64,8 +64,8 @@ public final class CoachMain implements Callable<Integer> {
 
     @Option(names = "--goalie-swap", paramLabel = "design|safe|off", converter = SwapRuleConverter.class,
             description = "design = swap as soon as a teammate is nearer our goal; safe = only while the ball is out "
-                    + "of our defending zone (more than 0.87 from our goal line) and the new goalie can reach the "
-                    + "goal first; off = never (default safe)")
+                    + "of our defending zone (more than 0.87 from our goal line), when the goalie could not be back "
+                    + "in goal before a kicked ball and the new goalie could; off = never (default safe)")
     GoalieSwap.Rule swapRule = GoalieSwap.Rule.DEFAULT;
 
     @Option(names = "--grace-ms", paramLabel = "MS",

@@ -22,9 +22,9 @@ public final class GoalieSwap {
         /** The design: whenever a teammate is nearer our goal centre (plus the hysteresis margin). */
         DESIGN,
         /**
-         * The design's choice, handed over safely: only while the ball is out of our defending zone (x &lt;
-         * {@link #DEFENDING_ZONE_X}, team-relative) and no threat to our goal (it is far enough from it that the new
-         * goalie, at robot speed, reaches the goal centre before a kicked ball could).
+         * The design's choice, made only when it is needed and safe: while the ball is out of our defending zone
+         * (x &ge; {@link #DEFENDING_ZONE_X}, team-relative), when the goalie could not get back to our goal centre
+         * before a ball kicked now could, and the new goalie could (see {@link #handOverHelps}).
          */
         SAFE,
         /** Never: the initial goalie keeps the goal. */
@@ -82,16 +82,25 @@ public final class GoalieSwap {
     }
 
     /**
-     * The ball is no threat while the new goalie, {@code newGoalieD} from our goal centre, gets there before a
-     * ball kicked now from where it is could (at the kick speed, which it only loses): then handing the goal over
-     * leaves it guarded throughout. A ball in our defending zone is never safe (see {@link #DEFENDING_ZONE_X}).
+     * Whether a robot {@code goalD} from our goal centre guards it in time: it gets there, at robot speed and with
+     * {@link #SETTLE_S}, before a ball kicked now from where the ball is could (at the kick speed, which it only
+     * loses). Needs a known ball.
      */
-    static boolean safeHandOver(WorldModel world, double newGoalieD) {
-        if (!world.ballKnown() || world.ballX() < DEFENDING_ZONE_X) {
-            return false;
-        }
+    static boolean guardsInTime(WorldModel world, double goalD) {
         double ballD = Math.hypot(world.ballX() + Field.HALF_LENGTH, world.ballY());
-        return newGoalieD / BallPhysics.ROBOT_SPEED + SETTLE_S < ballD / BallPhysics.KICK_SPEED;
+        return goalD / BallPhysics.ROBOT_SPEED + SETTLE_S < ballD / BallPhysics.KICK_SPEED;
+    }
+
+    /**
+     * The safe rule's test. The new goalie must guard in time, so the goal stays guarded through the hand-over, and
+     * the old one must not: a goalie that gets back in time keeps the goal. Such swaps, the goalie a few steps out
+     * of place when the ball goes back to the centre spot, changed nothing for the goal but sent the new goalie's
+     * role to a robot further from its spot (seeds 9001–9400: 292 swaps in 400 matches; 25 are left). A ball in our
+     * defending zone never allows a swap (see {@link #DEFENDING_ZONE_X}).
+     */
+    static boolean handOverHelps(WorldModel world, double newGoalieD, double oldGoalieD) {
+        return world.ballKnown() && world.ballX() >= DEFENDING_ZONE_X
+                && guardsInTime(world, newGoalieD) && !guardsInTime(world, oldGoalieD);
     }
 
     /** Margin in field units. */
@@ -131,7 +140,7 @@ public final class GoalieSwap {
         if (!(goalieD > nearestD + margin)) {
             return null;
         }
-        if (rule == Rule.SAFE && !safeHandOver(world, nearestD)) {
+        if (rule == Rule.SAFE && !handOverHelps(world, nearestD, goalieD)) {
             return null;
         }
         int takenRole = roles.role(nearest);

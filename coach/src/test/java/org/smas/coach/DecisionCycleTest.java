@@ -118,7 +118,9 @@ class DecisionCycleTest {
 
     @Test
     void noPatternsWhileTheGameIsNotRunning() {
-        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().hysteresisRadii(0).build());
+        // the design's swap: the goalie is a step from its goal, so the safe rule would keep it there
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().hysteresisRadii(0)
+                .swapRule(GoalieSwap.Rule.DESIGN).build());
         VisionFrame waiting = passSituation().robot(8, -1.35, 0).state(GameState.WAITING).tag(1);
         Decision d = cycle.onFrame(waiting, ALL);
         assertThat(d.pass()).isNull();

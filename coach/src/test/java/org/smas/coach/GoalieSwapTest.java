@@ -67,11 +67,16 @@ class GoalieSwapTest {
                 new RoleBook(Side.WEST), ALL)).isNotNull();
     }
 
-    /** With the ball far up the field the new goalie gets home in time: the safe rule swaps as the design does. */
+    /**
+     * The ball on the centre spot, the goalie wide of its goal and too far to be back before a kick from the spot
+     * (0.95 away: 3.7 s against the ball's 2.7 s), the backup near the goal centre: the safe rule swaps as the
+     * design does.
+     */
     @Test
-    void safeRuleSwapsWhenTheNewGoalieIsHomeFirst() {
-        WorldModel w = new WorldModel(Side.WEST).placeBall(0.8, 0).placeOurs(10, GOAL_X + 0.5, -0.3)
+    void safeRuleSwapsWhenOnlyTheNewGoalieIsHomeInTime() {
+        WorldModel w = new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(10, GOAL_X + 0.9, -0.3)
                 .placeOurs(6, GOAL_X + 0.2, 0);
+        assertThat(GoalieSwap.guardsInTime(w, w.ourDistanceToOwnGoal(w.ourSlot(10)))).isFalse();
         RoleBook roles = new RoleBook(Side.WEST);
         assertThat(new GoalieSwap(0, GoalieSwap.Rule.SAFE).decide(w, roles, ALL))
                 .isEqualTo(new GoalieSwap.Swap(6, 10, Strategy.BACKUP, 0));
@@ -79,9 +84,32 @@ class GoalieSwapTest {
     }
 
     /**
-     * The driver chases the ball into our goal mouth while the goalie stands at a post: the design hands the goal to
-     * the driver in the scramble, the safe rule waits until the ball is out of our defending zone, even though the
-     * driver is home long before a kicked ball could be.
+     * The same, but the goalie only a few steps out of place (0.45 from the goal centre: 2.0 s): it is back before a
+     * kick from the centre spot could be, so the safe rule leaves it in goal, where the design hands the goal over.
+     */
+    @Test
+    void safeRuleKeepsAGoalieThatIsBackInTime() {
+        WorldModel w = new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(10, GOAL_X + 0.06, -0.45)
+                .placeOurs(6, GOAL_X + 0.2, 0);
+        assertThat(GoalieSwap.guardsInTime(w, w.ourDistanceToOwnGoal(w.ourSlot(10)))).isTrue();
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.SAFE).decide(w, new RoleBook(Side.WEST), ALL)).isNull();
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.DESIGN).decide(w, new RoleBook(Side.WEST), ALL))
+                .isEqualTo(new GoalieSwap.Swap(6, 10, Strategy.BACKUP, 0));
+    }
+
+    /** A goalie without a permit guards nothing: under the safe rule too the nearest permitted teammate takes over. */
+    @Test
+    void safeRuleReplacesAGoalieWithoutPermit() {
+        WorldModel w = new WorldModel(Side.WEST).placeBall(0, 0).placeOurs(10, GOAL_X + 0.06, 0)
+                .placeOurs(6, GOAL_X + 0.2, 0);
+        assertThat(new GoalieSwap(0, GoalieSwap.Rule.SAFE).decide(w, new RoleBook(Side.WEST), id -> id != 10))
+                .isEqualTo(new GoalieSwap.Swap(6, 10, Strategy.BACKUP, 0));
+    }
+
+    /**
+     * The driver chases the ball into our goal mouth while the goalie stands wide of the post, too far to be back in
+     * time: the design hands the goal to the driver in the scramble, the safe rule waits until the ball is out of our
+     * defending zone, even though the driver is home long before a kicked ball could be.
      */
     @Test
     void safeRuleWaitsUntilTheBallLeavesOurDefendingZone() {
@@ -94,9 +122,9 @@ class GoalieSwapTest {
                 .isEqualTo(new GoalieSwap.Swap(8, 10, Strategy.DRIVE_BALL, 0));
     }
 
-    /** Goalie 10 at the lower post, driver 8 in the goal mouth, the ball at {@code ballX} on the centre line of our goal. */
+    /** Goalie 10 wide of the lower post, driver 8 in the goal mouth, the ball at {@code ballX} near our goal's line. */
     private static WorldModel scramble(double ballX) {
-        return new WorldModel(Side.WEST).placeBall(ballX, 0.1).placeOurs(10, GOAL_X + 0.06, -0.24)
+        return new WorldModel(Side.WEST).placeBall(ballX, 0.1).placeOurs(10, GOAL_X + 0.06, -0.5)
                 .placeOurs(8, GOAL_X + 0.06, 0.0);
     }
 
