@@ -178,6 +178,23 @@ class DecisionCycleTest {
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
 
+    /**
+     * Under the default (safe) rule a goalie in its goal keeps it, even with a teammate nearer the goal centre; when
+     * its permit lapses (its robot process went away) the nearest permitted teammate takes the goal at once.
+     */
+    @Test
+    void aGoalieThatLosesItsPermitIsReplacedByTheNearestTeammate() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        Frames frame = Frames.frame().ball(0.3, 0.2).robot(10, -1.25, 0.2).robot(6, -1.2, 0).robot(7, 0.3, 0.3)
+                .robot(8, 0.1, -0.2).robot(9, 0.5, 0);
+        assertThat(cycle.onFrame(frame.tag(1), ALL).swap()).isNull();
+        Decision d = cycle.onFrame(frame.tag(2), id -> id != 10);
+        assertThat(d.swap()).isEqualTo(new GoalieSwap.Swap(6, 10, Strategy.SWEEPER, 0));
+        assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.GOALIE, 0));
+        assertThat(cycle.roles().goalie()).isEqualTo(6);
+        assertThat(cycle.roles().role(10)).isEqualTo(Strategy.SWEEPER);
+    }
+
     @Test
     void aGameThatGoesBackToWaitingStartsOverWithoutThePassItsCoolDownOrAnySwap() {
         DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().passCooldownFrames(50).hysteresisRadii(0)
