@@ -93,10 +93,10 @@ public final class GoalieSwap {
 
     /**
      * The safe rule's test. The new goalie must guard in time, so the goal stays guarded through the hand-over, and
-     * the old one must not: a goalie that gets back in time keeps the goal. Such swaps, the goalie a few steps out
-     * of place when the ball goes back to the centre spot, changed nothing for the goal but sent the new goalie's
-     * role to a robot further from its spot (seeds 9001–9400: 292 swaps in 400 matches; 25 are left). A ball in our
-     * defending zone never allows a swap (see {@link #DEFENDING_ZONE_X}).
+     * the old one must not: a goalie that gets back in time keeps the goal. Without that second test nearly every
+     * swap was of a goalie a few steps out of place when the ball went back to the centre spot: it changed nothing
+     * for the goal but sent the new goalie's role to a robot further from its spot (seeds 9001–9400: 292 swaps in
+     * 400 matches; 25 are left). A ball in our defending zone never allows a swap (see {@link #DEFENDING_ZONE_X}).
      */
     static boolean handOverHelps(WorldModel world, double newGoalieD, double oldGoalieD) {
         return world.ballKnown() && world.ballX() >= DEFENDING_ZONE_X
