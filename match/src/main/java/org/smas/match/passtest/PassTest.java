@@ -14,6 +14,7 @@ import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchResult;
+import org.smas.match.summary.MatchSummary;
 import org.smas.sim.series.SituationFile;
 
 /**
@@ -27,7 +28,6 @@ public final class PassTest {
     static final double SCENARIO_MINUTES = 0.25;
     /** Hang guard of the processes engine: a lockstep scenario takes well under a second of wall time. */
     private static final Duration TIMEOUT_PER_SCENARIO = Duration.ofSeconds(10);
-    private static final double TICK_S = 0.025;
 
     /** What one series gave: one record per scenario, the coach's count of planned passes, the wall time. */
     public record Run(List<ObjectNode> records, long planned, double wallSeconds) {
@@ -82,8 +82,9 @@ public final class PassTest {
             n.put("outcome", pass.path("outcome").asText());
             int by = pass.path("touched_by").asInt();
             n.put("touched_by", by);
-            n.put("kick_s", round(pass.path("kick_tick").asLong() * TICK_S));
-            n.put("travel_s", round((pass.path("end_tick").asLong() - pass.path("kick_tick").asLong()) * TICK_S));
+            n.put("kick_s", round(pass.path("kick_tick").asLong() * MatchSummary.TICK_SECONDS));
+            long travelTicks = pass.path("end_tick").asLong() - pass.path("kick_tick").asLong();
+            n.put("travel_s", round(travelTicks * MatchSummary.TICK_SECONDS));
         } else {
             // no pass: the carrier's kick window passed, or (should it ever happen) the scenario's time limit
             n.put("outcome", played.path("end").asText().equals("time_limit") ? "time_limit" : "not_kicked");
