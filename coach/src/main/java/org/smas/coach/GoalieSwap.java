@@ -87,8 +87,16 @@ public final class GoalieSwap {
      * loses). Needs a known ball.
      */
     static boolean guardsInTime(WorldModel world, double goalD) {
-        double ballD = Math.hypot(world.ballX() + Field.HALF_LENGTH, world.ballY());
-        return goalD / BallPhysics.ROBOT_SPEED + SETTLE_S < ballD / BallPhysics.KICK_SPEED;
+        return guardsInTime(goalD, kickToGoalS(world));
+    }
+
+    private static boolean guardsInTime(double goalD, double kickToGoalS) {
+        return goalD / BallPhysics.ROBOT_SPEED + SETTLE_S < kickToGoalS;
+    }
+
+    /** Seconds a ball kicked now from where it is needs, at least, to reach our goal centre. */
+    private static double kickToGoalS(WorldModel world) {
+        return Math.hypot(world.ballX() + Field.HALF_LENGTH, world.ballY()) / BallPhysics.KICK_SPEED;
     }
 
     /**
@@ -99,8 +107,11 @@ public final class GoalieSwap {
      * 400 matches; 25 are left). A ball in our defending zone never allows a swap (see {@link #DEFENDING_ZONE_X}).
      */
     static boolean handOverHelps(WorldModel world, double newGoalieD, double oldGoalieD) {
-        return world.ballKnown() && world.ballX() >= DEFENDING_ZONE_X
-                && guardsInTime(world, newGoalieD) && !guardsInTime(world, oldGoalieD);
+        if (!world.ballKnown() || world.ballX() < DEFENDING_ZONE_X) {
+            return false;
+        }
+        double ballS = kickToGoalS(world);
+        return guardsInTime(newGoalieD, ballS) && !guardsInTime(oldGoalieD, ballS);
     }
 
     /** Margin in field units. */

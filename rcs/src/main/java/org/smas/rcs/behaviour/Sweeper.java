@@ -39,9 +39,7 @@ final class Sweeper extends HoldingRole {
         Vec2 toGoal = Field.WEST_GOAL.minus(ball);
         double d = Math.min(DISTANCE, Math.max(0, toGoal.r() - GOAL_CLEARANCE));
         Vec2 spot = ball.plus(toGoal.withLength(d));
-        if (spot.x() > MAX_X) {
-            spot = new Vec2(MAX_X, spot.y());
-        }
-        return spot.x() < DEEPEST_X ? new Vec2(DEEPEST_X, spot.y()) : spot;
+        double x = Math.max(DEEPEST_X, Math.min(MAX_X, spot.x()));
+        return x == spot.x() ? spot : new Vec2(x, spot.y());
     }
 }
