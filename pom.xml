@@ -204,7 +204,6 @@
           <configuration>
             <trimStackTrace>false</trimStackTrace>
             <systemPropertyVariables>
-              <smas.shared>${maven.multiModuleProjectDirectory}/../shared</smas.shared>
               <smas.root>${maven.multiModuleProjectDirectory}</smas.root>
             </systemPropertyVariables>
           </configuration>

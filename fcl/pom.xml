@@ -35,6 +35,16 @@
     </dependency>
   </dependencies>
   <build>
+    <testResources>
+      <testResource>
+        <directory>src/test/resources</directory>
+      </testResource>
+      <!-- the reference outputs the conformance tests compare with (testdata/README.md) -->
+      <testResource>
+        <directory>${project.basedir}/../testdata/fis</directory>
+        <targetPath>testdata/fis</targetPath>
+      </testResource>
+    </testResources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -71,7 +71,6 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
           <systemPropertyVariables>
-            <smas.shared>${maven.multiModuleProjectDirectory}/../shared</smas.shared>
             <smas.root>${smas.jars.root}</smas.root>
           </systemPropertyVariables>
         </configuration>

@@ -50,4 +50,16 @@
       <scope>test</scope>
     </dependency>
   </dependencies>
+  <build>
+    <testResources>
+      <testResource>
+        <directory>src/test/resources</directory>
+      </testResource>
+      <!-- the messages printed in the design, which PaperExamplesTest decodes (testdata/README.md) -->
+      <testResource>
+        <directory>${project.basedir}/../testdata/protocol</directory>
+        <targetPath>testdata/protocol</targetPath>
+      </testResource>
+    </testResources>
+  </build>
 </project>

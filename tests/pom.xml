@@ -85,7 +85,6 @@
           <forkedProcessTimeoutInSeconds>900</forkedProcessTimeoutInSeconds>
           <!-- systemPropertyVariables: surefire has no "systemPropertyValues" parameter -->
           <systemPropertyVariables>
-            <smas.shared>${maven.multiModuleProjectDirectory}/../shared</smas.shared>
             <smas.rerecord>${smas.rerecord}</smas.rerecord>
             <smas.root>${smas.jars.root}</smas.root>
             <smas.regression.dir>${project.basedir}/src/test/resources/regression</smas.regression.dir>

@@ -17,7 +17,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 class ConformanceTest {
 
     private static FunctionBlock reference(String system) {
-        return FuzzySystem.load(SharedRef.fis().resolve(system + ".fcl")).firstBlock();
+        return FuzzySystem.load(ReferenceData.fis().resolve(system + ".fcl")).firstBlock();
     }
 
     private static FunctionBlock bundled(String system) {
@@ -25,7 +25,7 @@ class ConformanceTest {
     }
 
     /** Max |ours − reference| over all rows and outputs, and how many values are bit-identical. */
-    private static double[] compare(FunctionBlock block, CogMode mode, SharedRef.Csv ref) {
+    private static double[] compare(FunctionBlock block, CogMode mode, ReferenceData.Csv ref) {
         FuzzyEvaluator e = block.newEvaluator(mode);
         int d = ref.column("distance");
         int a = ref.column("angle");
@@ -53,7 +53,7 @@ class ConformanceTest {
     @ParameterizedTest
     @CsvSource({"ballPassing, 5913", "avoidCollision, 14746"})
     void exactModeEqualsTheExactCentroids(String system, int values) throws IOException {
-        SharedRef.Csv ref = SharedRef.csv(system + "_exact.csv");
+        ReferenceData.Csv ref = ReferenceData.csv(system + "_exact.csv");
         for (FunctionBlock block : List.of(reference(system), bundled(system))) {
             double[] r = compare(block, CogMode.EXACT, ref);
             assertThat(r[2]).isEqualTo(values);
@@ -64,7 +64,7 @@ class ConformanceTest {
     @ParameterizedTest
     @CsvSource({"ballPassing, 5913", "avoidCollision, 14746"})
     void compatibleModeMatchesJFuzzyLogicBitForBit(String system, int values) throws IOException {
-        SharedRef.Csv ref = SharedRef.csv(system + "_jfl.csv");
+        ReferenceData.Csv ref = ReferenceData.csv(system + "_jfl.csv");
         for (FunctionBlock block : List.of(reference(system), bundled(system))) {
             double[] r = compare(block, CogMode.JFL, ref);
             assertThat(r[2]).isEqualTo(values);
@@ -76,7 +76,7 @@ class ConformanceTest {
     @ParameterizedTest
     @CsvSource({"ballPassing", "avoidCollision"})
     void ruleDegreesEqualJFuzzyLogics(String system) throws IOException {
-        SharedRef.Csv ref = SharedRef.csv(system + "_jfl_dos.csv");
+        ReferenceData.Csv ref = ReferenceData.csv(system + "_jfl_dos.csv");
         FunctionBlock block = bundled(system);
         List<RuleInfo> rules = block.rules();
         assertThat(ref.header().subList(2, ref.header().size()))
@@ -138,7 +138,7 @@ class ConformanceTest {
         FuzzyEvaluator jfl = block.newEvaluator(CogMode.JFL);
         int o = block.outputIndex(output);
         double max = 0;
-        for (double[] row : SharedRef.csv(system + "_exact.csv").rows()) {
+        for (double[] row : ReferenceData.csv(system + "_exact.csv").rows()) {
             for (FuzzyEvaluator e : List.of(exact, jfl)) {
                 e.setInput(0, row[0]);
                 e.setInput(1, row[1]);

@@ -53,7 +53,7 @@ class DesignCallsTest {
     @Test
     void theDesignsCallsCompileAndGiveItsCheckValues(@TempDir Path charts) throws Exception {
         AngleController c = new AngleController();
-        assertThat(c.init(SharedRef.fis().resolve("ballPassing.fcl").toString())).isTrue();
+        assertThat(c.init(ReferenceData.fis().resolve("ballPassing.fcl").toString())).isTrue();
         // SPEC §6 worked check: (4.0, 30°) → 150/7 exactly; (7.0, 50°) → 210/17
         assertThat(c.turn(4.0, 30.0)).isCloseTo(150.0 / 7, within(1e-12));
         assertThat(c.turn(7.0, 50.0)).isCloseTo(210.0 / 17, within(1e-12));
@@ -72,7 +72,7 @@ class DesignCallsTest {
 
     @Test
     void jFuzzyLogic3CallsReadMembershipsAndDegreesOfSupport() throws Exception {
-        FIS fis = FIS.load(SharedRef.fis().resolve("ballPassing.fcl").toString(), CogMode.JFL);
+        FIS fis = FIS.load(ReferenceData.fis().resolve("ballPassing.fcl").toString(), CogMode.JFL);
         FunctionBlock fb = fis.getFunctionBlock(null);
         fb.setVariable("distance", 4.0);
         fb.setVariable("angle", 30.0);
@@ -84,7 +84,7 @@ class DesignCallsTest {
         assertThat(fb.getVariable("distance").getMembership("mediumDis")).isCloseTo(1.0 / 3, within(1e-15));
 
         // every rule's degree of support equals jFuzzyLogic's dump at (4.0, 30)
-        SharedRef.Csv dos = SharedRef.csv("ballPassing_jfl_dos.csv");
+        ReferenceData.Csv dos = ReferenceData.csv("ballPassing_jfl_dos.csv");
         double[] row = dos.rows().stream().filter(r -> r[0] == 4.0 && r[1] == 30.0).findFirst().orElseThrow();
         List<Rule> rules = fis.getFunctionBlock("AngleControl").getFuzzyRuleBlock("No1").getRules();
         assertThat(rules).hasSize(25);

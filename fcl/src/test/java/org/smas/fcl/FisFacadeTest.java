@@ -13,7 +13,7 @@ class FisFacadeTest {
 
     @Test
     void readsLikeJFuzzyLogic() {
-        FIS fis = FIS.load(SharedRef.fis().resolve("ballPassing.fcl").toString(), true);
+        FIS fis = FIS.load(ReferenceData.fis().resolve("ballPassing.fcl").toString(), true);
         FisBlock fb = fis.getFunctionBlock("AngleControl");
         fb.setVariable("distance", 4.0);
         fb.setVariable("angle", 30.0);

@@ -81,7 +81,7 @@ class SharingTest {
 
     @Test
     void bundledFilesLoadFromADirectoryToo() {
-        FuzzySystem fromDir = RuleFiles.load(SharedRef.fis(), RuleFiles.BALL_PASSING);
+        FuzzySystem fromDir = RuleFiles.load(ReferenceData.fis(), RuleFiles.BALL_PASSING);
         FuzzySystem bundled = RuleFiles.load(null, RuleFiles.BALL_PASSING);
         assertThat(fromDir.fileName()).endsWith("ballPassing.fcl").contains("ref");
         assertThat(bundled.block("AngleControl").inputs()).extracting(InputVariable::name)

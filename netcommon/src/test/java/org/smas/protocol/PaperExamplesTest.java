@@ -3,8 +3,8 @@ package org.smas.protocol;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.Path;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.util.List;
 import java.util.stream.Collectors;
 import org.junit.jupiter.api.Test;
@@ -13,24 +13,16 @@ import org.junit.jupiter.api.Test;
 class PaperExamplesTest {
     private final ProtocolCodec codec = new ProtocolCodec();
 
-    static Path sharedDir() {
-        String prop = System.getProperty("smas.shared");
-        if (prop != null && Files.isDirectory(Path.of(prop))) {
-            return Path.of(prop);
-        }
-        for (Path p = Path.of("").toAbsolutePath(); p != null; p = p.getParent()) {
-            Path candidate = p.resolve("../shared").normalize();
-            if (Files.isDirectory(candidate.resolve("ref"))) {
-                return candidate;
-            }
-        }
-        throw new IllegalStateException("shared directory not found; set -Dsmas.shared");
-    }
-
+    /** testdata/protocol/paper-examples.txt, put on the test classpath by the pom. */
     static List<String> exampleLines() throws IOException {
-        return Files.readAllLines(sharedDir().resolve("ref/protocol/paper-examples.txt")).stream()
-                .filter(l -> !l.isBlank() && !l.startsWith("#"))
-                .collect(Collectors.toList());
+        try (InputStream in = PaperExamplesTest.class.getResourceAsStream("/testdata/protocol/paper-examples.txt")) {
+            if (in == null) {
+                throw new IOException("testdata/protocol/paper-examples.txt is not on the test classpath");
+            }
+            return new String(in.readAllBytes(), StandardCharsets.UTF_8).lines()
+                    .filter(l -> !l.isBlank() && !l.startsWith("#"))
+                    .collect(Collectors.toList());
+        }
     }
 
     @Test

@@ -11,6 +11,7 @@ import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.smas.fcl.ReferenceData;
 
 import picocli.CommandLine;
 
@@ -25,8 +26,7 @@ class FclCliTest {
     @BeforeAll
     static void headless() {
         System.setProperty("java.awt.headless", "true");
-        String prop = System.getProperty("smas.shared");
-        ref = (prop != null ? Path.of(prop) : Path.of("..", "..", "shared")).resolve("ref").resolve("fis");
+        ref = ReferenceData.fis();
     }
 
     private static Run run(String... args) {

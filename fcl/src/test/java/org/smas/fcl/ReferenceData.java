@@ -1,23 +1,29 @@
 package org.smas.fcl;
 
 import java.io.IOException;
+import java.net.URISyntaxException;
+import java.net.URL;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
-/** The read-only reference data under {@code smas.shared} (fallback: ../shared next to the repository). */
-final class SharedRef {
-    private SharedRef() {
+/** The reference outputs of the two rule bases (testdata/fis, put on the test classpath by the pom). */
+public final class ReferenceData {
+    private ReferenceData() {
     }
 
-    static Path fis() {
-        String prop = System.getProperty("smas.shared");
-        Path base = prop != null ? Path.of(prop) : Path.of("..", "..", "shared");
-        if (!Files.isDirectory(base) && prop == null) {
-            base = Path.of("..", "shared");
+    /** The folder of the reference rule files and CSVs; a directory, since test classes run unpacked. */
+    public static Path fis() {
+        URL url = ReferenceData.class.getResource("/testdata/fis/ballPassing.fcl");
+        if (url == null) {
+            throw new IllegalStateException("testdata/fis is not on the test classpath");
         }
-        return base.resolve("ref").resolve("fis");
+        try {
+            return Path.of(url.toURI()).getParent();
+        } catch (URISyntaxException e) {
+            throw new IllegalStateException(e);
+        }
     }
 
     /** A numeric CSV: header names and rows. */
