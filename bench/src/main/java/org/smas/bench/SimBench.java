@@ -21,7 +21,7 @@ import picocli.CommandLine.Option;
 @Command(name = "smas bench sim", mixinStandardHelpOptions = true,
         description = "Headless in-process baseline-vs-DMod matches: speed and goals per match.")
 public final class SimBench implements Callable<Integer> {
-    /** TeamBots 2.0e stepping headless with ten built-in players (ref/teambots/FACTS.md, "Measured here"). */
+    /** TeamBots 2.0e stepping headless with ten built-in players (DESIGN.md §3.5, measured on TeamBots itself). */
     private static final double TEAMBOTS_STEPS_PER_SECOND = 18_700;
 
     @Option(names = "--minutes", defaultValue = "60", description = "length of the timed matches (default ${DEFAULT-VALUE})")

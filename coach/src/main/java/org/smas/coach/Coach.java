@@ -34,7 +34,7 @@ import org.smas.vision.VisionClient;
 import org.smas.vision.VisionClientOptions;
 
 /**
- * A running coaching system (SPEC §1): the permit server on TCP, the subscription to the vision system, and
+ * A running coaching system (DESIGN.md §1): the permit server on TCP, the subscription to the vision system, and
  * the decision thread that turns each vision frame into instructions. Started by {@code smas coach} and by
  * the control panel's Coach button alike.
  *

@@ -18,7 +18,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param advertiseHost      when not {@code null}, replaces a loopback or wildcard host of {@code vision} and
  *                           {@code sim} in permits, so robots on other machines get an address they can reach
  * @param side               the team the coach coaches
- * @param mode               coordination scheme (SPEC §1)
+ * @param mode               coordination scheme (DESIGN.md §1)
  * @param hysteresisRadii    goalie-swap margin in robot radii (0 = the design)
  * @param graceMillis        how long a dropped robot's id stays reserved for its reconnect
  * @param secret             team secret robots must present, or {@code null} for none

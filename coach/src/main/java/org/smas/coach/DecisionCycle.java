@@ -14,7 +14,7 @@ import org.smas.protocol.TeamStrategy;
 import org.smas.protocol.VisionFrame;
 
 /**
- * What the coach does with one vision frame (SPEC §4), free of sockets: update the world model, run the
+ * What the coach does with one vision frame (DESIGN.md §4), free of sockets: update the world model, run the
  * goalie swap and the pass pattern matching while the game runs, close finished passes, refresh stale
  * players, and collect the resulting instructions. Runs on the coach's decision thread only, apart from
  * {@link #welcome(int)} and the read-only {@link #currentStrategy(int)}.

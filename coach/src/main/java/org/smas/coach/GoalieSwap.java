@@ -6,7 +6,7 @@ import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 
 /**
- * Passive goalie assignment (SPEC §4 step 2): the teammate nearest the centre of our goal should be the
+ * Passive goalie assignment (DESIGN.md §4 step 2): the teammate nearest the centre of our goal should be the
  * goalie. When it is not, it swaps standing roles with the current goalie: the new goalie becomes goalie
  * of area 0, the old goalie takes the role the new one had.
  *

@@ -5,7 +5,7 @@ import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 
 /**
- * Pass pattern matching (SPEC §4 step 3), in team-relative coordinates (we attack +x):
+ * Pass pattern matching (DESIGN.md §4 step 3), in team-relative coordinates (we attack +x):
  * <ol>
  *   <li>only when we control the ball; the carrier is our robot nearest the ball;</li>
  *   <li>candidates are the other teammates ahead of the ball (x &gt; ball.x), taken in id order;</li>

@@ -3,7 +3,7 @@ package org.smas.coach;
 import java.util.Locale;
 
 /**
- * Which passes the coach plans. {@link #DESIGN} is the pure pattern match of SPEC §4; {@link #SMART} plans only
+ * Which passes the coach plans. {@link #DESIGN} is the pure pattern match of DESIGN.md §4; {@link #SMART} plans only
  * the matches {@link WorthwhilePass} finds worth the risk (a lost pass costs more than it gains); {@link #RATED}
  * those that {@link PassRating}'s interception model expects to arrive and to gain ground.
  */

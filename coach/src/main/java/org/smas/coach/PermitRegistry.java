@@ -12,7 +12,7 @@ import org.smas.protocol.PermitRequest;
 import org.smas.protocol.Side;
 
 /**
- * Hands out the five team member ids as control permits (SPEC §1) and takes them back.
+ * Hands out the five team member ids as control permits (DESIGN.md §1) and takes them back.
  * <ul>
  *   <li>A request for any id (wanted id 0) gets the lowest id that is neither held nor reserved; with none
  *       left it is declined with {@link DeclineReason#TEAM_FULL}.</li>

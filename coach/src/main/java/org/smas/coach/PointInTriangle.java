@@ -3,7 +3,7 @@ package org.smas.coach;
 import org.smas.geom.Vec2;
 
 /**
- * The design's same-side point-in-triangle test (SPEC §4 step 4): with m = P − vertex for each of the
+ * The design's same-side point-in-triangle test (DESIGN.md §4 step 4): with m = P − vertex for each of the
  * three vertices, the cross products of the m-vectors of the pairs (A,B), (B,C), (C,A) must not disagree
  * in sign. Six subtractions make the m-vectors, each cross product costs two multiplications and one
  * subtraction: 9 subtractions and 6 multiplications, no angles, no trigonometry.

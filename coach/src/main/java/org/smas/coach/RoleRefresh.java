@@ -4,7 +4,7 @@ import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 
 /**
- * Periodic role refresh (SPEC §4 step 5): on frame 2 and then every 9 frames (2, 11, 20, … counting the
+ * Periodic role refresh (DESIGN.md §4 step 5): on frame 2 and then every 9 frames (2, 11, 20, … counting the
  * coach's frames from 0), each player that got no instruction during the last 9 frames is re-sent its
  * current instruction, so a player that missed a message — or joined late — recovers.
  */

@@ -253,7 +253,7 @@ public final class WorldModel {
     }
 
     /**
-     * SPEC §4 step 1: we control the ball when our robot nearest to it is strictly closer than their
+     * DESIGN.md §4 step 1: we control the ball when our robot nearest to it is strictly closer than their
      * nearest (no opponent seen: we control it as soon as we have a robot).
      */
     public boolean weControlBall() {

@@ -16,7 +16,7 @@ import org.smas.fcl.membership.Singleton;
 import org.smas.fcl.parse.Ast;
 import org.smas.fcl.parse.SourcePos;
 
-/** Resolves a parsed function block into a {@link FunctionBlock}; every unknown name fails here, at load. */
+/** Resolves a parsed function block into a {@link CompiledBlock}; every unknown name fails here, at load. */
 final class BlockCompiler {
     private final String file;
     private final Ast.BlockAst ast;
@@ -27,11 +27,11 @@ final class BlockCompiler {
         this.ast = ast;
     }
 
-    static FunctionBlock compile(String file, Ast.BlockAst ast) {
+    static CompiledBlock compile(String file, Ast.BlockAst ast) {
         return new BlockCompiler(file, ast).compile();
     }
 
-    private FunctionBlock compile() {
+    private CompiledBlock compile() {
         Map<String, Ast.VarDecl> decls = new LinkedHashMap<>();
         for (Ast.VarDecl d : ast.vars()) {
             Ast.VarDecl prev = decls.putIfAbsent(key(d.name()), d);
@@ -239,7 +239,7 @@ final class BlockCompiler {
                 .anyMatch(c -> c.variable().equalsIgnoreCase(output));
     }
 
-    private FunctionBlock rules(List<InputVariable> inputs, List<OutputVariable> outputs) {
+    private CompiledBlock rules(List<InputVariable> inputs, List<OutputVariable> outputs) {
         Map<Long, Integer> slotOf = new LinkedHashMap<>();
         List<Membership> slotMf = new ArrayList<>();
         List<Integer> slotIn = new ArrayList<>();
@@ -325,7 +325,7 @@ final class BlockCompiler {
                 code.stream().mapToInt(Integer::intValue).toArray(),
                 start.stream().mapToInt(Integer::intValue).toArray(), conn.toArray(new Connectives[0]),
                 weights.stream().mapToDouble(Double::doubleValue).toArray(), maxStack, cr, co, ct, cp);
-        return new FunctionBlock(ast.name(), file, inputs, outputs, infos, warnings, program);
+        return new CompiledBlock(ast.name(), file, inputs, outputs, infos, warnings, program);
     }
 
     /** Emits postfix code; returns the stack depth it needs. */

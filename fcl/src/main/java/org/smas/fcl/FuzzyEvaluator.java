@@ -9,13 +9,13 @@ import org.smas.fcl.engine.RuleProgram;
 import org.smas.fcl.engine.SampledDefuzzifier;
 
 /**
- * Evaluates one {@link FunctionBlock}; holds the inputs, outputs and scratch of one thread.
+ * Evaluates one {@link CompiledBlock}; holds the inputs, outputs and scratch of one thread.
  * Not thread-safe: create one per thread (cheap). The index methods ({@link #setInput},
  * {@link #evaluate}, {@link #output}) allocate nothing and look nothing up by name (input terms with
  * parameters given by variables excepted: they build their shape at each evaluation).
  */
 public final class FuzzyEvaluator {
-    private final FunctionBlock block;
+    private final CompiledBlock block;
     private final CogMode mode;
     private final RuleProgram program;
     private final double[] inputs;
@@ -32,7 +32,7 @@ public final class FuzzyEvaluator {
     private final int[] consTerm;
     private final boolean[] consProduct;
 
-    FuzzyEvaluator(FunctionBlock block, CogMode mode) {
+    FuzzyEvaluator(CompiledBlock block, CogMode mode) {
         this.block = block;
         this.mode = mode;
         this.program = block.program();
@@ -65,7 +65,7 @@ public final class FuzzyEvaluator {
         this.consProduct = program.consequentProducts();
     }
 
-    public FunctionBlock block() {
+    public CompiledBlock block() {
         return block;
     }
 
@@ -110,7 +110,7 @@ public final class FuzzyEvaluator {
         return outputs[output];
     }
 
-    /** The degree of support of rule r (index into {@link FunctionBlock#rules()}) in the last evaluation. */
+    /** The degree of support of rule r (index into {@link CompiledBlock#rules()}) in the last evaluation. */
     public double ruleDegree(int rule) {
         return degrees[rule];
     }

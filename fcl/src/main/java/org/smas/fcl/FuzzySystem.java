@@ -22,9 +22,9 @@ import org.smas.fcl.parse.Parser;
  */
 public final class FuzzySystem {
     private final String fileName;
-    private final List<FunctionBlock> blocks;
+    private final List<CompiledBlock> blocks;
 
-    private FuzzySystem(String fileName, List<FunctionBlock> blocks) {
+    private FuzzySystem(String fileName, List<CompiledBlock> blocks) {
         this.fileName = fileName;
         this.blocks = List.copyOf(blocks);
     }
@@ -32,7 +32,7 @@ public final class FuzzySystem {
     /** Parses and compiles FCL text; {@code fileName} names it in error messages. */
     public static FuzzySystem parse(String text, String fileName) {
         Ast.FileAst file = Parser.parse(text, fileName);
-        List<FunctionBlock> blocks = new ArrayList<>();
+        List<CompiledBlock> blocks = new ArrayList<>();
         Map<String, Ast.BlockAst> names = new HashMap<>();
         for (Ast.BlockAst b : file.blocks()) {
             Ast.BlockAst prev = names.putIfAbsent(b.name().toLowerCase(Locale.ROOT), b);
@@ -78,22 +78,22 @@ public final class FuzzySystem {
         return fileName;
     }
 
-    public List<FunctionBlock> blocks() {
+    public List<CompiledBlock> blocks() {
         return blocks;
     }
 
-    public FunctionBlock firstBlock() {
+    public CompiledBlock firstBlock() {
         return blocks.get(0);
     }
 
     /** The block of that name (not case sensitive). */
-    public FunctionBlock block(String name) {
+    public CompiledBlock block(String name) {
         return findBlock(name).orElseThrow(() -> new IllegalArgumentException(fileName + " has no function block '"
-                + name + "' (blocks: " + blocks.stream().map(FunctionBlock::name).collect(Collectors.joining(", "))
+                + name + "' (blocks: " + blocks.stream().map(CompiledBlock::name).collect(Collectors.joining(", "))
                 + ")"));
     }
 
-    public Optional<FunctionBlock> findBlock(String name) {
+    public Optional<CompiledBlock> findBlock(String name) {
         return blocks.stream().filter(b -> b.name().equalsIgnoreCase(name)).findFirst();
     }
 }

@@ -11,21 +11,21 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
 /**
- * The engine against the reference outputs of ../shared/ref/fis: exact centroids, jFuzzyLogic 3.3's
+ * The engine against the reference outputs of testdata/fis: exact centroids, jFuzzyLogic 3.3's
  * sampled results and its rules' degrees of support, over the whole input grids of both systems.
  */
 class ConformanceTest {
 
-    private static FunctionBlock reference(String system) {
+    private static CompiledBlock reference(String system) {
         return FuzzySystem.load(ReferenceData.fis().resolve(system + ".fcl")).firstBlock();
     }
 
-    private static FunctionBlock bundled(String system) {
+    private static CompiledBlock bundled(String system) {
         return RuleFiles.bundled(system + ".fcl").firstBlock();
     }
 
     /** Max |ours − reference| over all rows and outputs, and how many values are bit-identical. */
-    private static double[] compare(FunctionBlock block, CogMode mode, ReferenceData.Csv ref) {
+    private static double[] compare(CompiledBlock block, CogMode mode, ReferenceData.Csv ref) {
         FuzzyEvaluator e = block.newEvaluator(mode);
         int d = ref.column("distance");
         int a = ref.column("angle");
@@ -54,7 +54,7 @@ class ConformanceTest {
     @CsvSource({"ballPassing, 5913", "avoidCollision, 14746"})
     void exactModeEqualsTheExactCentroids(String system, int values) throws IOException {
         ReferenceData.Csv ref = ReferenceData.csv(system + "_exact.csv");
-        for (FunctionBlock block : List.of(reference(system), bundled(system))) {
+        for (CompiledBlock block : List.of(reference(system), bundled(system))) {
             double[] r = compare(block, CogMode.EXACT, ref);
             assertThat(r[2]).isEqualTo(values);
             assertThat(r[0]).as("max error of %s exact", system).isLessThanOrEqualTo(1e-9);
@@ -65,7 +65,7 @@ class ConformanceTest {
     @CsvSource({"ballPassing, 5913", "avoidCollision, 14746"})
     void compatibleModeMatchesJFuzzyLogicBitForBit(String system, int values) throws IOException {
         ReferenceData.Csv ref = ReferenceData.csv(system + "_jfl.csv");
-        for (FunctionBlock block : List.of(reference(system), bundled(system))) {
+        for (CompiledBlock block : List.of(reference(system), bundled(system))) {
             double[] r = compare(block, CogMode.JFL, ref);
             assertThat(r[2]).isEqualTo(values);
             assertThat(r[0]).as("max error of %s jfl", system).isLessThanOrEqualTo(1e-9);
@@ -77,7 +77,7 @@ class ConformanceTest {
     @CsvSource({"ballPassing", "avoidCollision"})
     void ruleDegreesEqualJFuzzyLogics(String system) throws IOException {
         ReferenceData.Csv ref = ReferenceData.csv(system + "_jfl_dos.csv");
-        FunctionBlock block = bundled(system);
+        CompiledBlock block = bundled(system);
         List<RuleInfo> rules = block.rules();
         assertThat(ref.header().subList(2, ref.header().size()))
                 .containsExactlyElementsOf(rules.stream().map(RuleInfo::qualifiedName).toList());
@@ -128,12 +128,12 @@ class ConformanceTest {
         assertThat(jfl.getVariable("turn")).isEqualTo(12.352885201313647);
     }
 
-    /** ../shared/ref/fis/README.md: jFuzzyLogic's error against the exact centroid is up to 0.055°, 0.42° and 0.001. */
+    /** testdata/README.md: jFuzzyLogic's error against the exact centroid is up to 0.055°, 0.42° and 0.001. */
     @ParameterizedTest
     @CsvSource({"ballPassing, turn, 0.05, 0.056", "avoidCollision, turn, 0.4, 0.43", "avoidCollision, speed, 0.0009, 0.0011"})
     void theModesDifferByJFuzzyLogicsMeasuredError(String system, String output, double atLeast, double atMost)
             throws IOException {
-        FunctionBlock block = bundled(system);
+        CompiledBlock block = bundled(system);
         FuzzyEvaluator exact = block.newEvaluator(CogMode.EXACT);
         FuzzyEvaluator jfl = block.newEvaluator(CogMode.JFL);
         int o = block.outputIndex(output);

@@ -54,7 +54,7 @@ class DesignCallsTest {
     void theDesignsCallsCompileAndGiveItsCheckValues(@TempDir Path charts) throws Exception {
         AngleController c = new AngleController();
         assertThat(c.init(ReferenceData.fis().resolve("ballPassing.fcl").toString())).isTrue();
-        // SPEC §6 worked check: (4.0, 30°) → 150/7 exactly; (7.0, 50°) → 210/17
+        // DESIGN.md §6 worked check: (4.0, 30°) → 150/7 exactly; (7.0, 50°) → 210/17
         assertThat(c.turn(4.0, 30.0)).isCloseTo(150.0 / 7, within(1e-12));
         assertThat(c.turn(7.0, 50.0)).isCloseTo(210.0 / 17, within(1e-12));
 
@@ -77,7 +77,7 @@ class DesignCallsTest {
         fb.setVariable("distance", 4.0);
         fb.setVariable("angle", 30.0);
         fb.evaluate();
-        // jFuzzyLogic's published value for the design's check (ref/fis/README.md)
+        // jFuzzyLogic's published value for the design's check (testdata/README.md)
         assertThat(fb.getVariable("turn").getValue()).isEqualTo(21.428193664013467);
         // close (2,0)(3,1)(5,1)(7,0) at 4 → 1; mediumDis (3,0)(6,1)(8,1)(12,0) at 4 → 1/3
         assertThat(fb.getVariable("distance").getMembership("close")).isEqualTo(1.0);

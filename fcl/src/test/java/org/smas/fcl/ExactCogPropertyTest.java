@@ -63,7 +63,7 @@ class ExactCogPropertyTest {
             fcl.append(" RULE ").append(k).append(" : IF x").append(k).append(" IS r THEN y IS t").append(k).append(";\n");
         }
         fcl.append("END_RULEBLOCK\nEND_FUNCTION_BLOCK\n");
-        FunctionBlock block = FuzzySystem.parse(fcl.toString(), "p.fcl").firstBlock();
+        CompiledBlock block = FuzzySystem.parse(fcl.toString(), "p.fcl").firstBlock();
         FuzzyEvaluator e = block.newEvaluator();
         for (int k = 0; k < n; k++) {
             e.setInput(k, c.levels()[k]);

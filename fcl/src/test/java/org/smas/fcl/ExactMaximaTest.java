@@ -24,7 +24,7 @@ import net.jqwik.api.constraints.DoubleRange;
 class ExactMaximaTest {
 
     /** Inputs x0..x(n−1), each with r := (0,0)(1,1), so that rule k fires at degree xk; rule k concludes y IS tk. */
-    static FunctionBlock block(List<double[][]> terms, String act, String accu, String method) {
+    static CompiledBlock block(List<double[][]> terms, String act, String accu, String method) {
         int n = terms.size();
         StringBuilder fcl = new StringBuilder("FUNCTION_BLOCK p\nVAR_INPUT ");
         for (int k = 0; k < n; k++) {
@@ -52,7 +52,7 @@ class ExactMaximaTest {
         return FuzzySystem.parse(fcl.toString(), "p.fcl").firstBlock();
     }
 
-    static double run(FunctionBlock b, CogMode mode, double... levels) {
+    static double run(CompiledBlock b, CogMode mode, double... levels) {
         FuzzyEvaluator e = b.newEvaluator(mode);
         for (int k = 0; k < b.inputs().size(); k++) {
             e.setInput(k, levels[k]);

@@ -13,7 +13,7 @@ import org.smas.fcl.membership.Gaussian2;
 
 /**
  * One conformance test per jFuzzyLogic construct this engine added (semantics in
- * ../shared/ref/fis/README.md and jFuzzyLogic's grammar); every expected value is worked out
+ * testdata/README.md and jFuzzyLogic's grammar); every expected value is worked out
  * in the comments. The rule files are written here, not taken from jFuzzyLogic.
  */
 class JflConstructsTest {
@@ -46,7 +46,7 @@ class JflConstructsTest {
             END_FUNCTION_BLOCK
             """;
 
-    private static double eval(FunctionBlock b, CogMode mode, double... in) {
+    private static double eval(CompiledBlock b, CogMode mode, double... in) {
         FuzzyEvaluator e = b.newEvaluator(mode);
         for (int i = 0; i < in.length; i++) {
             e.setInput(i, in[i]);
@@ -57,7 +57,7 @@ class JflConstructsTest {
 
     @Test
     void rangeAfterADeclarationLoadsEvaluatesAndDoesNotClampInputs() {
-        FunctionBlock ranged = FuzzySystem.parse(TIPPER, "tipper.fcl").firstBlock();
+        CompiledBlock ranged = FuzzySystem.parse(TIPPER, "tipper.fcl").firstBlock();
         assertThat(ranged.inputs().get(0).declaredMin()).isEqualTo(0);
         assertThat(ranged.inputs().get(1).declaredMax()).isEqualTo(10);
         assertThat(ranged.warnings()).anyMatch(w -> w.contains("RANGE in the declaration of service is ignored"));
@@ -66,7 +66,7 @@ class JflConstructsTest {
         assertThat(eval(ranged, CogMode.EXACT, 2.5, 2)).isCloseTo(10, within(1e-12));
         assertThat(eval(ranged, CogMode.JFL, 2.5, 2)).isCloseTo(10, within(0.03));
         // jFuzzyLogic ignores the declaration's RANGE: the same file without it gives the same bits, even outside 0..10
-        FunctionBlock plain = FuzzySystem.parse(TIPPER.replace("RANGE := (0 .. 10);", "").replace(
+        CompiledBlock plain = FuzzySystem.parse(TIPPER.replace("RANGE := (0 .. 10);", "").replace(
                 "    RANGE := (0 .. 30);\n", ""), "plain.fcl").firstBlock();
         for (CogMode mode : CogMode.values()) {
             for (double s = -3; s <= 13; s += 0.5) {
@@ -85,7 +85,7 @@ class JflConstructsTest {
     }
 
     /** t1 := 0.5 everywhere on [0, 10], t2 := x/10; both rules fire fully, so the set is t1 ⊕ t2. */
-    private static FunctionBlock twoTerms(String accu, String method) {
+    private static CompiledBlock twoTerms(String accu, String method) {
         return FuzzySystem.parse("""
                 FUNCTION_BLOCK a
                 VAR_INPUT x : REAL; END_VAR
@@ -125,7 +125,7 @@ class JflConstructsTest {
         "MAX,    COA, 6.123724356957945",
     })
     void accumulationsAndDefuzzifiers(String accu, String method, double expected) {
-        FunctionBlock b = twoTerms(accu, method);
+        CompiledBlock b = twoTerms(accu, method);
         assertThat(eval(b, CogMode.EXACT, 0)).isCloseTo(expected, within(1e-12));
         // jFuzzyLogic's sampled value (step 0.01) is within a couple of steps of the exact one
         assertThat(eval(b, CogMode.JFL, 0)).isCloseTo(expected, within(0.021));
@@ -151,7 +151,7 @@ class JflConstructsTest {
         assertThat(ds.universeMin()).isEqualTo(-8);
         assertThat(ds.universeMax()).isEqualTo(12);
         // and they parse, in inputs and outputs
-        FunctionBlock b = FuzzySystem.parse("""
+        CompiledBlock b = FuzzySystem.parse("""
                 FUNCTION_BLOCK c
                 VAR_INPUT x : REAL; END_VAR
                 VAR_OUTPUT y : REAL; END_VAR
@@ -198,7 +198,7 @@ class JflConstructsTest {
         "COGF | RULE 1 : IF x IS r THEN y IS lin; RULE 2 : IF z IS r THEN y IS two; RULE 3 : IF x IS r THEN y IS c; | 3.923076923076923",
     })
     void takagiSugenoFunctionTerms(String method, String rules, double expected) {
-        FunctionBlock b = FuzzySystem.parse(SUGENO.formatted(method, rules), "ts.fcl").firstBlock();
+        CompiledBlock b = FuzzySystem.parse(SUGENO.formatted(method, rules), "ts.fcl").firstBlock();
         for (CogMode mode : CogMode.values()) {
             assertThat(eval(b, mode, 0.5, 0.8)).as(mode.name()).isCloseTo(expected, within(1e-12));
         }
@@ -206,7 +206,7 @@ class JflConstructsTest {
 
     @Test
     void blocksJFuzzyLogicLoadsThatHaveNoNameNoTermsOrNoUniverse() {
-        FunctionBlock b = FuzzySystem.parse("""
+        CompiledBlock b = FuzzySystem.parse("""
                 FUNCTION_BLOCK n
                 VAR_INPUT x : REAL; END_VAR
                 VAR_OUTPUT y : REAL; p : REAL; q : REAL; w : REAL; END_VAR
@@ -237,7 +237,7 @@ class JflConstructsTest {
 
     @Test
     void inputTermParametersGivenByVariablesReadTheCurrentInputs() {
-        FunctionBlock b = FuzzySystem.parse("""
+        CompiledBlock b = FuzzySystem.parse("""
                 FUNCTION_BLOCK v
                 VAR_INPUT x : REAL; lo : REAL; mid : REAL; hi : REAL; m : REAL; END_VAR
                 VAR_OUTPUT y : REAL; END_VAR

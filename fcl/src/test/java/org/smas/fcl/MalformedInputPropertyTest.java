@@ -46,7 +46,7 @@ class MalformedInputPropertyTest {
     private static void loadsOrFailsCleanly(String text) {
         try {
             FuzzySystem s = FuzzySystem.parse(text, "f.fcl");
-            for (FunctionBlock b : s.blocks()) {
+            for (CompiledBlock b : s.blocks()) {
                 for (CogMode mode : CogMode.values()) {
                     FuzzyEvaluator e = b.newEvaluator(mode);
                     for (int i = 0; i < b.inputs().size(); i++) {

@@ -89,8 +89,8 @@ class ParserTest {
     @Test
     void readsEveryConstruct() {
         FuzzySystem s = FuzzySystem.parse(FULL, "full.fcl");
-        assertThat(s.blocks()).extracting(FunctionBlock::name).containsExactly("First", "Second");
-        FunctionBlock f = s.block("first");
+        assertThat(s.blocks()).extracting(CompiledBlock::name).containsExactly("First", "Second");
+        CompiledBlock f = s.block("first");
         assertThat(f.inputs()).extracting(InputVariable::name).containsExactly("a", "b", "c");
         assertThat(f.inputs().get(1).declaredMin()).isEqualTo(0);
         assertThat(f.inputs().get(1).declaredMax()).isEqualTo(10);
@@ -128,7 +128,7 @@ class ParserTest {
 
     @Test
     void evaluatesTheParsedRules() {
-        FunctionBlock f = FuzzySystem.parse(FULL, "full.fcl").block("First");
+        CompiledBlock f = FuzzySystem.parse(FULL, "full.fcl").block("First");
         FuzzyEvaluator e = f.newEvaluator();
         e.setVariable("a", 0.6);
         e.setVariable("b", 0.5);
@@ -156,7 +156,7 @@ class ParserTest {
                 RULEBLOCK r RULE 1 : IF x IS t THEN y IS u; END_RULEBLOCK
                 END_FUNCTION_BLOCK
                 """;
-        FunctionBlock b = FuzzySystem.parse(text, "c.fcl").block("c");
+        CompiledBlock b = FuzzySystem.parse(text, "c.fcl").block("c");
         FuzzyEvaluator e = b.newEvaluator();
         e.setInput(0, 0);
         e.evaluate();
@@ -182,7 +182,7 @@ class ParserTest {
 
     @Test
     void missingAccuMeansSumWithAWarning() {
-        FunctionBlock b = FuzzySystem.parse(system("", ""), "n.fcl").firstBlock();
+        CompiledBlock b = FuzzySystem.parse(system("", ""), "n.fcl").firstBlock();
         assertThat(b.outputs().get(0).accumulation()).isEqualTo(Accumulation.SUM);
         assertThat(b.warnings()).anyMatch(w -> w.contains("no ACCU for y"));
     }
@@ -201,7 +201,7 @@ class ParserTest {
                 END_RULEBLOCK
                 END_FUNCTION_BLOCK
                 """;
-        FunctionBlock b = FuzzySystem.parse(text, "w.fcl").firstBlock();
+        CompiledBlock b = FuzzySystem.parse(text, "w.fcl").firstBlock();
         assertThat(b.warnings()).anyMatch(w -> w.startsWith("8:") && w.contains("mixes AND and OR"));
         assertThat(b.warnings()).anyMatch(w -> w.contains("AND PROD, OR ASUM"));
         assertThat(b.warnings()).anyMatch(w -> w.startsWith("2:") && w.contains("RANGE in the declaration of v"));

@@ -18,7 +18,7 @@ import org.smas.fcl.membership.Triangle;
 class SemanticsTest {
 
     /** Inputs x1..x3 with the term r := (0,0)(1,1) (so μ = x on [0,1]); one output y; rules given. */
-    private static FunctionBlock threeInputs(String ruleBlockBody, String defuzzify) {
+    private static CompiledBlock threeInputs(String ruleBlockBody, String defuzzify) {
         return FuzzySystem.parse("""
                 FUNCTION_BLOCK t
                 VAR_INPUT x1 : REAL; x2 : REAL; x3 : REAL; END_VAR
@@ -35,7 +35,7 @@ class SemanticsTest {
     private static final String Y = "TERM a := trian 0 10 20; ACCU : MAX; METHOD : COG; DEFAULT := -1;";
 
     private static double[] degrees(String ruleBlockBody, double x1, double x2, double x3) {
-        FunctionBlock b = threeInputs(ruleBlockBody, Y);
+        CompiledBlock b = threeInputs(ruleBlockBody, Y);
         FuzzyEvaluator e = b.newEvaluator();
         e.setInput(0, x1);
         e.setInput(1, x2);
@@ -219,7 +219,7 @@ class SemanticsTest {
             assertThat(none.output(0)).as("no DEFAULT line behaves as NC").isEqualTo(kept);
         }
         // a block where no rule fires for a finite input
-        FunctionBlock b = threeInputs("RULE 1 : IF x1 IS r THEN y IS a;", Y);
+        CompiledBlock b = threeInputs("RULE 1 : IF x1 IS r THEN y IS a;", Y);
         FuzzyEvaluator e = b.newEvaluator();
         e.setInput(0, 0); // r(0) = 0: nothing fires
         e.evaluate();
@@ -269,7 +269,7 @@ class SemanticsTest {
 
     @Test
     void singletonsNeedCogsAndGiveTheWeightedMean() {
-        FunctionBlock b = FuzzySystem.parse("""
+        CompiledBlock b = FuzzySystem.parse("""
                 FUNCTION_BLOCK s
                 VAR_INPUT x : REAL; END_VAR
                 VAR_OUTPUT y : REAL; END_VAR

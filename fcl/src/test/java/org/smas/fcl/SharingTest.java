@@ -14,7 +14,7 @@ import org.junit.jupiter.api.Test;
 /** One loaded file shared by five threads; the index API allocates nothing per evaluation. */
 class SharingTest {
 
-    private static double[] sweep(FunctionBlock b, CogMode mode, long seed) {
+    private static double[] sweep(CompiledBlock b, CogMode mode, long seed) {
         FuzzyEvaluator e = b.newEvaluator(mode);
         java.util.SplittableRandom r = new java.util.SplittableRandom(seed);
         double[] out = new double[20_000];
@@ -31,7 +31,7 @@ class SharingTest {
 
     @Test
     void fiveThreadsShareOneSystemSafely() throws Exception {
-        FunctionBlock b = RuleFiles.bundled(RuleFiles.AVOID_COLLISION).block("avoidCollision");
+        CompiledBlock b = RuleFiles.bundled(RuleFiles.AVOID_COLLISION).block("avoidCollision");
         ExecutorService pool = Executors.newFixedThreadPool(5);
         try {
             for (CogMode mode : CogMode.values()) {
@@ -57,7 +57,7 @@ class SharingTest {
         }
         for (String file : List.of(RuleFiles.BALL_PASSING, RuleFiles.AVOID_COLLISION)) {
             for (CogMode mode : CogMode.values()) {
-                FunctionBlock b = RuleFiles.bundled(file).firstBlock();
+                CompiledBlock b = RuleFiles.bundled(file).firstBlock();
                 FuzzyEvaluator e = b.newEvaluator(mode);
                 double sink = 0;
                 for (int round = 0; round < 2; round++) {
@@ -83,7 +83,7 @@ class SharingTest {
     void bundledFilesLoadFromADirectoryToo() {
         FuzzySystem fromDir = RuleFiles.load(ReferenceData.fis(), RuleFiles.BALL_PASSING);
         FuzzySystem bundled = RuleFiles.load(null, RuleFiles.BALL_PASSING);
-        assertThat(fromDir.fileName()).endsWith("ballPassing.fcl").contains("ref");
+        assertThat(fromDir.fileName()).endsWith("ballPassing.fcl").contains("testdata");
         assertThat(bundled.block("AngleControl").inputs()).extracting(InputVariable::name)
                 .containsExactly("distance", "angle");
         assertThat(RuleFiles.bundled(RuleFiles.AVOID_COLLISION).block("avoidCollision").outputs())

@@ -1,7 +1,7 @@
 package org.smas.geom;
 
 /**
- * How the ball and the robots move, for planning (ref/teambots/FACTS.md): a kick sends the ball off at
+ * How the ball and the robots move, for planning (DESIGN.md §3.3–3.4): a kick sends the ball off at
  * 0.5 units/s, it slows by 0.1 units/s² (a kick rolls 1.25 units in 5 s), and robots run at 0.3 units/s.
  * The coach rates passes with it; a receiver meets a rolling ball with it.
  */

@@ -1,7 +1,7 @@
 package org.smas.geom;
 
 /**
- * The soccer field (SPEC §3, TeamBots SoccerBots): origin at the centre, +x east, +y north.
+ * The soccer field (DESIGN.md §3, TeamBots SoccerBots): origin at the centre, +x east, +y north.
  * The west team defends x = −{@link #HALF_LENGTH} and attacks towards +x.
  */
 public final class Field {

@@ -1,6 +1,6 @@
 package org.smas.protocol;
 
-/** How RCSs act (SPEC §1): on every frame with the latest instruction, or only on instructions. Wire codes 1, 2. */
+/** How RCSs act (DESIGN.md §1): on every frame with the latest instruction, or only on instructions. Wire codes 1, 2. */
 public enum CoordinationMode {
     SYNCHRONIZED(1), SEQUENTIAL(2);
 

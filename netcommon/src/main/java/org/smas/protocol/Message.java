@@ -1,7 +1,7 @@
 package org.smas.protocol;
 
 /**
- * One protocol message: {@code CH source;TAG id;content pieces;} (SPEC §2, docs/PROTOCOL.md).
+ * One protocol message: {@code CH source;TAG id;content pieces;} (DESIGN.md §2, docs/PROTOCOL.md).
  * Every message knows the channel it comes from and its tag (unique and increasing per sender).
  */
 public sealed interface Message

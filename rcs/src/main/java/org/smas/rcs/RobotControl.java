@@ -27,7 +27,7 @@ import org.smas.vision.VisionClient;
 import org.smas.vision.VisionClientOptions;
 
 /**
- * A running robot control system (SPEC §1, RCS side): gets a control permit from the coach, subscribes to
+ * A running robot control system (DESIGN.md §1, RCS side): gets a control permit from the coach, subscribes to
  * vision on a local UDP port, decides on every frame and sends the action to the simulator, until the match
  * ends. Startable in-process (tests run several in one JVM).
  */

@@ -13,7 +13,7 @@ import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
 import org.smas.fcl.CogMode;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.fcl.RuleFiles;
 
@@ -42,7 +42,7 @@ public class FuzzyEvaluationBenchmark {
 
     @Setup(Level.Trial)
     public void setUp() {
-        FunctionBlock block = RuleFiles.bundled(system + ".fcl").firstBlock();
+        CompiledBlock block = RuleFiles.bundled(system + ".fcl").firstBlock();
         evaluator = block.newEvaluator(mode);
         outputs = block.outputs().size();
         SplittableRandom random = new SplittableRandom(61131);

@@ -6,7 +6,7 @@ import java.util.List;
 
 import org.smas.fcl.CogMode;
 import org.smas.fcl.FclException;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 
 import picocli.CommandLine;
 import picocli.CommandLine.Option;
@@ -30,7 +30,7 @@ final class BlockInputs {
      * The chosen block, or {@code null} after printing the error of a broken rule file (exit 1); a missing
      * file or block is a usage error (exit 2).
      */
-    FunctionBlock loadOrReport(CommandLine cmd) {
+    CompiledBlock loadOrReport(CommandLine cmd) {
         try {
             return LoadedBlock.block(cmd, LoadedBlock.system(cmd, file), block);
         } catch (FclException e) {

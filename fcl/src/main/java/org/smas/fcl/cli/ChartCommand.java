@@ -7,7 +7,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.smas.fcl.FclException;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzySystem;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.OutputVariable;
@@ -56,12 +56,12 @@ final class ChartCommand implements Callable<Integer> {
             cmd.getErr().flush();
             return 1;
         }
-        java.util.List<FunctionBlock> blocks = block == null ? system.blocks()
+        java.util.List<CompiledBlock> blocks = block == null ? system.blocks()
                 : java.util.List.of(LoadedBlock.block(cmd, system, block));
         Files.createDirectories(out);
         PrintWriter pw = cmd.getOut();
         MembershipChart chart = new MembershipChart(width, height);
-        for (FunctionBlock b : blocks) {
+        for (CompiledBlock b : blocks) {
             for (InputVariable v : b.inputs()) {
                 Path png = out.resolve(b.name() + "_" + v.name() + ".png");
                 chart.write(b.name() + " / input " + v.name(), v.terms(), v.universeMin(), v.universeMax(), png);

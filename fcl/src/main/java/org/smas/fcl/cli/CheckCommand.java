@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import org.smas.fcl.FclException;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzySystem;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.OutputVariable;
@@ -41,7 +41,7 @@ final class CheckCommand implements Callable<Integer> {
             return 1;
         }
         int warnings = 0;
-        for (FunctionBlock b : system.blocks()) {
+        for (CompiledBlock b : system.blocks()) {
             out.println("FUNCTION_BLOCK " + b.name());
             for (InputVariable v : b.inputs()) {
                 out.println("  input " + v.name());

@@ -9,7 +9,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 
 import picocli.CommandLine;
@@ -40,7 +40,7 @@ final class EvalCommand implements Callable<Integer> {
         if (csv != null && !Files.isRegularFile(csv)) {
             throw new CommandLine.ParameterException(cmd, "no such file: " + csv);
         }
-        FunctionBlock fb = in.loadOrReport(cmd);
+        CompiledBlock fb = in.loadOrReport(cmd);
         if (fb == null) {
             return 1;
         }
@@ -74,7 +74,7 @@ final class EvalCommand implements Callable<Integer> {
             this.rows = rows;
         }
 
-        static CsvTable read(CommandLine cmd, Path csv, FunctionBlock fb) throws IOException {
+        static CsvTable read(CommandLine cmd, Path csv, CompiledBlock fb) throws IOException {
             List<String> all = Files.readAllLines(csv, StandardCharsets.UTF_8);
             List<String> lines = new ArrayList<>();
             List<Integer> lineNumbers = new ArrayList<>();
@@ -135,7 +135,7 @@ final class EvalCommand implements Callable<Integer> {
         }
 
         void evaluate(FuzzyEvaluator e, PrintWriter out) {
-            FunctionBlock fb = e.block();
+            CompiledBlock fb = e.block();
             StringBuilder sb = new StringBuilder(header);
             for (int o = 0; o < fb.outputs().size(); o++) {
                 sb.append(',').append(fb.outputs().get(o).name());

@@ -4,7 +4,7 @@ import java.io.PrintWriter;
 import java.util.List;
 import java.util.concurrent.Callable;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.RuleInfo;
@@ -27,7 +27,7 @@ final class ExplainCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         CommandLine cmd = spec.commandLine();
-        FunctionBlock fb = in.loadOrReport(cmd);
+        CompiledBlock fb = in.loadOrReport(cmd);
         if (fb == null) {
             return 1;
         }

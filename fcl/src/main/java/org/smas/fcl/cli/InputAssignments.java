@@ -3,7 +3,7 @@ package org.smas.fcl.cli;
 import java.util.ArrayList;
 import java.util.List;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 
 import picocli.CommandLine;
@@ -18,7 +18,7 @@ final class InputAssignments {
         this.values = values;
     }
 
-    static InputAssignments parse(CommandLine cmd, FunctionBlock block, List<String> args) {
+    static InputAssignments parse(CommandLine cmd, CompiledBlock block, List<String> args) {
         int n = block.inputs().size();
         double[] values = new double[n];
         boolean[] given = new boolean[n];

@@ -3,7 +3,7 @@ package org.smas.fcl.cli;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzySystem;
 
 import picocli.CommandLine;
@@ -20,12 +20,12 @@ final class LoadedBlock {
         return FuzzySystem.load(file); // FclException: a broken file, exit 1
     }
 
-    static FunctionBlock block(CommandLine cmd, FuzzySystem system, String name) {
+    static CompiledBlock block(CommandLine cmd, FuzzySystem system, String name) {
         if (name == null) {
             return system.firstBlock();
         }
         return system.findBlock(name).orElseThrow(() -> new CommandLine.ParameterException(cmd,
                 "no function block '" + name + "' in " + system.fileName() + " (blocks: "
-                        + String.join(", ", system.blocks().stream().map(FunctionBlock::name).toList()) + ")"));
+                        + String.join(", ", system.blocks().stream().map(CompiledBlock::name).toList()) + ")"));
     }
 }

@@ -5,6 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.Map;
 
 import org.smas.fcl.CogMode;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzySystem;
 
 /**
@@ -84,7 +85,7 @@ public final class FIS {
 
     /** The named block; null or an empty name gives the first block (as in jFuzzyLogic). */
     public FunctionBlock getFunctionBlock(String name) {
-        org.smas.fcl.FunctionBlock b = name == null || name.isEmpty() ? system.firstBlock() : system.block(name);
+        CompiledBlock b = name == null || name.isEmpty() ? system.firstBlock() : system.block(name);
         return blocks.computeIfAbsent(b.name(), k -> new FunctionBlock(b.newEvaluator(mode)));
     }
 
@@ -101,7 +102,7 @@ public final class FIS {
     /** Charts every block (see {@link FisBlock#chart()}). */
     public java.util.List<Path> chart() {
         java.util.List<Path> all = new java.util.ArrayList<>();
-        for (org.smas.fcl.FunctionBlock b : system.blocks()) {
+        for (CompiledBlock b : system.blocks()) {
             all.addAll(getFunctionBlock(b.name()).chart());
         }
         return all;

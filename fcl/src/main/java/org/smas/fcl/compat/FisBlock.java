@@ -10,6 +10,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.OutputVariable;
@@ -49,7 +50,7 @@ public class FisBlock {
         return evaluator.block().name();
     }
 
-    public org.smas.fcl.FunctionBlock block() {
+    public CompiledBlock block() {
         return evaluator.block();
     }
 
@@ -69,7 +70,7 @@ public class FisBlock {
     public Variable getVariable(String name) {
         Variable v = variables.get(name);
         if (v == null) {
-            org.smas.fcl.FunctionBlock b = evaluator.block();
+            CompiledBlock b = evaluator.block();
             boolean output = b.outputs().stream().anyMatch(o -> o.name().equalsIgnoreCase(name));
             int index = output ? b.outputIndex(name) : b.inputIndex(name);
             v = new Variable(evaluator, output, index,
@@ -128,7 +129,7 @@ public class FisBlock {
     public List<Path> chart(Path dir) throws IOException {
         MembershipChart chart = new MembershipChart(640, 400);
         List<Path> written = new ArrayList<>();
-        org.smas.fcl.FunctionBlock b = evaluator.block();
+        CompiledBlock b = evaluator.block();
         for (InputVariable v : b.inputs()) {
             Path png = dir.resolve(b.name() + "_" + v.name() + ".png");
             chart.write(b.name() + " / input " + v.name(), v.terms(), v.universeMin(), v.universeMax(), png);

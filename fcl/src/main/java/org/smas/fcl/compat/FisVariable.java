@@ -1,5 +1,6 @@
 package org.smas.fcl.compat;
 
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 
 /** A live view of one variable, shaped like jFuzzyLogic's {@code Variable}. */
@@ -43,7 +44,7 @@ public class FisVariable {
      * {@code getVariable(v).getMembership(term)}); for an output, at its last defuzzified value.
      */
     public double getMembership(String termName) {
-        org.smas.fcl.FunctionBlock b = evaluator.block();
+        CompiledBlock b = evaluator.block();
         java.util.List<org.smas.fcl.Term> terms = output ? b.outputs().get(index).terms() : b.inputs().get(index).terms();
         for (int k = 0; k < terms.size(); k++) {
             if (terms.get(k).name().equalsIgnoreCase(termName)) {

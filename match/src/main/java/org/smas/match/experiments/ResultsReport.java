@@ -8,8 +8,13 @@ import java.time.temporal.ChronoUnit;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.smas.match.targets.Target;
+import org.smas.match.targets.Targets;
 
-/** docs/RESULTS.md: the machine, then one section per experiment with its table, the design's figures and the targets. */
+/**
+ * docs/RESULTS.md: the machine, then one section per experiment with its table, the design's figures and the
+ * targets, each judged met or missed from the figures ({@link Targets}).
+ */
 public final class ResultsReport {
     private ResultsReport() {
     }
@@ -68,7 +73,14 @@ public final class ResultsReport {
         }
         b.append("\nTimes in ms. The design: more than 100 ms with all five RCSs on one PC, 13 ms at best with one PC\n")
                 .append("per RCS (≈ 3.2 ms network, ≈ 9 ms decision), 40 ms the real-time limit. Target here:\n")
-                .append("p50 ≤ 0.5 ms, p99 ≤ 2 ms.\n\n");
+                .append(fmt("p50 %s, p99 %s.%n", Targets.RESPONSE_P50.text(), Targets.RESPONSE_P99.text()));
+        for (Map.Entry<String, ObjectNode> e : d.realtimeByMode.entrySet()) {
+            JsonNode r = e.getValue().path("response_ms");
+            b.append(fmt("- %s: p50 %s ms — **%s**; p99 %s ms — **%s**.%n", e.getKey(), ms(r, "p50"),
+                    Targets.RESPONSE_P50.verdict(r.path("p50").asDouble(Double.NaN)), ms(r, "p99"),
+                    Targets.RESPONSE_P99.verdict(r.path("p99").asDouble(Double.NaN))));
+        }
+        b.append('\n');
         if (!d.realtimeByMode.isEmpty()) {
             b.append("![response time](results-latency.png)\n\n");
         }
@@ -85,8 +97,8 @@ public final class ResultsReport {
                 t.completedTeammate(), t.intercepted(), t.lost(), pct(t.successPct())));
         b.append(fmt("Success = 100 × completed ÷ kicked = %s; kept by the team (intended receiver or another\n",
                 pct(t.successPct())));
-        b.append(fmt("teammate) %s. The design: 85 %% with one PC per RCS, about 88 %% at best. Target: ≥ 90 %%.\n\n",
-                pct(t.keptPct())));
+        b.append(fmt("teammate) %s. The design: 85 %% with one PC per RCS, about 88 %% at best. Success %s: %s.%n%n",
+                pct(t.keptPct()), pct(t.successPct()), Targets.PASS_SUCCESS.judged(t.successPct())));
         if (t.kicked() > 0) {
             b.append("![pass outcomes](results-passes.png)\n\n");
         }
@@ -113,15 +125,16 @@ public final class ResultsReport {
                         s.path("match_wall_s").asDouble(), s.path("speed_x").asDouble(),
                         s.path("response_ms").path("p50").asDouble(), s.path("response_ms").path("p99").asDouble()));
             }
-            b.append(fmt("%nMean %.1f× real time (target ≥ 20×).%n%n", meanSpeed(d.speed)));
+            double mean = meanSpeed(d.speed);
+            b.append(fmt("%nMean %.1f× real time (%s).%n%n", mean, Targets.PROCESS_SPEED.judged(mean)));
         }
         if (!d.coached.isEmpty()) {
             double cpu = d.coached.stream().mapToDouble(x -> x.path("speed_x_cpu").asDouble()).average().orElse(0);
             b.append(fmt("Experiments 2 and 3 (%d + %d matches of %s minutes, %d at a time): %.0f s wall in all. "
                             + "A coached match on the %s engine: %.0f× real time on its thread's CPU time, %.0f× on "
-                            + "the wall clock (mean over the coached matches; target ≥ 300× on one core).%n%n",
+                            + "the wall clock (mean over the coached matches; CPU time on one core: %s).%n%n",
                     d.coached.size(), d.baseline.size(), num(d.minutes), d.jobs, d.teamWallSeconds, d.engine, cpu,
-                    meanSpeed(d.coached)));
+                    meanSpeed(d.coached), Targets.INPROC_SPEED.judged(cpu)));
         }
     }
 
@@ -137,16 +150,30 @@ public final class ResultsReport {
             b.append(fmt("| %s | %d | %d | %d | %d | %d | %d | %s | %.0f %% |\n", r.label(), r.matches(), r.wins(),
                     r.draws(), r.losses(), r.goalsFor(), r.goalsAgainst(), ratio(r.goalRatio()), r.winPct()));
         }
-        paired(b, d);
-        b.append("\nThe design: the coached team scored about 25 % more goals than DMod in most matches. Target:\n")
-                .append("coached ≥ 1.25 × DMod's goals, wins ≥ 70 % of matches, clearly better than the baseline.\n\n");
+        double ciLow = paired(b, d);
+        b.append("\nThe design: the coached team scored about 25 % more goals than DMod in most matches. Targets for the\n")
+                .append("coached team:\n");
+        boolean played = coached.matches() > 0;
+        targetLine(b, "goals for ÷ against", ratio(coached.goalRatio()), Targets.GOAL_RATIO,
+                played ? coached.goalRatio() : Double.NaN);
+        targetLine(b, "wins", fmt("%.0f %%", coached.winPct()), Targets.WINS, played ? coached.winPct() : Double.NaN);
+        targetLine(b, "clearly better than the baseline: 95 % CI of the paired goal difference, low end",
+                Double.isNaN(ciLow) ? "–" : fmt("%+.2f", ciLow), Targets.BETTER_THAN_BASELINE, ciLow);
+        b.append('\n');
         if (!d.coached.isEmpty() || !d.baseline.isEmpty()) {
             b.append("![goals per match](results-goals.png)\n\n");
         }
     }
 
-    /** Goal difference per match, coached − baseline on the same seed: Wilcoxon signed-rank and a bootstrap CI. */
-    private static void paired(StringBuilder b, ExperimentData d) {
+    private static void targetLine(StringBuilder b, String what, String figure, Target target, double value) {
+        b.append("- ").append(what).append(' ').append(figure).append(" — ").append(target.judged(value)).append('\n');
+    }
+
+    /**
+     * Goal difference per match, coached − baseline on the same seed: Wilcoxon signed-rank and a bootstrap CI.
+     * Returns the CI's low end (NaN with fewer than two pairs).
+     */
+    private static double paired(StringBuilder b, ExperimentData d) {
         Map<Long, Integer> base = new java.util.HashMap<>();
         for (JsonNode s : d.baseline) {
             base.put(s.path("seed").asLong(), gd(s));
@@ -159,7 +186,7 @@ public final class ResultsReport {
             }
         }
         if (diffs.size() < 2) {
-            return;
+            return Double.NaN;
         }
         double[] v = diffs.stream().mapToDouble(Double::doubleValue).toArray();
         var w = org.smas.match.tournament.PairedComparison.wilcoxon(v);
@@ -168,6 +195,7 @@ public final class ResultsReport {
                         + "95 %% bootstrap CI [%+.2f, %+.2f], Wilcoxon signed-rank p = %.4f (normal approximation, "
                         + "%d ties at zero).%n", v.length, org.smas.match.tournament.PairedComparison.mean(v), ci.low(),
                 ci.high(), w.p(), w.zeros()));
+        return ci.low();
     }
 
     private static int gd(JsonNode s) {

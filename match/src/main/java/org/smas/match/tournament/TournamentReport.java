@@ -10,6 +10,8 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import org.smas.match.summary.JsonFiles;
+import org.smas.match.targets.Target;
+import org.smas.match.targets.Targets;
 
 /**
  * A tournament's files in its output folder: {@code matches.csv} (one row per match), {@code aggregate.json}
@@ -79,6 +81,7 @@ public final class TournamentReport {
                     num(t.perMatch(t.goalsAgainst()), 2), t.passesKicked(), t.passesCompleted(),
                     num(t.passSuccessPct(), 1), t.goalieSwaps()));
         }
+        b.append(targets(plan.east(), Aggregate.totals(plan, rows, failures)));
         if (plan.comparison()) {
             String a = plan.teams().get(0).label();
             String bb = plan.teams().get(1).label();
@@ -107,6 +110,36 @@ public final class TournamentReport {
         }
         b.append("\nFiles: `matches.csv`, `aggregate.json`, `matches/`, `goals.png`, `passes.png`, `results.png`.\n");
         return b.toString();
+    }
+
+    /** The design's figures a tournament measures (docs/DESIGN.md §7), judged for every team. */
+    static String targets(String east, List<Aggregate.TeamTotals> totals) {
+        StringBuilder b = new StringBuilder();
+        b.append(String.format(Locale.ROOT, "%n## Targets%n%nThe project's targets for a coached team against DMod "
+                + "(east here: %s), judged from the table above.%n%n", east));
+        b.append("| team | win % (" + Targets.WINS.text() + ") | pass success % (" + Targets.PASS_SUCCESS.text()
+                + ") | goals for ÷ against (" + Targets.GOAL_RATIO.text() + ") |\n");
+        b.append("|---|---|---|---|\n");
+        for (Aggregate.TeamTotals t : totals) {
+            double ratio = goalRatio(t);
+            b.append("| ").append(md(t.team())).append(" | ").append(judged(num(t.winPct(), 1), Targets.WINS,
+                    t.winPct())).append(" | ").append(judged(num(t.passSuccessPct(), 1), Targets.PASS_SUCCESS,
+                    t.passSuccessPct())).append(" | ").append(judged(Double.isInfinite(ratio) ? "∞" : num(ratio, 2),
+                    Targets.GOAL_RATIO, ratio)).append(" |\n");
+        }
+        return b.toString();
+    }
+
+    private static String judged(String figure, Target target, double value) {
+        return figure + " **" + target.verdict(value) + "**";
+    }
+
+    /** Goals for ÷ against over the played matches: ∞ when only we scored, NaN when nothing was played or scored. */
+    static double goalRatio(Aggregate.TeamTotals t) {
+        if (t.matches() == 0 || t.goalsFor() + t.goalsAgainst() == 0) {
+            return Double.NaN;
+        }
+        return t.goalsAgainst() == 0 ? Double.POSITIVE_INFINITY : (double) t.goalsFor() / t.goalsAgainst();
     }
 
     private static String num(double v, int digits) {

@@ -69,6 +69,33 @@ class ExperimentsReportTest {
     }
 
     @Test
+    void everyTargetIsJudgedFromTheFigures() throws Exception {
+        ExperimentData d = new ExperimentData();
+        d.realtimeByMode.put("synchronized", match(1, 0, 0, 0, 0));
+        d.realtimeByMode.put("sequential", (ObjectNode) JsonFiles.MAPPER.readTree(
+                "{\"response_ms\":{\"p50\":0.7,\"p99\":1.9,\"count\":10}}"));
+        for (long seed = 1; seed <= 3; seed++) {
+            d.coached.add(match(seed, 3, 2, 10, 8));
+            d.baseline.add(match(seed, 1, 1, 0, 0));
+        }
+        d.speed.add(match(1, 0, 0, 0, 0));
+        MachineInfo m = new MachineInfo(2, "cpu", "1 GiB", "Linux", "JDK", "abc", "0 / 0 / 0");
+
+        String md = ResultsReport.markdown(m, d);
+
+        // response 0.3 / 1.2 ms meets both limits; 0.7 ms misses p50 while 1.9 ms meets p99
+        assertThat(md).contains("- synchronized: p50 0.300 ms — **met**; p99 1.200 ms — **met**.",
+                "- sequential: p50 0.700 ms — **missed**; p99 1.900 ms — **met**.",
+                // 24 of 30 passes: 80 % < 90 %
+                "Success 80.0 %: target ≥ 90 % — **missed**.",
+                // 9 goals for 6 against: 1.5 ≥ 1.25; three wins of three; +1 every seed: the CI is [+1, +1]
+                "- goals for ÷ against 1.50 — target ≥ 1.25× — **met**",
+                "- wins 100 % — target ≥ 70 % of matches — **met**",
+                "low end +1.00 — target > 0 goals — **met**",
+                "Mean 25.0× real time (target ≥ 20× real time — **met**).");
+    }
+
+    @Test
     void machineProbeReadsThisMachine(@TempDir Path notARepo) {
         MachineInfo m = MachineInfo.probe(notARepo);
         assertThat(m.cores()).isEqualTo(Runtime.getRuntime().availableProcessors());

@@ -7,7 +7,7 @@ import org.smas.geom.Vec2;
  * Drive ball (role 4; also what backup and center do when nearest the ball): get behind the ball and push it
  * towards their goal; kick when the kick would go into their goal mouth and the ball is within the style's
  * shooting range. Out of shooting range the approach aims at the teammate nearest their goal when that one
- * is ahead of the ball (SPEC §5), so the ball travels towards a forward.
+ * is ahead of the ball (DESIGN.md §5), so the ball travels towards a forward.
  */
 final class DriveBall {
     private static final Vec2 THEIR_GOAL = Field.EAST_GOAL;

@@ -3,7 +3,7 @@ package org.smas.rcs.behaviour;
 import java.nio.file.Path;
 import java.util.Objects;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzySystem;
 import org.smas.fcl.RuleFiles;
 
@@ -20,10 +20,10 @@ public final class FuzzyRules {
     static final String AVOIDANCE_BLOCK = "avoidCollision";
     static final String PASS_ANGLE_BLOCK = "AngleControl";
 
-    private final FunctionBlock avoidance;
-    private final FunctionBlock passAngle;
+    private final CompiledBlock avoidance;
+    private final CompiledBlock passAngle;
 
-    private FuzzyRules(FunctionBlock avoidance, FunctionBlock passAngle) {
+    private FuzzyRules(CompiledBlock avoidance, CompiledBlock passAngle) {
         this.avoidance = Objects.requireNonNull(avoidance);
         this.passAngle = Objects.requireNonNull(passAngle);
         requireVariables(avoidance, AVOIDANCE_FILE, new String[] {"distance", "angle"}, new String[] {"turn", "speed"});
@@ -51,15 +51,15 @@ public final class FuzzyRules {
         return new FuzzyRules(pick(avoidance, AVOIDANCE_BLOCK), pick(passAngle, PASS_ANGLE_BLOCK));
     }
 
-    public FunctionBlock avoidance() {
+    public CompiledBlock avoidance() {
         return avoidance;
     }
 
-    public FunctionBlock passAngle() {
+    public CompiledBlock passAngle() {
         return passAngle;
     }
 
-    private static FunctionBlock load(Path dir, String file, String block) {
+    private static CompiledBlock load(Path dir, String file, String block) {
         FuzzySystem system;
         try {
             system = RuleFiles.load(dir, file);
@@ -71,8 +71,8 @@ public final class FuzzyRules {
     }
 
     /** The named block, or the file's first block when an edited file renamed it. */
-    private static FunctionBlock pick(FuzzySystem system, String block) {
-        FunctionBlock b;
+    private static CompiledBlock pick(FuzzySystem system, String block) {
+        CompiledBlock b;
         try {
             b = system.block(block);
         } catch (RuntimeException e) {
@@ -81,7 +81,7 @@ public final class FuzzyRules {
         return b != null ? b : system.firstBlock();
     }
 
-    private static void requireVariables(FunctionBlock b, String file, String[] inputs, String[] outputs) {
+    private static void requireVariables(CompiledBlock b, String file, String[] inputs, String[] outputs) {
         try {
             for (String in : inputs) {
                 b.inputIndex(in);

@@ -1,13 +1,13 @@
 package org.smas.rcs.behaviour;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.geom.Angles;
 import org.smas.geom.Field;
 import org.smas.geom.Vec2;
 
 /**
- * Fuzzy obstacle avoidance (SPEC §5, rule base {@code avoidCollision}): head for the target; when the nearest
+ * Fuzzy obstacle avoidance (DESIGN.md §5, rule base {@code avoidCollision}): head for the target; when the nearest
  * robot in the way touches me (centres closer than 2.1 R) flee straight away from it at top speed; otherwise
  * ask the fuzzy system how much to turn away and how fast to go.
  *
@@ -31,7 +31,7 @@ final class ObstacleAvoidance {
     private final int outTurn;
     private final int outSpeed;
 
-    ObstacleAvoidance(FunctionBlock block) {
+    ObstacleAvoidance(CompiledBlock block) {
         fis = block.newEvaluator();
         inDistance = block.inputIndex("distance");
         inAngle = block.inputIndex("angle");

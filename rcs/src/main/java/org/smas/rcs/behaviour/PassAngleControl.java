@@ -1,13 +1,13 @@
 package org.smas.rcs.behaviour;
 
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.geom.Angles;
 import org.smas.geom.Field;
 import org.smas.geom.Vec2;
 
 /**
- * Fuzzy pass-angle adjustment (SPEC §5, rule base {@code AngleControl}), shared by passer and receiver so both
+ * Fuzzy pass-angle adjustment (DESIGN.md §5, rule base {@code AngleControl}), shared by passer and receiver so both
  * predict the same path.
  *
  * <p>In polar coordinates centred on the ball with the ball→receiver direction as angle 0, every opponent
@@ -30,7 +30,7 @@ final class PassAngleControl {
     private final int inAngle;
     private final int outTurn;
 
-    PassAngleControl(FunctionBlock block) {
+    PassAngleControl(CompiledBlock block) {
         fis = block.newEvaluator();
         inDistance = block.inputIndex("distance");
         inAngle = block.inputIndex("angle");

@@ -12,7 +12,7 @@ import org.smas.protocol.VisionFrame;
  * The decision making of one robot: vision frame (+ the latest coach instructions) → {@link Command}.
  * No sockets, no clocks, no randomness: the same brain runs in an RCS process and inside the simulator.
  *
- * <p>Priority each frame (SPEC §5): pass (if told) → catch pass (if told, for a limited number of frames) →
+ * <p>Priority each frame (DESIGN.md §5): pass (if told) → catch pass (if told, for a limited number of frames) →
  * assist (if told and able) → own role. A {@link TeamStyle#DMOD} brain ignores instructions and plays the
  * role of its player number.
  *

@@ -5,7 +5,7 @@ package org.smas.rcs.behaviour;
  * (and hence passing, catching, assisting and role changes) and in a few shooting parameters.
  */
 public enum TeamStyle {
-    /** The project's RCS behaviours (SPEC §5); uncoached it is the baseline team. */
+    /** The project's RCS behaviours (DESIGN.md §5); uncoached it is the baseline team. */
     SMAS(true, 1.0),
     /**
      * The DMod-style heuristic opponent: TeamBots DTeam roles by player number, fuzzy avoidance, no passing,

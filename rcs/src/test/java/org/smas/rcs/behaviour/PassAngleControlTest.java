@@ -6,7 +6,7 @@ import static org.assertj.core.api.Assertions.within;
 import org.junit.jupiter.api.Test;
 import org.smas.geom.Vec2;
 
-/** The worked pass example of SPEC §6: ball (0,0), receiver (1,0), opponents 11 and 12. */
+/** The worked pass example of DESIGN.md §6: ball (0,0), receiver (1,0), opponents 11 and 12. */
 class PassAngleControlTest {
     private static final Vec2 BALL = Vec2.ZERO;
     private static final Vec2 RECEIVER = new Vec2(1.0, 0.0);

@@ -12,7 +12,7 @@ import org.smas.protocol.VisionFrame;
 
 /**
  * A small stand-in for the simulator, for checking that the behaviours play soccer: the TeamBots rules of
- * {@code ref/teambots/FACTS.md} (kinematic robots, dribbling, kick reach, rolling ball with wall bounces,
+ * docs/DESIGN.md §3 (kinematic robots, dribbling, kick reach, rolling ball with wall bounces,
  * goals and kick-off, stuck-ball and shot-clock resets) at 25 ms ticks. Test code only.
  */
 final class PracticePitch {

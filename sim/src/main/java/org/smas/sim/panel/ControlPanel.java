@@ -10,7 +10,7 @@ import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
 
 /**
- * The simulator's Swing control panel (SPEC §1): what {@code smas sim} opens without {@code --headless}.
+ * The simulator's Swing control panel (DESIGN.md §1): what {@code smas sim} opens without {@code --headless}.
  * The window reads the engine's snapshots and sends it commands; its Coach button starts the coaching system
  * in this process on {@link CoachConfig#DEFAULT_PORT} (or the port given), fed by the simulator's own vision
  * and action endpoints.

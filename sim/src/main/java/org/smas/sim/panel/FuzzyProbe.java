@@ -2,7 +2,7 @@ package org.smas.sim.panel;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.FuzzyEvaluator;
 import org.smas.geom.Angles;
 import org.smas.geom.Field;
@@ -17,7 +17,7 @@ import org.smas.sim.WorldSnapshot;
 
 /**
  * The fuzzy systems' inputs and outputs for one robot, computed by the panel from the frame the simulator
- * broadcasts, with the robots' own world view and the same input definitions as their behaviours (SPEC §5):
+ * broadcasts, with the robots' own world view and the same input definitions as their behaviours (DESIGN.md §5):
  * <ul>
  * <li>avoidance, for the robot heading for the ball: the nearest robot in the way; distance = rim gap in robot
  * radii, angle = |ball bearing − obstacle bearing| in degrees;</li>
@@ -47,8 +47,8 @@ final class FuzzyProbe {
     record Reading(int robotId, long tick, Avoidance avoidance, List<PassInput> pass, double passCorrection) {
     }
 
-    private final FunctionBlock avoidanceBlock;
-    private final FunctionBlock passBlock;
+    private final CompiledBlock avoidanceBlock;
+    private final CompiledBlock passBlock;
     private final FuzzyEvaluator avoid;
     private final FuzzyEvaluator pass;
 
@@ -59,11 +59,11 @@ final class FuzzyProbe {
         this.pass = passBlock.newEvaluator();
     }
 
-    FunctionBlock avoidanceBlock() {
+    CompiledBlock avoidanceBlock() {
         return avoidanceBlock;
     }
 
-    FunctionBlock passBlock() {
+    CompiledBlock passBlock() {
         return passBlock;
     }
 

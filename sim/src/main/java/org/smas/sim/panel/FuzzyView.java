@@ -13,7 +13,7 @@ import javax.swing.BorderFactory;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import org.smas.fcl.FunctionBlock;
+import org.smas.fcl.CompiledBlock;
 import org.smas.fcl.InputVariable;
 import org.smas.fcl.OutputVariable;
 import org.smas.geom.Angles;
@@ -57,7 +57,7 @@ final class FuzzyView extends JPanel {
         add(blocks, BorderLayout.CENTER);
     }
 
-    private JPanel blockPanel(FunctionBlock b, String key, JLabel text) {
+    private JPanel blockPanel(CompiledBlock b, String key, JLabel text) {
         JPanel p = new JPanel(new BorderLayout());
         p.setBorder(BorderFactory.createTitledBorder(b.name() + " — " + b.fileName()));
         JPanel grid = new JPanel(new GridLayout(1, 0, 4, 4));

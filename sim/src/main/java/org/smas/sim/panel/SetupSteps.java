@@ -2,7 +2,7 @@ package org.smas.sim.panel;
 
 import org.smas.protocol.GameState;
 
-/** The user's set-up order (SPEC §1) as the side panel lists it, the step at hand marked. */
+/** The user's set-up order (DESIGN.md §1) as the side panel lists it, the step at hand marked. */
 final class SetupSteps {
     private SetupSteps() {
     }

@@ -4,7 +4,7 @@ import org.smas.protocol.GameState;
 
 /**
  * When the Start button may be pressed, and if not, the hint saying why: the match is waiting, and the coach
- * runs with every robot of its team holding a permit (SPEC §1: start when all five are connected). When the
+ * runs with every robot of its team holding a permit (DESIGN.md §1: start when all five are connected). When the
  * coach runs in another process (as {@code smas match} starts it) the panel sees no permits; there every robot
  * having subscribed to vision (which a robot does once it holds its permit) counts instead.
  */

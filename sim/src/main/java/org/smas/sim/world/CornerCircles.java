@@ -2,7 +2,7 @@ package org.smas.sim.world;
 
 /**
  * The four invisible circular obstacles that round the corners off and keep the ball out of them
- * (ref/teambots/FACTS.md, "Corners": radius 1.0 centred at (±2.047, ±1.4396)).
+ * (DESIGN.md §3.1, corners: radius 1.0 centred at (±2.047, ±1.4396)).
  */
 public final class CornerCircles {
     /** Radius of each corner circle. */

@@ -4,7 +4,7 @@ import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 
 /**
- * Kick-off formation (ref/teambots/FACTS.md, "Players and kick-off"): positions of the east team by player
+ * Kick-off formation (DESIGN.md §3.2): positions of the east team by player
  * number, the west team negates x; the receiving team pulls players 1 and 3 back. Robots face the other goal,
  * the ball lies still at the centre.
  */

@@ -4,7 +4,7 @@ import org.smas.geom.Field;
 import org.smas.protocol.Side;
 
 /**
- * The rules around the bodies (ref/teambots/FACTS.md): goals between the posts and the kick-off after them,
+ * The rules around the bodies (DESIGN.md §3.1–3.4): goals between the posts and the kick-off after them,
  * the shot clock and the stuck-ball reset, each scaled from TeamBots' 50 ms step to this match's step.
  */
 public final class Referee {

@@ -35,7 +35,7 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.match.TeamKind;
 
 /**
- * The control panel used as a person uses it (SPEC §1 set-up order), with real processes: open the panel, press
+ * The control panel used as a person uses it (DESIGN.md §1 set-up order), with real processes: open the panel, press
  * Coach, start five RCS processes, wait until the side panel lists five connected robots, press Start, watch the
  * clock and the ball move, Pause (the clock stops), End (the summary shows). A screenshot of the window is saved
  * under {@code target/panel-screenshots/} at every step. Needs a display (Xvfb in CI).

@@ -23,7 +23,7 @@ class FuzzyProbeTest {
 
     @Test
     void passAngleInputsReproduceTheDesignsWorkedExample() {
-        // SPEC §6: ball (0,0), receiver (1,0); opponent 11 → 4.0 R, 30° → −0.3739; 12 → 7.0 R, −50° → +0.2155
+        // DESIGN.md §6: ball (0,0), receiver (1,0); opponent 11 → 4.0 R, 30° → −0.3739; 12 → 7.0 R, −50° → +0.2155
         WorldSnapshot s = snapshot(0, 0, Map.of(7, new double[] {1.0, 0.0}, 11, new double[] {0.2078, 0.1199},
                 12, new double[] {0.2699, -0.3217}));
         FuzzyProbe.Reading r = probe.read(s, 7);

@@ -10,7 +10,7 @@ import org.smas.fcl.engine.RuleProgram;
  * One compiled {@code FUNCTION_BLOCK}: immutable and safe to share between threads. Each
  * thread evaluates through its own {@link FuzzyEvaluator} from {@link #newEvaluator()}.
  */
-public final class FunctionBlock {
+public final class CompiledBlock {
     private final String name;
     private final String fileName;
     private final List<InputVariable> inputs;
@@ -20,7 +20,7 @@ public final class FunctionBlock {
     private final RuleProgram program;
     private final OutputModel[] outputModels;
 
-    FunctionBlock(String name, String fileName, List<InputVariable> inputs, List<OutputVariable> outputs,
+    CompiledBlock(String name, String fileName, List<InputVariable> inputs, List<OutputVariable> outputs,
             List<RuleInfo> rules, List<String> warnings, RuleProgram program) {
         this.name = name;
         this.fileName = fileName;
