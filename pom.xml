@@ -16,6 +16,7 @@
     <module>coach</module>
     <module>rcs</module>
     <module>sim</module>
+    <module>ui</module>
     <module>match</module>
     <module>bench</module>
     <module>tests</module>
@@ -84,6 +85,11 @@
       <dependency>
         <groupId>org.smas</groupId>
         <artifactId>sim</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.smas</groupId>
+        <artifactId>ui</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

@@ -10,7 +10,7 @@
   </parent>
   <artifactId>sim</artifactId>
   <name>SMAS sim</name>
-  <description>TeamBots-style simulator, built-in teams, control panel, headless runner, recording and replay.</description>
+  <description>TeamBots-style simulator, built-in teams, headless runner, recording and replay.</description>
   <properties>
     <app.mainClass>org.smas.sim.SimMain</app.mainClass>
   </properties>
@@ -22,19 +22,11 @@
     </dependency>
     <dependency>
       <groupId>org.smas</groupId>
-      <artifactId>fcl</artifactId>
-    </dependency>
-    <dependency>
-      <groupId>org.smas</groupId>
       <artifactId>vision</artifactId>
     </dependency>
     <dependency>
       <groupId>org.smas</groupId>
       <artifactId>rcs</artifactId>
-    </dependency>
-    <dependency>
-      <groupId>org.smas</groupId>
-      <artifactId>coach</artifactId>
     </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
@@ -47,10 +39,6 @@
     <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
-    </dependency>
-    <dependency>
-      <groupId>org.jfree</groupId>
-      <artifactId>jfreechart</artifactId>
     </dependency>
     <dependency>
       <groupId>org.slf4j</groupId>
@@ -73,6 +61,19 @@
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
+      </plugin>
+      <plugin>
+        <!-- the match-log fixtures (org.smas.sim.testing) for the ui module's tests -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>test-fixtures</id>
+            <goals>
+              <goal>test-jar</goal>
+            </goals>
+          </execution>
+        </executions>
       </plugin>
     </plugins>
   </build>

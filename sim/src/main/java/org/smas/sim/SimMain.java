@@ -1,7 +1,9 @@
 package org.smas.sim;
 
 import java.nio.file.Path;
+import java.util.Optional;
 import java.util.concurrent.Callable;
+import java.util.function.Supplier;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.Endpoint;
 import org.smas.sim.match.MatchSetup;
@@ -14,13 +16,16 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
-/** {@code smas sim}: the simulator, its built-in teams and the vision system, headless or with its panel. */
+/**
+ * {@code smas sim}: the simulator, its built-in teams and the vision system, headless (the {@code ui} module
+ * opens its control panel through {@link MatchWindow}).
+ */
 @Command(name = "smas sim", mixinStandardHelpOptions = true, versionProvider = SimMain.Version.class,
         description = "TeamBots-style soccer simulator: plays a match, broadcasts vision frames over UDP, takes "
                 + "robot actions over UDP, records and summarises.",
-        footer = {"", "Control panel (without --headless): press Coach, start five RCS processes (smas rcs --coach "
-                + "HOST:40000), press Start when all are connected. Keys: C Coach, S Start, P Pause/Resume, E End, "
-                + "T trails, F1 help."})
+        footer = {"", "Control panel (smas-ui.jar, which scripts/smas sim runs; without --headless): press Coach, "
+                + "start five RCS processes (smas rcs --coach HOST:40000), press Start when all are connected. "
+                + "Keys: C Coach, S Start, P Pause/Resume, E End, T trails, F1 help."})
 public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--headless", description = "no control panel; the match starts by itself once the remote "
@@ -119,6 +124,18 @@ public final class SimMain implements Callable<Integer> {
     @Option(names = "--secret-file", paramLabel = "FILE", description = "read the team secret from the first line of FILE")
     Path secretFile;
 
+    private final Supplier<Optional<MatchWindow>> windows;
+
+    /** The headless simulator: without {@code --headless} it says where the panel is and runs headless. */
+    public SimMain() {
+        this(Optional::empty);
+    }
+
+    /** With the window opened without {@code --headless} (empty: none can open here, run headless). */
+    public SimMain(Supplier<Optional<MatchWindow>> windows) {
+        this.windows = windows;
+    }
+
     public static void main(String[] args) {
         System.exit(new CommandLine(new SimMain()).execute(args));
     }
@@ -139,9 +156,9 @@ public final class SimMain implements Callable<Integer> {
         }
         MatchWindow window = null;
         if (!config.headless()) {
-            window = MatchWindow.find().orElse(null);
+            window = windows.get().orElse(null);
             if (window == null) {
-                System.err.println("smas sim: no control panel in this build; running headless");
+                System.err.println("smas sim: no control panel here (it is in smas-ui.jar); running headless");
                 config = withHeadless(config);
             }
         }

@@ -31,6 +31,7 @@ import org.smas.transport.MessageHandler;
 public final class ActionIntake implements MessageHandler {
     private static final int SLOTS = ObjectIds.EAST_LAST + 1;
     private static final int LONG_FORM = -1;
+    private static final int CAUSES = DropReason.values().length;
 
     /** An accepted action waiting to be applied: the long form ({@code code} −1) or a short code. */
     private record Pending(long seq, long tag, int code, double steer, double speed, boolean kick, long receivedNanos,
@@ -47,6 +48,8 @@ public final class ActionIntake implements MessageHandler {
     private final AtomicLongArray appliedSeq = new AtomicLongArray(SLOTS);
     private final AtomicLongArray appliedPerRobot = new AtomicLongArray(SLOTS);
     private final AtomicLongArray droppedPerRobot = new AtomicLongArray(SLOTS);
+    /** Per robot and cause: index {@code id * CAUSES + reason.ordinal()}. */
+    private final AtomicLongArray droppedPerRobotByCause = new AtomicLongArray(SLOTS * CAUSES);
     private final AtomicLongArray acceptedPerRobot = new AtomicLongArray(SLOTS);
     private final AtomicLongArray lastResponseMicros = new AtomicLongArray(SLOTS);
     private final boolean[] failsafe = new boolean[SLOTS];
@@ -186,6 +189,7 @@ public final class ActionIntake implements MessageHandler {
     private void drop(DropReason reason, int robotId) {
         dropped.get(reason).increment();
         droppedPerRobot.incrementAndGet(robotId);
+        droppedPerRobotByCause.incrementAndGet(robotId * CAUSES + reason.ordinal());
     }
 
     /**
@@ -256,6 +260,11 @@ public final class ActionIntake implements MessageHandler {
 
     public long droppedFor(int id) {
         return droppedPerRobot.get(id);
+    }
+
+    /** Actions of robot {@code id} dropped for {@code reason}. */
+    public long droppedFor(int id, DropReason reason) {
+        return droppedPerRobotByCause.get(id * CAUSES + reason.ordinal());
     }
 
     /** Actions taken into effect by a tick. */

@@ -26,4 +26,13 @@ public enum DropReason {
     public String label() {
         return name().toLowerCase(Locale.ROOT);
     }
+
+    /**
+     * Whether the action lost only to a newer answer of the same robot ({@link #SUPERSEDED}: every answer but
+     * the last before a tick, so all answers before kick-off; {@link #STALE}: overtaken on the way), so the robot
+     * still acts on its newest answer. Every other cause refuses what a sender meant to do: worth a look.
+     */
+    public boolean harmless() {
+        return this == SUPERSEDED || this == STALE;
+    }
 }

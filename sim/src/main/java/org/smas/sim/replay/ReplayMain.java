@@ -55,12 +55,13 @@ public final class ReplayMain implements Callable<Integer> {
 
     private final Supplier<Optional<ReplayWindow>> windows;
 
+    /** Without a viewer: {@code --view} says where the viewer is ({@code smas-ui.jar}). */
     public ReplayMain() {
-        this(ReplayWindow::find);
+        this(Optional::empty);
     }
 
-    /** With another viewer (tests). */
-    ReplayMain(Supplier<Optional<ReplayWindow>> windows) {
+    /** With the viewer {@code --view} opens (the {@code ui} module's, or a test's). */
+    public ReplayMain(Supplier<Optional<ReplayWindow>> windows) {
         this.windows = windows;
     }
 
@@ -102,7 +103,8 @@ public final class ReplayMain implements Callable<Integer> {
         }
         Optional<ReplayWindow> window = windows.get();
         if (window.isEmpty()) {
-            System.err.println("smas replay: no replay viewer in this build (" + ReplayWindow.VIEWER_CLASS + ")");
+            System.err.println("smas replay: no replay viewer in this jar; --view needs smas-ui.jar "
+                    + "(scripts/smas replay LOG --view)");
             return 2;
         }
         RecordedMatch match;

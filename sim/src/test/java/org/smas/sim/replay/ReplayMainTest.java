@@ -11,7 +11,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -153,7 +152,7 @@ class ReplayMainTest {
         assertThat(w.shown).isEmpty();
         Run none = run(null, log.toString(), "--view");
         assertThat(none.code()).isEqualTo(2);
-        assertThat(none.err()).contains("no replay viewer in this build");
+        assertThat(none.err()).contains("no replay viewer in this jar");
     }
 
     @Test
@@ -161,22 +160,5 @@ class ReplayMainTest {
         Run r = run(new FakeWindow(null), "--help");
         assertThat(r.code()).isZero();
         assertThat(r.out()).contains("--view", "--speed", "Space play/pause", "Exit codes");
-    }
-
-    /** The real viewer, in a JVM without a display: exit 2 and one line, whatever DISPLAY the build has. */
-    @Test
-    void theRealViewerWithoutADisplayFailsInOneLine() throws Exception {
-        ProcessBuilder pb = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), ReplayMain.class.getName(), log.toString(), "--view");
-        pb.environment().remove("DISPLAY");
-        pb.environment().remove("WAYLAND_DISPLAY");
-        pb.redirectOutput(dir.resolve("nodisplay.out").toFile());
-        pb.redirectError(dir.resolve("nodisplay.err").toFile());
-        Process p = pb.start();
-        assertThat(p.waitFor(60, TimeUnit.SECONDS)).as("the process ends").isTrue();
-        String err = Files.readString(dir.resolve("nodisplay.err"));
-        assertThat(p.exitValue()).as(err).isEqualTo(2);
-        assertThat(err).isEqualTo("smas replay: --view needs a display: DISPLAY is not set (no X display; try "
-                + "xvfb-run, or verify headless without --view)" + System.lineSeparator());
     }
 }

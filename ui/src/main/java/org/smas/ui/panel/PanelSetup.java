@@ -1,0 +1,92 @@
+package org.smas.ui.panel;
+
+import java.net.InetAddress;
+import java.net.UnknownHostException;
+import java.nio.file.Path;
+import java.util.Objects;
+import java.util.function.Supplier;
+import org.smas.coach.CoachConfig;
+import org.smas.protocol.Endpoint;
+import org.smas.protocol.Side;
+import org.smas.sim.MatchEngine;
+import org.smas.sim.SimConfig;
+import org.smas.sim.Simulator;
+import org.smas.sim.match.TeamKind;
+import org.smas.transport.TransportStats;
+
+/**
+ * What the control panel works with: the engine it shows and drives, and where the coach it starts finds the
+ * simulator.
+ *
+ * @param engine        the match
+ * @param bind          the simulator's bind address (the coach listens on the same)
+ * @param vision        the vision system's subscription endpoint, as the coach reaches it
+ * @param actions       the simulator's action endpoint
+ * @param coachPort     TCP port of the coach's permit server (0 = any free port)
+ * @param coachedSide   the side whose robots the coach grants permits for
+ * @param log           the match log ({@code --record}), or {@code null}
+ * @param actionTraffic counters of the action port, or {@code null} when unknown
+ */
+public record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint actions, int coachPort,
+                         Side coachedSide, Path log, Supplier<TransportStats> actionTraffic) {
+
+    public PanelSetup {
+        Objects.requireNonNull(engine, "engine");
+        Objects.requireNonNull(bind, "bind");
+        Objects.requireNonNull(vision, "vision");
+        Objects.requireNonNull(actions, "actions");
+        Objects.requireNonNull(coachedSide, "coachedSide");
+    }
+
+    /** For a simulator that is open (its ports bound), with the coach on {@code coachPort}. */
+    public static PanelSetup of(Simulator sim, SimConfig config, int coachPort) {
+        String host = reachable(config.bind());
+        return new PanelSetup(sim.engine(), config.bind(), new Endpoint(host, sim.visionPort()),
+                new Endpoint(host, sim.actionPort()), coachPort, coachedSide(config), config.record(),
+                sim::actionTraffic);
+    }
+
+    /** For an engine alone: the ports as configured, no traffic counters. */
+    public static PanelSetup of(MatchEngine engine, SimConfig config, int coachPort) {
+        String host = reachable(config.bind());
+        return new PanelSetup(engine, config.bind(), new Endpoint(host, config.visionPort()),
+                new Endpoint(host, config.actionPort()), coachPort, coachedSide(config), config.record(), null);
+    }
+
+    private static Side coachedSide(SimConfig config) {
+        return config.west() != TeamKind.REMOTE && config.east() == TeamKind.REMOTE ? Side.EAST : Side.WEST;
+    }
+
+    /** A wildcard bind address is reached on loopback from this machine. */
+    private static String reachable(String bind) {
+        return isWildcard(bind) ? "127.0.0.1" : bind;
+    }
+
+    private static boolean isWildcard(String host) {
+        return host.equals("0.0.0.0") || host.equals("::") || host.equals("[::]");
+    }
+
+    /** Remote robots this coach waits for (five when its side is remote, none otherwise). */
+    public int robotsNeeded() {
+        return engine.settings().setup().team(coachedSide) == TeamKind.REMOTE ? org.smas.protocol.ObjectIds.TEAM_SIZE : 0;
+    }
+
+    /** How robot control systems address the coach: the bind address, or a placeholder for a wildcard bind. */
+    public String coachHostForRobots() {
+        return isWildcard(bind) ? "THIS-HOST" : bind;
+    }
+
+    /** The coach's configuration: the simulator's own endpoints, advertised with a LAN address when bound wide. */
+    public CoachConfig coachConfig() {
+        CoachConfig.Builder b = CoachConfig.builder().bindHost(bind).port(coachPort).vision(vision).sim(actions)
+                .side(coachedSide);
+        if (isWildcard(bind)) {
+            try {
+                b.advertiseHost(InetAddress.getLocalHost().getHostAddress());
+            } catch (UnknownHostException e) {
+                // robots on this machine still reach the loopback endpoints
+            }
+        }
+        return b.build();
+    }
+}
