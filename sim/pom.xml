@@ -27,6 +27,13 @@
     <dependency>
       <groupId>org.smas</groupId>
       <artifactId>rcs</artifactId>
+      <exclusions>
+        <!-- fcl draws its charts with JFreeChart; the headless simulator draws nothing -->
+        <exclusion>
+          <groupId>org.jfree</groupId>
+          <artifactId>jfreechart</artifactId>
+        </exclusion>
+      </exclusions>
     </dependency>
     <dependency>
       <groupId>info.picocli</groupId>

@@ -31,8 +31,9 @@ public final class MatchCommands {
         return cmd;
     }
 
+    /** The simulator: headless from the sim jar, with its control panel from the ui jar. */
     public List<String> sim(Path simSummary) {
-        List<String> cmd = javaJar("sim", List.of());
+        List<String> cmd = javaJar(config.headless() ? "sim" : "ui", List.of());
         cmd.addAll(simArgs(simSummary));
         return cmd;
     }

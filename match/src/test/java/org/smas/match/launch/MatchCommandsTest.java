@@ -13,7 +13,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 class MatchCommandsTest {
 
     private static Installation fakeInstall(Path root) throws Exception {
-        for (String m : List.of("sim", "coach", "rcs")) {
+        for (String m : List.of("sim", "ui", "coach", "rcs")) {
             Path jar = root.resolve(m).resolve("target").resolve("smas-" + m + ".jar");
             Files.createDirectories(jar.getParent());
             Files.writeString(jar, "");
@@ -36,6 +36,14 @@ class MatchCommandsTest {
         assertThat(coach).contains("--port 5000", "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002",
                 "--team west", "--mode synchronized");
         assertThat(rcs).contains("--coach 127.0.0.1:5000", "--name rcs-3");
+    }
+
+    @Test
+    void onlyAMatchWithItsPanelStartsTheUiJar(@TempDir Path root) throws Exception {
+        MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless = false);
+        String sim = String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
+                .sim(Path.of("/s.json")));
+        assertThat(sim).contains(" -jar " + root + "/ui/target/smas-ui.jar ").doesNotContain("--headless");
     }
 
     @Test

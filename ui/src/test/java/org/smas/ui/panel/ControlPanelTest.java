@@ -141,6 +141,12 @@ class ControlPanelTest {
         assertThat(onEdt(() -> f.pauseButton().isEnabled())).isTrue();
         assertThat(onEdt(() -> f.startButton().isEnabled())).isFalse();
         await().atMost(Duration.ofSeconds(10)).until(() -> playedSeconds(onEdt(f::clockText)) >= 4.0);
+        // answers before kick-off and replaced ones are harmless: the slots' Refused column stays at 0
+        for (int row = 0; row < 5; row++) {
+            int r = row;
+            assertThat(onEdt(() -> f.slots().getValueAt(r, SlotTableModel.REFUSED))).as("robot %d refused", 6 + row)
+                    .isEqualTo(0L);
+        }
         shot(f, "4-running");
 
         // resizing the window scales the field
