@@ -231,7 +231,7 @@ final class PanelFrame extends JFrame {
         slotTable.setName("slots");
         slotTable.setFillsViewportHeight(true);
         slotTable.setRowHeight(22);
-        int[] widths = {44, 84, 130, 76, 64, 70, 56, 72};
+        int[] widths = {44, 80, 118, 76, 64, 66, 56, 82};
         for (int i = 0; i < widths.length; i++) {
             slotTable.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
         }
