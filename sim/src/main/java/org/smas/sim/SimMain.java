@@ -128,10 +128,16 @@ public final class SimMain implements Callable<Integer> {
 
     /** The headless simulator: without {@code --headless} it says where the panel is and runs headless. */
     public SimMain() {
-        this(Optional::empty);
+        this(() -> {
+            System.err.println("smas sim: no control panel here (it is in smas-ui.jar); running headless");
+            return Optional.empty();
+        });
     }
 
-    /** With the window opened without {@code --headless} (empty: none can open here, run headless). */
+    /**
+     * With the window opened without {@code --headless}; empty, after saying why on stderr, when none can open
+     * here (the match then runs headless).
+     */
     public SimMain(Supplier<Optional<MatchWindow>> windows) {
         this.windows = windows;
     }
@@ -158,7 +164,6 @@ public final class SimMain implements Callable<Integer> {
         if (!config.headless()) {
             window = windows.get().orElse(null);
             if (window == null) {
-                System.err.println("smas sim: no control panel here (it is in smas-ui.jar); running headless");
                 config = withHeadless(config);
             }
         }

@@ -40,7 +40,7 @@ class NoDisplayTest {
                 "--clock", "lockstep", "--vision-port", "0", "--action-port", "0");
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.err()).contains("smas sim: no control panel: DISPLAY is not set (no X display; try xvfb-run); "
-                + "running headless");
+                + "running headless").doesNotContain("smas-ui.jar");
         assertThat(r.out()).contains("final score");
     }
 
