@@ -3,6 +3,7 @@ package org.smas.sim.net;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.net.InetSocketAddress;
+import java.util.EnumSet;
 import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -72,8 +73,17 @@ class ActionIntakeTest {
         assertThat(intake.dropped(DropReason.NON_FINITE)).isEqualTo(2);
         assertThat(intake.dropped(DropReason.BAD_CODE)).isEqualTo(2);
         assertThat(intake.droppedFor(6)).isEqualTo(4);
+        assertThat(intake.droppedFor(6, DropReason.NON_FINITE)).isEqualTo(2);
+        assertThat(intake.droppedFor(6, DropReason.BAD_CODE)).isEqualTo(2);
+        assertThat(intake.droppedFor(7, DropReason.BAD_CODE)).isZero();
         assertThat(intake.next(6, IDLE).speed()).isZero();
         assertThat(intake.applied()).isZero();
+    }
+
+    @Test
+    void onlyAnswersThatLostToANewerOneAreHarmless() {
+        assertThat(EnumSet.allOf(DropReason.class).stream().filter(DropReason::harmless))
+                .containsExactlyInAnyOrder(DropReason.SUPERSEDED, DropReason.STALE);
     }
 
     @Test

@@ -58,7 +58,7 @@ class ControlPanelTest {
     void aPersonCoachesStartsPausesAndEndsAMatch() throws Exception {
         Path root = root();
         Path rcsJar = root.resolve("rcs/target/smas-rcs.jar");
-        assertThat(rcsJar).as("the RCS jar (built by the rcs module before sim: mvn package)").exists();
+        assertThat(rcsJar).as("the RCS jar (built by the rcs module before ui: mvn package)").exists();
         Files.createDirectories(SHOTS);
         Path log = SHOTS.resolve("match.log");
         SimConfig config = new SimConfig(false, 7, 5, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD,
