@@ -17,6 +17,7 @@
     <module>rcs</module>
     <module>sim</module>
     <module>match</module>
+    <module>teambots</module>
     <module>bench</module>
     <module>tests</module>
   </modules>
@@ -36,6 +37,7 @@
     <jmh.version>1.37</jmh.version>
     <jfreechart.version>1.5.6</jfreechart.version>
     <jackson.version>2.21.4</jackson.version>
+    <asm.version>9.11.1</asm.version>
     <!-- system tests skip with -DskipSystemTests -->
     <skipSystemTests>false</skipSystemTests>
   </properties>
@@ -90,6 +92,16 @@
         <groupId>org.smas</groupId>
         <artifactId>match</artifactId>
         <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.smas</groupId>
+        <artifactId>teambots</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.ow2.asm</groupId>
+        <artifactId>asm</artifactId>
+        <version>${asm.version}</version>
       </dependency>
       <dependency>
         <groupId>net.jqwik</groupId>

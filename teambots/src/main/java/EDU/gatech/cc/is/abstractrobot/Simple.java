@@ -1,0 +1,7 @@
+package EDU.gatech.cc.is.abstractrobot;
+
+/** The generic robot a control system is handed in {@code init}; the simulator's robots extend it. */
+public abstract class Simple implements SimpleInterface {
+    protected Simple() {
+    }
+}

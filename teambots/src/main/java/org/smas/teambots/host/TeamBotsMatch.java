@@ -1,0 +1,80 @@
+package org.smas.teambots.host;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.Consumer;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.Side;
+import org.smas.sim.Simulator;
+import org.smas.sim.match.Match;
+import org.smas.sim.match.MatchSetup;
+import org.smas.sim.match.TeamKind;
+import org.smas.sim.record.LogHeader;
+import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.team.TeamRoster;
+import org.smas.teambots.load.TeamRefused;
+
+/**
+ * A headless in-process match of a TeamBots team against a built-in team, as fast as it runs (lockstep): what
+ * {@code smas teambots check} plays and the tests measure. The record, when asked for, is the simulator's own
+ * match log (the TeamBots side written as {@code remote}), so {@code smas replay} verifies it.
+ *
+ * @param team     the TeamBots team
+ * @param side     the side it plays
+ * @param opponent the built-in team on the other side
+ * @param seed     the match seed (ball noise and the team's randomness)
+ * @param minutes  match length
+ */
+public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, long seed, double minutes) {
+
+    /** How a match went. */
+    public record Result(int scoreWest, int scoreEast, long ticks, double simulatedSeconds, long wallNanos,
+                         long failures, List<String> console, List<String> displayStrings) {
+
+        /** Simulated time over wall time. */
+        public double speedUp() {
+            return simulatedSeconds * 1e9 / Math.max(1, wallNanos);
+        }
+    }
+
+    public TeamBotsMatch {
+        if (opponent == TeamKind.REMOTE) {
+            throw new IllegalArgumentException("the opponent must be a built-in team");
+        }
+    }
+
+    /** Plays the match, writing its record to {@code record} unless {@code null}. */
+    public Result play(Path record) throws TeamRefused, IOException {
+        List<String> console = new ArrayList<>();
+        Consumer<String> sink = console::add;
+        TeamKind west = side == Side.WEST ? TeamKind.REMOTE : opponent;
+        TeamKind east = side == Side.EAST ? TeamKind.REMOTE : opponent;
+        MatchSetup setup = new MatchSetup(seed, minutes, MatchSetup.DEFAULT_TICK_MS, west, east, true);
+        TeamBotsSide hosted = team.newSide(side, seed, setup.tickMs(), sink);
+        long start = System.nanoTime();
+        Match match = new Match(setup, new TeamBotsRoster(TeamRoster.of(setup, null), hosted));
+        try (MatchRecorder rec = record == null ? null
+                : MatchRecorder.open(record, new ProtocolCodec(), new LogHeader(setup, null, Simulator.version()))) {
+            while (!match.finished()) {
+                match.decide();
+                if (rec != null) {
+                    rec.recordTick(match);
+                }
+                match.advance();
+            }
+            if (rec != null) {
+                rec.finish(match);
+            }
+        }
+        hosted.finish();
+        long wall = System.nanoTime() - start;
+        List<String> labels = new ArrayList<>();
+        for (int id = org.smas.protocol.ObjectIds.firstId(side), n = 0; n < 5; n++, id++) {
+            labels.add(hosted.displayString(id));
+        }
+        return new Result(match.scoreWest(), match.scoreEast(), match.tick(), match.tick() * setup.dt(), wall,
+                hosted.failures(), List.copyOf(console), List.copyOf(labels));
+    }
+}

@@ -1,0 +1,115 @@
+package org.smas.teambots.host;
+
+import EDU.gatech.cc.is.abstractrobot.ControlSystemS;
+import java.util.SplittableRandom;
+import java.util.function.Consumer;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.Side;
+import org.smas.protocol.VisionFrame;
+import org.smas.sim.match.Pilot;
+import org.smas.sim.match.RobotCommand;
+
+/**
+ * A TeamBots team driving one side's five robots in a match: one control-system instance per robot, all from
+ * the side's own class loader. Lifecycle as the TeamBots runner: {@code configure()} on every robot in id order,
+ * then {@code trialInit()}, both before the first step (so the first frame's goal vectors are valid); then one
+ * {@code takeStep()} per robot per tick; {@link #finish()} calls {@code trialEnd()} and {@code quit()}.
+ *
+ * <p>A robot whose step throws keeps its previous command for that tick; the first failure of each robot is
+ * written to the team's console. Match thread only.
+ */
+public final class TeamBotsSide {
+    private final Side side;
+    private final FieldView view = new FieldView();
+    private final HostedRobot[] robots = new HostedRobot[ObjectIds.TEAM_SIZE];
+    private final ControlSystemS[] controls;
+    private final long[] failures = new long[ObjectIds.TEAM_SIZE];
+    private final Consumer<String> console;
+    private boolean started;
+    private boolean finished;
+
+    TeamBotsSide(Side side, ControlSystemS[] controls, int tickMs, long seed, Consumer<String> console) {
+        this.side = side;
+        this.controls = controls;
+        this.console = console;
+        TeamMessages messages = new TeamMessages();
+        SplittableRandom seeds = new SplittableRandom(seed);
+        for (int i = 0; i < robots.length; i++) {
+            robots[i] = new HostedRobot(ObjectIds.firstId(side) + i, view, messages, tickMs);
+            controls[i].init(robots[i], seeds.nextLong());
+        }
+    }
+
+    public Side side() {
+        return side;
+    }
+
+    /** The pilot of robot {@code robotId} of this side. */
+    public Pilot pilot(int robotId) {
+        int i = index(robotId);
+        return frame -> step(i, frame);
+    }
+
+    /** The label the team last set for a robot with {@code setDisplayString} ("blank" until then). */
+    public String displayString(int robotId) {
+        return robots[index(robotId)].displayString();
+    }
+
+    /** How many steps threw, over the side's robots. */
+    public long failures() {
+        long n = 0;
+        for (long f : failures) {
+            n += f;
+        }
+        return n;
+    }
+
+    private int index(int robotId) {
+        if (!ObjectIds.isRobot(robotId) || ObjectIds.sideOf(robotId) != side) {
+            throw new IllegalArgumentException("robot " + robotId + " does not play " + side);
+        }
+        return robotId - ObjectIds.firstId(side);
+    }
+
+    private RobotCommand step(int i, VisionFrame frame) {
+        view.update(frame);
+        if (!started) {
+            started = true;
+            for (int k = 0; k < controls.length; k++) {
+                guarded(k, "configure", controls[k]::configure);
+            }
+            for (int k = 0; k < controls.length; k++) {
+                guarded(k, "trialInit", controls[k]::trialInit);
+            }
+        }
+        robots[i].beginStep();
+        return guarded(i, "takeStep", controls[i]::takeStep) ? robots[i].command() : null;
+    }
+
+    /** Ends the trial: {@code trialEnd()} then {@code quit()} on every robot, once. */
+    public void finish() {
+        if (finished || !started) {
+            return;
+        }
+        finished = true;
+        for (int k = 0; k < controls.length; k++) {
+            guarded(k, "trialEnd", controls[k]::trialEnd);
+        }
+        for (int k = 0; k < controls.length; k++) {
+            guarded(k, "quit", controls[k]::quit);
+        }
+    }
+
+    private boolean guarded(int i, String what, Runnable call) {
+        try {
+            call.run();
+            return true;
+        } catch (RuntimeException | LinkageError | StackOverflowError e) {
+            if (failures[i]++ == 0) {
+                console.accept("robot " + robots[i].id() + ": " + what + " failed at " + robots[i].getTime()
+                        + " ms, keeping its last command: " + e);
+            }
+            return false;
+        }
+    }
+}

@@ -1,0 +1,100 @@
+package org.smas.teambots.host;
+
+import EDU.gatech.cc.is.abstractrobot.ControlSystemS;
+import java.io.PrintStream;
+import java.lang.reflect.Method;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.function.Consumer;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.Side;
+import org.smas.teambots.load.LinkageCheck;
+import org.smas.teambots.load.SideLoader;
+import org.smas.teambots.load.TeamPath;
+import org.smas.teambots.load.TeamRefused;
+import org.smas.teambots.load.TeamRuntime;
+
+/**
+ * A TeamBots team ({@code teambots:CLASS} with a team path), checked before it plays: every class and member
+ * it references must exist in the team path, our TeamBots API or the JDK, and the class must be a
+ * {@code ControlSystemS} with a public no-argument constructor. {@link #newSide} then gives each side of a
+ * match a fresh class loader, so a team's static fields are never shared between the two sides or two matches.
+ */
+public final class TeamBotsTeam {
+    /** Salts that keep the two sides' random streams apart for the same match seed. */
+    private static final long[] SIDE_SALT = {0x5EEDL, 0xE457L};
+
+    private final TeamPath path;
+    private final String className;
+
+    private TeamBotsTeam(TeamPath path, String className) {
+        this.path = path;
+        this.className = className;
+    }
+
+    /** Checks {@code className} on {@code path}; refused with every missing name. */
+    public static TeamBotsTeam load(TeamPath path, String className) throws TeamRefused {
+        TeamBotsTeam team = new TeamBotsTeam(path, className);
+        List<String> missing = LinkageCheck.missing(new SideLoader(path, "check"), className);
+        if (!missing.isEmpty()) {
+            throw new TeamRefused(className, missing);
+        }
+        team.create(new SideLoader(path, "check"));
+        return team;
+    }
+
+    public String className() {
+        return className;
+    }
+
+    /** The team's name in match and league tables. */
+    public String label() {
+        return "teambots:" + className;
+    }
+
+    /**
+     * The team for one side of a match: a new class loader, five control systems, the team's unseeded randomness
+     * drawn from a stream of {@code matchSeed}, its console lines to {@code console}.
+     */
+    public TeamBotsSide newSide(Side side, long matchSeed, int tickMs, Consumer<String> console) throws TeamRefused {
+        SideLoader loader = new SideLoader(path, "teambots-" + side.name().toLowerCase(java.util.Locale.ROOT));
+        long seed = new SplittableRandom(matchSeed ^ SIDE_SALT[side.ordinal()]).nextLong();
+        configureRuntime(loader, seed, ConsoleLines.to(console));
+        ControlSystemS[] controls = new ControlSystemS[ObjectIds.TEAM_SIZE];
+        for (int i = 0; i < controls.length; i++) {
+            controls[i] = create(loader);
+        }
+        return new TeamBotsSide(side, controls, tickMs, seed, console);
+    }
+
+    private ControlSystemS create(SideLoader loader) throws TeamRefused {
+        try {
+            Class<?> c = Class.forName(className, true, loader);
+            if (!ControlSystemS.class.isAssignableFrom(c)) {
+                throw new TeamRefused(className, List.of("class " + className + " is not a ControlSystemS"));
+            }
+            return (ControlSystemS) c.getConstructor().newInstance();
+        } catch (ReflectiveOperationException | LinkageError | RuntimeException e) {
+            Throwable cause = e.getCause() != null ? e.getCause() : e;
+            throw new TeamRefused(className, List.of("cannot create " + className + ": " + cause));
+        }
+    }
+
+    /** Points the loader's own {@link TeamRuntime} at the side's console and random stream. */
+    private static void configureRuntime(SideLoader loader, long seed, PrintStream console) {
+        try {
+            Class<?> runtime = loader.loadClass(TeamRuntime.class.getName());
+            runtime.getField("out").set(null, console);
+            runtime.getField("err").set(null, console);
+            Method seedMethod = runtime.getMethod("seed", long.class);
+            seedMethod.invoke(null, seed);
+        } catch (ReflectiveOperationException e) {
+            throw new IllegalStateException("cannot set up the team runtime", e);
+        }
+    }
+
+    @Override
+    public String toString() {
+        return label() + " from " + path;
+    }
+}
