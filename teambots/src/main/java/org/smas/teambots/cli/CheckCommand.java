@@ -94,8 +94,9 @@ final class CheckCommand implements Callable<Integer> {
         System.out.println("display strings: " + String.join(" | ", r.displayStrings()));
         System.out.println("steps that threw: " + r.failures());
         System.out.println("console lines: " + r.console().size() + (log == null ? "" : " (in " + log + ")"));
-        System.out.printf(Locale.ROOT, "speed: %.0fx real time (%.3f s wall, including the team's start-up)%n",
-                r.speedUp(), r.wallNanos() / 1e9);
+        System.out.printf(Locale.ROOT, "speed: %.0fx real time on one core (%.3f s CPU), %.0fx by the wall clock "
+                + "(%.3f s), including the team's start-up%n", r.speedUpPerCore(), r.cpuNanos() / 1e9, r.speedUp(),
+                r.wallNanos() / 1e9);
         if (log != null) {
             Files.write(log, r.console(), StandardCharsets.UTF_8);
         }

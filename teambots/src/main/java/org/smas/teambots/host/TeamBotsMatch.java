@@ -1,6 +1,8 @@
 package org.smas.teambots.host;
 
 import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -31,11 +33,16 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
 
     /** How a match went. */
     public record Result(int scoreWest, int scoreEast, long ticks, double simulatedSeconds, long wallNanos,
-                         long failures, List<String> console, List<String> displayStrings) {
+                         long cpuNanos, long failures, List<String> console, List<String> displayStrings) {
 
         /** Simulated time over wall time. */
         public double speedUp() {
             return simulatedSeconds * 1e9 / Math.max(1, wallNanos);
+        }
+
+        /** Simulated time over the match thread's CPU time: the speed on one core of its own. */
+        public double speedUpPerCore() {
+            return simulatedSeconds * 1e9 / Math.max(1, cpuNanos);
         }
     }
 
@@ -53,7 +60,9 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
         TeamKind east = side == Side.EAST ? TeamKind.REMOTE : opponent;
         MatchSetup setup = new MatchSetup(seed, minutes, MatchSetup.DEFAULT_TICK_MS, west, east, true);
         TeamBotsSide hosted = team.newSide(side, seed, setup.tickMs(), sink);
+        ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         long start = System.nanoTime();
+        long startCpu = cpu.getCurrentThreadCpuTime();
         Match match = new Match(setup, new TeamBotsRoster(TeamRoster.of(setup, null), hosted));
         try (MatchRecorder rec = record == null ? null
                 : MatchRecorder.open(record, new ProtocolCodec(), new LogHeader(setup, null, Simulator.version()))) {
@@ -70,11 +79,12 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
         }
         hosted.finish();
         long wall = System.nanoTime() - start;
+        long cpuTime = cpu.getCurrentThreadCpuTime() - startCpu;
         List<String> labels = new ArrayList<>();
         for (int id = org.smas.protocol.ObjectIds.firstId(side), n = 0; n < 5; n++, id++) {
             labels.add(hosted.displayString(id));
         }
         return new Result(match.scoreWest(), match.scoreEast(), match.tick(), match.tick() * setup.dt(), wall,
-                hosted.failures(), List.copyOf(console), List.copyOf(labels));
+                cpuTime, hosted.failures(), List.copyOf(console), List.copyOf(labels));
     }
 }
