@@ -6,7 +6,9 @@ import java.lang.management.ThreadMXBean;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.function.Consumer;
+import org.smas.protocol.ObjectIds;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.Side;
 import org.smas.sim.Simulator;
@@ -59,11 +61,12 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
         TeamKind west = side == Side.WEST ? TeamKind.REMOTE : opponent;
         TeamKind east = side == Side.EAST ? TeamKind.REMOTE : opponent;
         MatchSetup setup = new MatchSetup(seed, minutes, MatchSetup.DEFAULT_TICK_MS, west, east, true);
-        TeamBotsSide hosted = team.newSide(side, seed, setup.tickMs(), sink);
+        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, null), Map.of(side, team), sink);
+        TeamBotsSide hosted = roster.team(side);
         ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         long start = System.nanoTime();
         long startCpu = cpu.getCurrentThreadCpuTime();
-        Match match = new Match(setup, new TeamBotsRoster(TeamRoster.of(setup, null), hosted));
+        Match match = new Match(setup, roster);
         try (MatchRecorder rec = record == null ? null
                 : MatchRecorder.open(record, new ProtocolCodec(), new LogHeader(setup, null, Simulator.version()))) {
             while (!match.finished()) {
@@ -81,8 +84,8 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
         long wall = System.nanoTime() - start;
         long cpuTime = cpu.getCurrentThreadCpuTime() - startCpu;
         List<String> labels = new ArrayList<>();
-        for (int id = org.smas.protocol.ObjectIds.firstId(side), n = 0; n < 5; n++, id++) {
-            labels.add(hosted.displayString(id));
+        for (int n = 0; n < ObjectIds.TEAM_SIZE; n++) {
+            labels.add(hosted.displayString(ObjectIds.firstId(side) + n));
         }
         return new Result(match.scoreWest(), match.scoreEast(), match.tick(), match.tick() * setup.dt(), wall,
                 cpuTime, hosted.failures(), List.copyOf(console), List.copyOf(labels));

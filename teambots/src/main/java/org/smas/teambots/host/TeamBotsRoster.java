@@ -1,12 +1,19 @@
 package org.smas.teambots.host;
 
+import java.util.ArrayList;
 import java.util.EnumMap;
+import java.util.List;
+import java.util.Locale;
 import java.util.Map;
+import java.util.function.Consumer;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
+import org.smas.sim.match.MatchSetup;
 import org.smas.sim.match.Pilot;
 import org.smas.sim.match.RelayedPilot;
 import org.smas.sim.match.Roster;
+import org.smas.sim.match.TeamKind;
+import org.smas.teambots.load.TeamRefused;
 
 /**
  * The pilots of a match with TeamBots teams on one or both sides; the other robots come from a base roster
@@ -25,6 +32,25 @@ public final class TeamBotsRoster implements Roster {
                 throw new IllegalArgumentException("two TeamBots teams on " + t.side());
             }
         }
+    }
+
+    /**
+     * The roster of a match whose TeamBots sides are {@code teams} (each side marked {@code remote} in
+     * {@code setup}), every other robot from {@code base}: each side gets a fresh class loader, the match's seed
+     * and tick, and writes its console lines, prefixed with the side, to {@code console}. This is what a launcher
+     * that accepts {@code teambots:CLASS} on a side builds.
+     */
+    public static TeamBotsRoster of(MatchSetup setup, Roster base, Map<Side, TeamBotsTeam> teams,
+                                    Consumer<String> console) throws TeamRefused {
+        List<TeamBotsSide> sides = new ArrayList<>();
+        for (Map.Entry<Side, TeamBotsTeam> e : teams.entrySet()) {
+            if (setup.team(e.getKey()) != TeamKind.REMOTE) {
+                throw new IllegalArgumentException("the setup must name the TeamBots side " + e.getKey() + " remote");
+            }
+            String prefix = e.getKey().name().toLowerCase(Locale.ROOT) + ": ";
+            sides.add(e.getValue().newSide(e.getKey(), setup.seed(), setup.tickMs(), line -> console.accept(prefix + line)));
+        }
+        return new TeamBotsRoster(base, sides.toArray(TeamBotsSide[]::new));
     }
 
     @Override

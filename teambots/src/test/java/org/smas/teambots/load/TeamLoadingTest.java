@@ -35,7 +35,7 @@ class TeamLoadingTest {
         assertThat(r.failures()).isZero();
         assertThat(r.ticks()).isEqualTo(240);
         // printed once per robot on its first step, into the team's console, not the terminal
-        assertThat(r.console()).containsExactly("kick-off", "kick-off", "kick-off", "kick-off", "kick-off");
+        assertThat(r.console()).containsExactly("east: kick-off", "east: kick-off", "east: kick-off", "east: kick-off", "east: kick-off");
         assertThat(r.displayStrings()).allSatisfy(s -> assertThat(Double.parseDouble(s)).isBetween(0.0, 1.0));
         // Math.random() was rewritten to the match's stream: the same seed draws the same numbers
         assertThat(new TeamBotsMatch(team, Side.EAST, TeamKind.DMOD, 3, 0.1).play(null).displayStrings())
