@@ -21,8 +21,9 @@ import picocli.CommandLine.Parameters;
         description = {"Loads a TeamBots team (linkage verified first: every class and member it references must "
                 + "exist in the team path, the TeamBots API or the JDK) and plays a short in-process match against "
                 + "the DMod-style team, headless and as fast as it runs. Prints the score, the display strings, "
-                + "how many steps threw, how many console lines the team wrote and the speed (simulated over wall "
-                + "time). The team's console output goes to --log, never to the terminal."},
+                + "how many steps threw, how many console lines the team wrote and the speed: simulated time over "
+                + "the match thread's CPU time (one core) and over the wall clock. The team's console output goes "
+                + "to --log, never to the terminal."},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:the team loaded and played", "1:the match could not be played",
                 "2:bad command line, or the team was refused (missing class or member)"})
@@ -59,7 +60,11 @@ final class CheckCommand implements Callable<Integer> {
         Side s;
         TeamKind other;
         try {
-            s = Side.valueOf(side.trim().toUpperCase(Locale.ROOT));
+            s = switch (side.trim().toLowerCase(Locale.ROOT)) {
+                case "west" -> Side.WEST;
+                case "east" -> Side.EAST;
+                default -> throw new IllegalArgumentException("--side must be west or east, got '" + side + "'");
+            };
             other = TeamKind.parse(opponent);
             if (other == TeamKind.REMOTE) {
                 throw new IllegalArgumentException("--opponent must be dmod or baseline");

@@ -19,7 +19,6 @@ public final class TeamBotsMain implements Runnable {
 
     @Override
     public void run() {
-        spec.commandLine().usage(System.err);
         throw new CommandLine.ParameterException(spec.commandLine(), "a subcommand is needed: classpath or check");
     }
 }

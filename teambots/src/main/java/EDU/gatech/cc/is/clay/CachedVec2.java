@@ -12,7 +12,7 @@ abstract class CachedVec2 extends NodeVec2 {
     Vec2 last = new Vec2();
 
     @Override
-    public final Vec2 Value(long timestamp) {
+    public Vec2 Value(long timestamp) {
         if (cache.stale(timestamp)) {
             recompute(timestamp);
         }

@@ -18,4 +18,20 @@ final class ZoneCheck {
             this.inner = inner;
         }
     }
+
+    /** 0 inside the inner radius, rising linearly to 1 at the outer one, 1 beyond (attraction). */
+    double rise(double d) {
+        if (d < inner) {
+            return 0;
+        }
+        return d < outer ? (d - inner) / (outer - inner) : 1;
+    }
+
+    /** 1 inside the inner radius, falling linearly to 0 at the outer one, 0 beyond (repulsion, swirl). */
+    double fall(double d) {
+        if (d < inner) {
+            return 1;
+        }
+        return d < outer ? (outer - d) / (outer - inner) : 0;
+    }
 }

@@ -22,15 +22,8 @@ public class v_Avoid_va extends CachedVec2 {
         last.setr(0);
         double strongest = 0;
         for (Vec2 o : obstacles.Value(timestamp)) {
-            double d = o.r;
-            double m;
-            if (d < zone.inner) {
-                m = -Units.HUGE;
-            } else if (d < zone.outer) {
-                m = -(zone.outer - d) / (zone.outer - zone.inner);
-            } else {
-                m = 0;
-            }
+            // inside the safety radius the repulsion is HUGE, so that it dominates any weighted sum
+            double m = o.r < zone.inner ? -Units.HUGE : -zone.fall(o.r);
             o.setr(m);
             strongest = Math.max(strongest, Math.abs(m));
             last.add(o);

@@ -19,16 +19,7 @@ public class v_LinearAttraction_v extends CachedVec2 {
     @Override
     void recompute(long timestamp) {
         Vec2 g = target.Value(timestamp);
-        double d = g.r;
-        double m;
-        if (d < zone.inner) {
-            m = 0;
-        } else if (d < zone.outer) {
-            m = (d - zone.inner) / (zone.outer - zone.inner);
-        } else {
-            m = 1;
-        }
-        g.setr(m);
+        g.setr(zone.rise(g.r));
         last = g;
     }
 }

@@ -27,15 +27,7 @@ public class v_Swirl_vv extends CachedVec2 {
         double turn = -Units.BestTurnRad(h, o.t);
         if (Math.abs(turn) < Math.PI / 2) {
             o.sett(turn < 0 ? o.t - Math.PI / 2 : o.t + Math.PI / 2);
-            double m;
-            if (o.r < zone.inner) {
-                m = 1;
-            } else if (o.r < zone.outer) {
-                m = (zone.outer - o.r) / (zone.outer - zone.inner);
-            } else {
-                m = 0;
-            }
-            o.setr(m);
+            o.setr(zone.fall(o.r));
             last.add(o);
         }
     }
