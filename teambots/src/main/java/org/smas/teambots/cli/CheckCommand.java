@@ -1,6 +1,7 @@
 package org.smas.teambots.cli;
 
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -13,8 +14,10 @@ import org.smas.teambots.host.TeamBotsTeam;
 import org.smas.teambots.load.TeamPath;
 import org.smas.teambots.load.TeamRefused;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 /** {@code smas teambots check}: loads a team and plays a short headless match against a built-in team. */
 @Command(name = "check", mixinStandardHelpOptions = true, sortOptions = false,
@@ -55,8 +58,12 @@ final class CheckCommand implements Callable<Integer> {
     @Option(names = "--log", paramLabel = "FILE", description = "write the team's console output here")
     Path log;
 
+    @Spec
+    CommandSpec spec;
+
     @Override
     public Integer call() throws IOException {
+        PrintWriter err = spec.commandLine().getErr();
         Side s;
         TeamKind other;
         try {
@@ -73,7 +80,7 @@ final class CheckCommand implements Callable<Integer> {
                 throw new IllegalArgumentException("--seconds must be in (0, 3600], got " + seconds);
             }
         } catch (IllegalArgumentException e) {
-            System.err.println("smas teambots check: " + e.getMessage());
+            err.println("smas teambots check: " + e.getMessage());
             return 2;
         }
         try (TeamPath path = TeamPath.parse(teamPath)) {
@@ -82,31 +89,34 @@ final class CheckCommand implements Callable<Integer> {
             report(team, s, other, r);
             return 0;
         } catch (IllegalArgumentException e) {
-            System.err.println("smas teambots check: " + e.getMessage());
+            err.println("smas teambots check: " + e.getMessage());
             return 2;
         } catch (TeamRefused e) {
-            System.err.println("smas teambots check: " + className + " refused before kick-off, missing:");
-            e.missing().forEach(m -> System.err.println("  " + m));
+            err.println("smas teambots check: " + className + " refused before kick-off, missing:");
+            e.missing().forEach(m -> err.println("  " + m));
+            err.flush();
             return 2;
         }
     }
 
     private void report(TeamBotsTeam team, Side s, TeamKind other, TeamBotsMatch.Result r) throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
         String west = s == Side.WEST ? team.label() : other.label();
         String east = s == Side.EAST ? team.label() : other.label();
-        System.out.printf(Locale.ROOT, "%s (west) %d - %d %s (east) after %.1f s (%d ticks), seed %d%n", west,
+        out.printf(Locale.ROOT, "%s (west) %d - %d %s (east) after %.1f s (%d ticks), seed %d%n", west,
                 r.scoreWest(), r.scoreEast(), east, r.simulatedSeconds(), r.ticks(), seed);
-        System.out.println("display strings: " + String.join(" | ", r.displayStrings()));
-        System.out.println("steps that threw: " + r.failures());
-        System.out.println("console lines: " + r.console().size() + (log == null ? "" : " (in " + log + ")"));
-        System.out.printf(Locale.ROOT, "speed: %.0fx real time on one core (%.3f s CPU), %.0fx by the wall clock "
+        out.println("display strings: " + String.join(" | ", r.displayStrings()));
+        out.println("steps that threw: " + r.failures());
+        out.println("console lines: " + r.console().size() + (log == null ? "" : " (in " + log + ")"));
+        out.printf(Locale.ROOT, "speed: %.0fx real time on one core (%.3f s CPU), %.0fx by the wall clock "
                 + "(%.3f s), including the team's start-up%n", r.speedUpPerCore(), r.cpuNanos() / 1e9, r.speedUp(),
                 r.wallNanos() / 1e9);
         if (log != null) {
             Files.write(log, r.console(), StandardCharsets.UTF_8);
         }
         if (record != null) {
-            System.out.println("record: " + record.toAbsolutePath());
+            out.println("record: " + record.toAbsolutePath());
         }
+        out.flush();
     }
 }

@@ -8,6 +8,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
 
 /** {@code smas teambots classpath}: where the TeamBots API is, for {@code javac -cp}. */
 @Command(name = "classpath", mixinStandardHelpOptions = true,
@@ -16,16 +18,20 @@ import picocli.CommandLine.Command;
                 + "from.", "Example: javac -cp \"$(smas teambots classpath)\" -d myteam MyTeam.java"})
 final class ClasspathCommand implements Callable<Integer> {
 
+    @Spec
+    CommandSpec spec;
+
     @Override
     public Integer call() throws IOException, URISyntaxException {
-        System.out.println(apiClasspath());
+        spec.commandLine().getOut().println(apiClasspath());
+        spec.commandLine().getOut().flush();
         return 0;
     }
 
     /** The API jar beside the running jar or class folder, else that jar or folder itself. */
     static Path apiClasspath() throws IOException, URISyntaxException {
         Path origin = Path.of(Vec2.class.getProtectionDomain().getCodeSource().getLocation().toURI());
-        Path dir = Files.isDirectory(origin) ? origin.getParent() : origin.getParent();
+        Path dir = origin.getParent();
         try (DirectoryStream<Path> jars = Files.newDirectoryStream(dir, "teambots-*-api.jar")) {
             for (Path jar : jars) {
                 return jar.toAbsolutePath();
