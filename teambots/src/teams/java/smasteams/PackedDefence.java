@@ -1,6 +1,7 @@
 package smasteams;
 
 import EDU.gatech.cc.is.abstractrobot.ControlSystemSS;
+import EDU.gatech.cc.is.abstractrobot.SocSmall;
 import EDU.gatech.cc.is.clay.NodeBoolean;
 import EDU.gatech.cc.is.clay.NodeVec2;
 import EDU.gatech.cc.is.clay.b_CanKick_r;
@@ -20,7 +21,8 @@ import EDU.gatech.cc.is.util.Vec2;
 /**
  * Packed defence, as a Clay behaviour graph (the style of TeamBots' Schema teams, overriding the lower-case
  * {@code configure()}/{@code takeStep()}): everyone packs the space between our goal and the ball, spread by
- * teammate avoidance; a player with the ball at its feet swirls round it towards their goal and kicks.
+ * teammate avoidance; a player near the ball gets behind it, circling round it goal-side, and kicks when it
+ * faces their goal.
  */
 public class PackedDefence extends ControlSystemSS {
     private NodeVec2 steering;
@@ -48,10 +50,23 @@ public class PackedDefence extends ControlSystemSS {
         hold.weights[0] = 1.0;
         hold.embedded[1] = new v_Avoid_va(0.3, 0.13, mates);
         hold.weights[1] = 0.7;
+        // challenge: to the spot just behind the ball on the line from their goal, circling round the ball on
+        // our goal's side when it lies between us and our goal
+        NodeVec2 behindBall = new NodeVec2() {
+            @Override
+            public Vec2 Value(long t) {
+                Vec2 b = ball.Value(t);
+                Vec2 g = theirGoal.Value(t);
+                Vec2 spot = new Vec2(b.x - g.x, b.y - g.y);
+                spot.setr(SocSmall.RADIUS + 0.03);
+                spot.add(b);
+                return spot;
+            }
+        };
         v_StaticWeightedSum_va challenge = new v_StaticWeightedSum_va();
-        challenge.embedded[0] = new v_LinearAttraction_v(0, 0, ball);
+        challenge.embedded[0] = new v_LinearAttraction_v(0, 0, behindBall);
         challenge.weights[0] = 1.0;
-        challenge.embedded[1] = new v_Swirl_vv(0.3, 0.05, ball, theirGoal);
+        challenge.embedded[1] = new v_Swirl_vv(0.3, 0.05, ball, ourGoal);
         challenge.weights[1] = 1.0;
         state = new i_Merge_ba();
         state.embedded[0] = close;
@@ -59,7 +74,15 @@ public class PackedDefence extends ControlSystemSS {
         select.embedded[0] = hold;
         select.embedded[1] = keeper ? hold : challenge;
         steering = select;
-        kick = new b_CanKick_r(abstract_robot);
+        // kick only when facing their goal's half-plane
+        NodeBoolean canKick = new b_CanKick_r(abstract_robot);
+        kick = new NodeBoolean() {
+            @Override
+            public boolean Value(long t) {
+                double facing = theirGoal.Value(t).t - abstract_robot.getSteerHeading(t);
+                return Math.cos(facing) > 0.5 && canKick.Value(t);
+            }
+        };
     }
 
     @Override
