@@ -77,6 +77,27 @@ class TeamLoadingTest {
     }
 
     @Test
+    void manMarkingNamesTheDeclaringInterfacesAsShippedBinariesDo() throws IOException {
+        java.util.Set<String> owners = new java.util.TreeSet<>();
+        new org.objectweb.asm.ClassReader(Files.readAllBytes(Teams.FOLDER.resolve("smasteams/ManMarking.class")))
+                .accept(new org.objectweb.asm.ClassVisitor(org.objectweb.asm.Opcodes.ASM9) {
+                    @Override
+                    public org.objectweb.asm.MethodVisitor visitMethod(int a, String n, String d, String s, String[] e) {
+                        return new org.objectweb.asm.MethodVisitor(org.objectweb.asm.Opcodes.ASM9) {
+                            @Override
+                            public void visitMethodInsn(int op, String owner, String name, String desc, boolean itf) {
+                                if (owner.startsWith("EDU/")) {
+                                    owners.add(owner.substring(owner.lastIndexOf('/') + 1) + "." + name);
+                                }
+                            }
+                        };
+                    }
+                }, 0);
+        assertThat(owners).contains("BallSensor.getBall", "GoalSensor.getOurGoal", "KinSensor.getTeammates",
+                "KickActuator.kick", "SimpleInterface.setSpeed").noneMatch(o -> o.startsWith("SocSmall."));
+    }
+
+    @Test
     void aTeamPathEntryMustExist() {
         assertThatThrownBy(() -> TeamPath.parse(dir.resolve("nowhere").toString()))
                 .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("nowhere");
