@@ -48,7 +48,8 @@ public final class TeamBotsRoster implements Roster {
                 throw new IllegalArgumentException("the setup must name the TeamBots side " + e.getKey() + " remote");
             }
             String prefix = e.getKey().name().toLowerCase(Locale.ROOT) + ": ";
-            sides.add(e.getValue().newSide(e.getKey(), setup.seed(), setup.tickMs(), line -> console.accept(prefix + line)));
+            Consumer<String> lines = line -> console.accept(prefix + line);
+            sides.add(e.getValue().newSide(e.getKey(), setup.seed(), setup.tickMs(), lines));
         }
         return new TeamBotsRoster(base, sides.toArray(TeamBotsSide[]::new));
     }

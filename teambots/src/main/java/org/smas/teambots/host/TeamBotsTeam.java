@@ -43,13 +43,32 @@ public final class TeamBotsTeam {
         return team;
     }
 
+    /** The prefix of a TeamBots team on a side: {@code teambots:CLASS}. */
+    public static final String SPEC_PREFIX = "teambots:";
+
+    /** Whether a side's team spec names a TeamBots team. */
+    public static boolean isSpec(String spec) {
+        return spec != null && spec.startsWith(SPEC_PREFIX);
+    }
+
+    /** Loads the team of a side's spec {@code teambots:CLASS} from {@code path}. */
+    public static TeamBotsTeam fromSpec(String spec, TeamPath path) throws TeamRefused {
+        if (!isSpec(spec) || spec.length() == SPEC_PREFIX.length()) {
+            throw new IllegalArgumentException("a TeamBots team is teambots:CLASS, got '" + spec + "'");
+        }
+        if (path == null) {
+            throw new IllegalArgumentException(spec + " needs --team-path");
+        }
+        return load(path, spec.substring(SPEC_PREFIX.length()));
+    }
+
     public String className() {
         return className;
     }
 
     /** The team's name in match and league tables. */
     public String label() {
-        return "teambots:" + className;
+        return SPEC_PREFIX + className;
     }
 
     /**

@@ -174,7 +174,8 @@ public final class LinkageCheck {
         };
         if (!found) {
             String member = parts.length > 2 ? "." + parts[2] : "";
-            missing.add(parts[0] + " " + owner.replace('/', '.') + member + " (used by " + user.replace('/', '.') + ")");
+            missing.add(parts[0] + " " + owner.replace('/', '.') + member + " (used by " + user.replace('/', '.')
+                    + ")");
         }
     }
 

@@ -7,8 +7,14 @@ import java.io.DataInputStream;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Set;
+import java.util.TreeSet;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.objectweb.asm.ClassReader;
+import org.objectweb.asm.ClassVisitor;
+import org.objectweb.asm.MethodVisitor;
+import org.objectweb.asm.Opcodes;
 import org.smas.protocol.Side;
 import org.smas.sim.match.TeamKind;
 import org.smas.teambots.OldTeamClasses;
@@ -35,7 +41,7 @@ class TeamLoadingTest {
         assertThat(r.failures()).isZero();
         assertThat(r.ticks()).isEqualTo(240);
         // printed once per robot on its first step, into the team's console, not the terminal
-        assertThat(r.console()).containsExactly("east: kick-off", "east: kick-off", "east: kick-off", "east: kick-off", "east: kick-off");
+        assertThat(r.console()).hasSize(5).allMatch(line -> line.equals("east: kick-off"));
         assertThat(r.displayStrings()).allSatisfy(s -> assertThat(Double.parseDouble(s)).isBetween(0.0, 1.0));
         // Math.random() was rewritten to the match's stream: the same seed draws the same numbers
         assertThat(new TeamBotsMatch(team, Side.EAST, TeamKind.DMOD, 3, 0.1).play(null).displayStrings())
@@ -78,23 +84,33 @@ class TeamLoadingTest {
 
     @Test
     void manMarkingNamesTheDeclaringInterfacesAsShippedBinariesDo() throws IOException {
-        java.util.Set<String> owners = new java.util.TreeSet<>();
-        new org.objectweb.asm.ClassReader(Files.readAllBytes(Teams.FOLDER.resolve("smasteams/ManMarking.class")))
-                .accept(new org.objectweb.asm.ClassVisitor(org.objectweb.asm.Opcodes.ASM9) {
+        Set<String> owners = new TreeSet<>();
+        MethodVisitor calls = new MethodVisitor(Opcodes.ASM9) {
+            @Override
+            public void visitMethodInsn(int op, String owner, String name, String desc, boolean itf) {
+                if (owner.startsWith("EDU/")) {
+                    owners.add(owner.substring(owner.lastIndexOf('/') + 1) + "." + name);
+                }
+            }
+        };
+        new ClassReader(Files.readAllBytes(Teams.FOLDER.resolve("smasteams/ManMarking.class")))
+                .accept(new ClassVisitor(Opcodes.ASM9) {
                     @Override
-                    public org.objectweb.asm.MethodVisitor visitMethod(int a, String n, String d, String s, String[] e) {
-                        return new org.objectweb.asm.MethodVisitor(org.objectweb.asm.Opcodes.ASM9) {
-                            @Override
-                            public void visitMethodInsn(int op, String owner, String name, String desc, boolean itf) {
-                                if (owner.startsWith("EDU/")) {
-                                    owners.add(owner.substring(owner.lastIndexOf('/') + 1) + "." + name);
-                                }
-                            }
-                        };
+                    public MethodVisitor visitMethod(int access, String n, String d, String s, String[] e) {
+                        return calls;
                     }
                 }, 0);
         assertThat(owners).contains("BallSensor.getBall", "GoalSensor.getOurGoal", "KinSensor.getTeammates",
                 "KickActuator.kick", "SimpleInterface.setSpeed").noneMatch(o -> o.startsWith("SocSmall."));
+    }
+
+    @Test
+    void aSidesSpecNamesTheClass() throws Exception {
+        TeamPath path = TeamPath.parse(Teams.FOLDER.toString());
+        assertThat(TeamBotsTeam.fromSpec("teambots:" + Teams.FAST_BREAK, path).className()).isEqualTo(Teams.FAST_BREAK);
+        assertThatThrownBy(() -> TeamBotsTeam.fromSpec("teambots:", path)).isInstanceOf(IllegalArgumentException.class);
+        assertThatThrownBy(() -> TeamBotsTeam.fromSpec("teambots:X", null)).hasMessageContaining("--team-path");
+        assertThat(TeamBotsTeam.isSpec("dmod")).isFalse();
     }
 
     @Test

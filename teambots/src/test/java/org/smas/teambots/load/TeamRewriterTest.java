@@ -16,7 +16,7 @@ class TeamRewriterTest {
     @TempDir
     Path dir;
 
-    /** A 45.3 class with {@code static long draw()} = {@code new Random().nextLong() + (long) (Math.random() * 1e9)}. */
+    /** A 45.3 class: {@code static long draw()} = {@code new Random().nextLong() + (long) (Math.random() * 1e9)}. */
     private void writeDrawer() throws Exception {
         ClassWriter cw = new ClassWriter(ClassWriter.COMPUTE_MAXS);
         cw.visit(Opcodes.V1_1, Opcodes.ACC_PUBLIC | Opcodes.ACC_SUPER, "Drawer", null, "java/lang/Object", null);
