@@ -42,15 +42,16 @@
   <build>
     <plugins>
       <plugin>
-        <!-- our own API teams (src/teams/java) are compiled against the API alone into target/teams, a team path -->
+        <!-- our own API teams (src/teams/java) are compiled into target/teams, a team path (a test-compile
+             execution, so the module's artifact stays target/classes; the loader lets them see only the API) -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-compiler-plugin</artifactId>
         <executions>
           <execution>
             <id>compile-teams</id>
-            <phase>process-classes</phase>
+            <phase>process-test-classes</phase>
             <goals>
-              <goal>compile</goal>
+              <goal>testCompile</goal>
             </goals>
             <configuration>
               <compileSourceRoots>
