@@ -53,7 +53,7 @@ final class HostedRobot extends Simple implements SocSmall {
         this.tickMs = tickMs;
     }
 
-    /** A reading cached by timestamp (API facts 5.4): newer stamps refresh it, −1 reads fresh without a stamp. */
+    /** A reading cached by timestamp, as in TeamBots 2.0e: a newer stamp refreshes it, −1 reads fresh, stamp kept. */
     private static final class KinReading {
         long stamp;
         Vec2[] value = NONE;

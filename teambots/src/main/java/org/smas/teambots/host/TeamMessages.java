@@ -6,7 +6,7 @@ import EDU.gatech.cc.is.util.CircularBuffer;
 import org.smas.protocol.ObjectIds;
 
 /**
- * Messaging within one side (API facts, "Messaging"): a receive ring of 100 per player number; a message is
+ * Messaging within one side, as in TeamBots 2.0e: a receive ring of 100 per player number; a message is
  * shallow-cloned and delivered at once, so a robot stepping later in the same tick reads it in that tick.
  */
 final class TeamMessages {

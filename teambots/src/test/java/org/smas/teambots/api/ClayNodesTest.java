@@ -20,7 +20,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** Clay node facts (CLAY.md sections 3 and 4): caching by timestamp, in-place changes, the node formulas. */
+/** Clay nodes as TeamBots 2.0e computes them: caching by timestamp, in-place changes, the node formulas. */
 class ClayNodesTest {
 
     /** A source node that returns a fresh vector and logs the timestamps it was asked at. */

@@ -7,7 +7,7 @@ import EDU.gatech.cc.is.util.Units;
 import EDU.gatech.cc.is.util.Vec2;
 import org.junit.jupiter.api.Test;
 
-/** Vec2's and Units' arithmetic as the TeamBots API facts give it (section 7, and CLAY.md section 3). */
+/** Vec2's and Units' arithmetic, exactly as TeamBots 2.0e's (exact replay of a team depends on it). */
 class Vec2Test {
 
     @Test

@@ -12,7 +12,7 @@ import org.smas.protocol.ObjectIds;
 import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
 
-/** The SocSmall view of a simulator robot (API facts 5.3–5.5). */
+/** The SocSmall view of a simulator robot: TeamBots 2.0e's sensors, caching and actuators. */
 class HostedRobotTest {
     private final FieldView view = new FieldView();
     private final HostedRobot west2 = new HostedRobot(7, view, new TeamMessages(), 25);

@@ -9,7 +9,7 @@ import EDU.gatech.cc.is.util.CircularBufferEnumeration;
 import java.util.NoSuchElementException;
 import org.junit.jupiter.api.Test;
 
-/** Messaging within a side (API facts, "Messaging"). */
+/** Messaging within a side, as TeamBots 2.0e delivers it. */
 class TeamMessagesTest {
     private final TeamMessages messages = new TeamMessages();
 

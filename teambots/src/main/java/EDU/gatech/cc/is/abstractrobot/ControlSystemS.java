@@ -2,7 +2,7 @@ package EDU.gatech.cc.is.abstractrobot;
 
 /**
  * A robot's control system. The runner calls the lower-case lifecycle methods; by default they call the
- * capitalised ones that most teams override (API facts, section 4): {@code configure()} once, then
+ * capitalised ones that most teams override, as in TeamBots 2.0e: {@code configure()} once, then
  * {@code trialInit()}, {@code takeStep()} every step, {@code trialEnd()} and {@code quit()} at the end.
  */
 public class ControlSystemS {

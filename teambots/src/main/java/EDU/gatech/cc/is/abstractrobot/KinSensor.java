@@ -2,7 +2,7 @@ package EDU.gatech.cc.is.abstractrobot;
 
 import EDU.gatech.cc.is.util.Vec2;
 
-/** Teammates, opponents and the player number. Readings are cached by timestamp (API facts 5.4). */
+/** Teammates, opponents and the player number. Readings are cached by timestamp (a stamp 0 reads nobody). */
 public interface KinSensor {
     /** Egocentric vectors to the near rim of every other robot of the team, in ascending id; a new array. */
     Vec2[] getTeammates(long timestamp);

@@ -6,7 +6,7 @@ import java.awt.Color;
 
 /**
  * Time, position, heading, speed, display string, base speed and id of a robot. Old team binaries name this
- * interface in their method references, so every method stays declared here (TeamBots API facts, section 5).
+ * interface in their method references, so every method stays declared here, where TeamBots declares it.
  * Timestamps are the team's {@code getTime()}; these methods ignore them.
  */
 public interface SimpleInterface {

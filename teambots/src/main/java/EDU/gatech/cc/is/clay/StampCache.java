@@ -1,7 +1,7 @@
 package EDU.gatech.cc.is.clay;
 
 /**
- * The usual Clay cache rule (style A of the facts; B with a stamp starting at −1): recompute when the
+ * The usual Clay cache rule (and, with a stamp starting at −1, that of {@code va_Subtract_vav}): recompute when the
  * timestamp is later than the stored one or is −1; only a positive timestamp moves the stamp.
  */
 final class StampCache {

@@ -2,7 +2,7 @@ package EDU.gatech.cc.is.communication;
 
 import java.io.Serializable;
 
-/** A message between teammates (TeamBots API facts, "Messaging"). The simulator does not set {@link #sender}. */
+/** A message between teammates. The simulator does not set {@link #sender} (as in TeamBots 2.0e). */
 public class Message implements Cloneable, Serializable {
     private static final long serialVersionUID = 1L;
 

@@ -3,7 +3,7 @@ package EDU.gatech.cc.is.util;
 import java.io.IOException;
 import java.io.StreamTokenizer;
 
-/** Static unit and angle helpers (TeamBots API facts, "Units"): headings wrap into [0, 2π). */
+/** Static unit and angle helpers (TeamBots 2.0e semantics): headings wrap into [0, 2π). */
 public final class Units {
     public static final double PI2 = 2 * Math.PI;
     /** The float literal 99999999999999 widened to double: exactly 1.00000000376832E14. */

@@ -4,7 +4,7 @@ import java.io.Serializable;
 
 /**
  * A 2-D vector kept in Cartesian (x, y) and polar (r, t) form at once, in four public mutable fields
- * (TeamBots API facts, "Vec2"). Every setter, {@link #add} and {@link #sub} keep the four in agreement;
+ * (TeamBots 2.0e semantics). Every setter, {@link #add} and {@link #sub} keep the four in agreement;
  * {@code add}/{@code sub} work from x and y, so a team that writes a field directly and then adds gets the
  * rebuilt polar form. Lengths are {@code sqrt(x*x + y*y)} (not {@code hypot}: exact replay depends on it).
  * Trigonometry goes through {@link StrictMath} so that matches are the same bit for bit on every JVM.
