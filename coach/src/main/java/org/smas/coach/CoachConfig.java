@@ -1,6 +1,10 @@
 package org.smas.coach;
 
 import java.util.Objects;
+import org.smas.coach.formation.Formation;
+import org.smas.coach.passes.PassPolicy;
+import org.smas.coach.passes.PassRules;
+import org.smas.coach.roles.GoalieSwap;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;

@@ -3,16 +3,20 @@ package org.smas.coach;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.smas.coach.formation.Formation;
+import org.smas.coach.passes.PassPolicy;
+import org.smas.coach.passes.PassRules;
+import org.smas.coach.roles.GoalieSwap;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
 import org.smas.transport.fault.FaultSpec;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 /**
  * {@code smas coach}: runs the coaching system until interrupted, then prints its statistics.

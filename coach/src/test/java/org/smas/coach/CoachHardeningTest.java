@@ -16,6 +16,7 @@ import java.util.concurrent.ScheduledExecutorService;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.smas.coach.instructions.Broadcaster;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.DeclineReason;
 import org.smas.protocol.Endpoint;

@@ -9,6 +9,7 @@ import java.util.List;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.smas.coach.permits.PermitView;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;

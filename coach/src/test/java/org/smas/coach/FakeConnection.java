@@ -7,17 +7,17 @@ import org.smas.protocol.Message;
 import org.smas.transport.TcpConnection;
 
 /** A TCP connection that keeps what is sent to it; refuses sends beyond {@code capacity}. */
-final class FakeConnection implements TcpConnection {
+public final class FakeConnection implements TcpConnection {
     final List<Message> sent = new CopyOnWriteArrayList<>();
     private final InetSocketAddress remote;
     private final int capacity;
     private volatile boolean open = true;
 
-    FakeConnection(String host, int port) {
+    public FakeConnection(String host, int port) {
         this(host, port, Integer.MAX_VALUE);
     }
 
-    FakeConnection(String host, int port, int capacity) {
+    public FakeConnection(String host, int port, int capacity) {
         this.remote = new InetSocketAddress(host, port);
         this.capacity = capacity;
     }
@@ -46,7 +46,12 @@ final class FakeConnection implements TcpConnection {
         open = false;
     }
 
-    Message last() {
+    /** Every message sent so far, in order. */
+    public List<Message> sent() {
+        return sent;
+    }
+
+    public Message last() {
         return sent.get(sent.size() - 1);
     }
 }

@@ -8,36 +8,36 @@ import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
 
 /** Builds vision frames (west point of view, as on the wire) for tests. */
-final class Frames {
+public final class Frames {
     private final List<SeenObject> objects = new ArrayList<>();
     private GameState state = GameState.RUNNING;
     private boolean lockstep;
 
-    static Frames frame() {
+    public static Frames frame() {
         return new Frames();
     }
 
-    Frames ball(double x, double y) {
+    public Frames ball(double x, double y) {
         objects.add(new SeenObject(ObjectIds.BALL, ObjectIds.FLAG_BALL, x, y, 0));
         return this;
     }
 
-    Frames robot(int id, double x, double y) {
+    public Frames robot(int id, double x, double y) {
         objects.add(new SeenObject(id, ObjectIds.flagOf(id), x, y, 0));
         return this;
     }
 
-    Frames state(GameState s) {
+    public Frames state(GameState s) {
         state = s;
         return this;
     }
 
-    Frames lockstep() {
+    public Frames lockstep() {
         lockstep = true;
         return this;
     }
 
-    VisionFrame tag(long tag) {
+    public VisionFrame tag(long tag) {
         return new VisionFrame(tag, 0, 0, objects, tag, -1, state, lockstep);
     }
 }

@@ -29,7 +29,7 @@ import javax.swing.JTable;
 import javax.swing.KeyStroke;
 import javax.swing.Timer;
 import org.smas.coach.Coach;
-import org.smas.coach.PermitView;
+import org.smas.coach.permits.PermitView;
 import org.smas.protocol.GameState;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.sim.MatchEngine;

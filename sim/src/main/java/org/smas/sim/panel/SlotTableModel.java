@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import javax.swing.table.AbstractTableModel;
-import org.smas.coach.PermitView;
+import org.smas.coach.permits.PermitView;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.sim.WorldSnapshot;

@@ -1,6 +1,6 @@
 package org.smas.sim.panel;
 
-import org.smas.coach.PermitView;
+import org.smas.coach.permits.PermitView;
 import org.smas.protocol.Strategy;
 import org.smas.sim.RobotView;
 import org.smas.sim.net.ActionIntake;

@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.Test;
-import org.smas.coach.PermitView;
+import org.smas.coach.permits.PermitView;
 import org.smas.protocol.ActionOp;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;

@@ -1,0 +1,291 @@
+package org.smas.coach.decisions;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.IntPredicate;
+import org.smas.coach.CoachConfig;
+import org.smas.coach.passes.ActivePass;
+import org.smas.coach.passes.PassPlanner;
+import org.smas.coach.passes.PassRules;
+import org.smas.coach.passes.SupportPlay;
+import org.smas.coach.roles.GoalieSwap;
+import org.smas.coach.roles.RoleBook;
+import org.smas.coach.roles.RoleRefresh;
+import org.smas.coach.world.WorldModel;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.GameState;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.PlayerInstruction;
+import org.smas.protocol.Strategy;
+import org.smas.protocol.SupportSpot;
+import org.smas.protocol.TeamStrategy;
+import org.smas.protocol.VisionFrame;
+
+/**
+ * What the coach does with one vision frame (SPEC §4), free of sockets: update the world model, run the
+ * goalie swap and the pass pattern matching while the game runs, close finished passes, refresh stale
+ * players, and collect the resulting instructions. Runs on the coach's decision thread only, apart from
+ * {@link #welcome(int)} and the read-only {@link #currentStrategy(int)}.
+ *
+ * <p>Synchronized mode instructs a player only when a decision concerns it (plus the periodic refresh);
+ * sequential mode instructs every permitted player on every frame. An instruction always carries the
+ * player's <em>current</em> instruction: pass/catch while a pass is on, else its standing role.
+ */
+public final class DecisionCycle {
+
+    private final WorldModel world;
+    private final RoleBook roles;
+    private final GoalieSwap goalieSwap;
+    private final PassPlanner planner;
+    private final RoleRefresh refresh;
+    private final ActivePass pass;
+    private final SupportPlay support;
+    private final CoordinationMode mode;
+    private final AtomicInteger newcomers = new AtomicInteger();
+    private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
+    private volatile long frame;
+    /** Running frames of the current game: every frame-counted rule counts these. */
+    private long gameFrame;
+    /** Whether the current game has run: waiting after that sets a new game up. */
+    private boolean played;
+    private volatile long swaps;
+    private volatile long passesPlanned;
+    private volatile long passesEnded;
+
+    public DecisionCycle(CoachConfig config) {
+        this.world = new WorldModel(config.side());
+        this.roles = new RoleBook(config.side(), config.formation());
+        this.goalieSwap = new GoalieSwap(config.hysteresisRadii(), config.swapRule());
+        this.refresh = new RoleRefresh(config.side());
+        PassRules rules = config.passes();
+        this.planner = new PassPlanner(rules.policy(), rules.marginS(), rules.lineUpDeg());
+        this.pass = new ActivePass(rules.timeoutFrames(), rules.cooldownFrames());
+        this.support = new SupportPlay(config.supporters());
+        this.mode = config.mode();
+    }
+
+    public WorldModel world() {
+        return world;
+    }
+
+    public RoleBook roles() {
+        return roles;
+    }
+
+    /** A robot just got a permit: it hears its current instruction on the next frame. Any thread. */
+    public void welcome(int robotId) {
+        int bit = 1 << world.ourSlot(robotId);
+        newcomers.getAndUpdate(m -> m | bit);
+    }
+
+    /** Takes in a frame and decides. */
+    public Decision onFrame(VisionFrame frame, IntPredicate permitted) {
+        world.update(frame);
+        return decide(permitted);
+    }
+
+    /** Decides on the world model as it stands (one call per frame). */
+    public Decision decide(IntPredicate permitted) {
+        java.util.Arrays.fill(chosen, false);
+        TeamStrategy team = null;
+        GameState state = world.state();
+        boolean running = state == null || state == GameState.RUNNING;
+        if (state == GameState.WAITING && played) {
+            newGame();
+        }
+        played |= running;
+        // only running frames count: how many waiting frames arrive before the start depends on process timing,
+        // and every frame-counted rule (refresh, pass time-out, cool-down) must not (lockstep is deterministic)
+        long n = gameFrame;
+        if (running) {
+            gameFrame++;
+            frame++;
+        }
+
+        GoalieSwap.Swap swap = null;
+        if (running) {
+            swap = goalieSwap.decide(world, roles, permitted);
+            if (swap != null) {
+                swaps++;
+                if (pass.involves(swap.newGoalie()) || pass.involves(swap.oldGoalie())) {
+                    team = endPass(n);
+                }
+                choose(swap.newGoalie());
+                choose(swap.oldGoalie());
+            }
+        }
+        if (pass.isActive() && (!running || pass.isOver(world, n, permitted))) {
+            team = endPass(n);
+        }
+        PassPlanner.PassPlan planned = null;
+        if (running && pass.mayPlan(n)) {
+            planned = planner.plan(world, permitted);
+            if (planned != null) {
+                passesPlanned++;
+                pass.start(planned, n);
+                choose(planned.passer());
+                choose(planned.receiver());
+                team = teamStrategy();
+            }
+        }
+        if (running && !pass.isActive()) {
+            SupportPlay.Change change = support.update(world, roles, permitted, n, chosen);
+            if (change == SupportPlay.Change.STARTED || change == SupportPlay.Change.STOPPED) {
+                team = teamStrategy();
+            }
+        } else if (!running && support.isActive()) {
+            markSupporters();
+            support.reset();
+            team = teamStrategy();
+        }
+        // newcomers are told on the first running frame: how many waiting frames a coach sees before the start
+        // depends on process timing, and what it says on a frame must not (the instructions are on the record)
+        int welcomed = running ? newcomers.getAndSet(0) : 0;
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            if ((welcomed & (1 << s)) != 0) {
+                chosen[s] = true;
+            }
+        }
+        if (mode == CoordinationMode.SEQUENTIAL) {
+            for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+                chosen[s] |= permitted.test(world.ourId(s));
+            }
+            team = teamStrategy();
+        } else if (refresh.isRefreshFrame(n)) {
+            for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+                int id = world.ourId(s);
+                if (!chosen[s] && permitted.test(id) && refresh.isStale(id, n)) {
+                    chosen[s] = true;
+                    team = teamStrategy();
+                }
+            }
+        }
+        if (welcomed != 0 && team == null) {
+            team = teamStrategy();
+        }
+        return collect(n, permitted, team, swap, planned);
+    }
+
+    private void markSupporters() {
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            chosen[s] |= support.hasSpot(s);
+        }
+    }
+
+    /** Only robots with a live permit get an entry: nobody else would hear it. */
+    private Decision collect(long n, IntPredicate permitted, TeamStrategy team, GoalieSwap.Swap swap,
+                             PassPlanner.PassPlan planned) {
+        List<PlayerInstruction> players = null;
+        List<SupportSpot> spots = null;
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int id = world.ourId(s);
+            if (chosen[s] && permitted.test(id)) {
+                if (players == null) {
+                    players = new ArrayList<>(ObjectIds.TEAM_SIZE);
+                }
+                players.add(new PlayerInstruction(id, currentStrategy(id), currentObject(id)));
+                // a player's instruction carries its spot: an ID without one ends its support
+                if (support.hasSpot(s) && !pass.involves(id)) {
+                    if (spots == null) {
+                        spots = new ArrayList<>(2);
+                    }
+                    spots.add(fieldSpot(id, s));
+                }
+                refresh.noteInstructed(id, n);
+            }
+        }
+        if (players == null && team == null && swap == null && planned == null) {
+            return Decision.NONE;
+        }
+        return new Decision(players == null ? List.of() : players, spots == null ? List.of() : spots, team, swap,
+                planned);
+    }
+
+    /** A support spot on the wire: field coordinates, as in vision frames. */
+    private SupportSpot fieldSpot(int id, int slot) {
+        return new SupportSpot(id, world.toField(support.spotX(slot)), world.toField(support.spotY(slot)));
+    }
+
+    private TeamStrategy endPass(long n) {
+        choose(pass.passer());
+        choose(pass.receiver());
+        // the team strategy goes back to none, which voids every spot on the robots: support starts afresh
+        markSupporters();
+        support.reset();
+        pass.end(n);
+        passesEnded++;
+        return new TeamStrategy(Strategy.TEAM_NONE, 0);
+    }
+
+    private void choose(int robotId) {
+        chosen[world.ourSlot(robotId)] = true;
+    }
+
+    /** Assist the receiver during a pass (the design), the carrier during support play, else none. */
+    private TeamStrategy teamStrategy() {
+        if (pass.isActive()) {
+            return new TeamStrategy(Strategy.TEAM_ASSIST, pass.receiver());
+        }
+        if (support.isActive()) {
+            return new TeamStrategy(Strategy.TEAM_ASSIST, world.ourId(support.carrierSlot()));
+        }
+        return new TeamStrategy(Strategy.TEAM_NONE, 0);
+    }
+
+    /**
+     * A game set up anew (a test series' next situation): nothing of the last game carries over. Roles, the pass,
+     * its cool-down and the refresh rhythm start as in a coach just started, and every player hears its role.
+     */
+    private void newGame() {
+        played = false;
+        gameFrame = 0;
+        pass.reset();
+        support.reset();
+        roles.reset();
+        refresh.reset();
+        newcomers.set((1 << ObjectIds.TEAM_SIZE) - 1);
+    }
+
+    /** The strategy a player is currently told: pass/catch during a pass, else its standing role. */
+    public int currentStrategy(int robotId) {
+        if (pass.isActive()) {
+            if (robotId == pass.passer()) {
+                return Strategy.PASS;
+            }
+            if (robotId == pass.receiver()) {
+                return Strategy.CATCH_PASS;
+            }
+        }
+        return roles.role(robotId);
+    }
+
+    private int currentObject(int robotId) {
+        if (pass.isActive()) {
+            if (robotId == pass.passer()) {
+                return pass.receiver();
+            }
+            if (robotId == pass.receiver()) {
+                return pass.passer();
+            }
+        }
+        return roles.object(robotId);
+    }
+
+    /** Frames decided so far. */
+    public long frames() {
+        return frame;
+    }
+
+    public long swaps() {
+        return swaps;
+    }
+
+    public long passesPlanned() {
+        return passesPlanned;
+    }
+
+    public long passesEnded() {
+        return passesEnded;
+    }
+}
