@@ -87,7 +87,9 @@ public final class Coach implements AutoCloseable {
 
     private Coach(CoachConfig config) throws IOException {
         this.config = config;
-        this.registry = new PermitRegistry(config.side(), config.secret(), config.graceMillis(),
+        CoachConfig.Network net = config.network();
+        String secret = config.permits().secret();
+        this.registry = new PermitRegistry(config.side(), secret, config.permits().graceMillis(),
                 System::currentTimeMillis);
         this.broadcaster = new Broadcaster(config.side());
         this.cycle = new DecisionCycle(config);
@@ -106,21 +108,21 @@ public final class Coach implements AutoCloseable {
         TcpServerTransport tcp = null;
         InstructionCopies copyOut = null;
         try {
-            copyOut = InstructionCopies.open(config.sim(),
-                    config.secret() == null ? null : TeamSecret.of(config.secret()), System.currentTimeMillis());
+            copyOut = InstructionCopies.open(net.sim(), secret == null ? null : TeamSecret.of(secret),
+                    System.currentTimeMillis());
             this.copies = copyOut;
             try {
-                tcp = TcpServerTransport.start(config.bindHost(), config.port(), desk,
+                tcp = TcpServerTransport.start(net.bindHost(), net.port(), desk,
                         TcpOptions.defaults().withHeartbeat(HEARTBEAT, Channel.COACH)
-                                .withIdleTimeout(Duration.ofMillis(config.idleMillis())));
+                                .withIdleTimeout(Duration.ofMillis(config.permits().idleMillis())));
             } catch (IOException e) {
-                throw new IOException("permit server on " + config.bindHost() + ":" + config.port() + ": "
+                throw new IOException("permit server on " + net.bindHost() + ":" + net.port() + ": "
                         + e.getMessage(), e);
             }
             this.server = tcp;
-            InetSocketAddress visionAddress = new InetSocketAddress(config.vision().host(), config.vision().port());
+            InetSocketAddress visionAddress = new InetSocketAddress(net.vision().host(), net.vision().port());
             if (visionAddress.isUnresolved()) {
-                throw new IOException("vision host " + config.vision().host() + " cannot be resolved");
+                throw new IOException("vision host " + net.vision().host() + " cannot be resolved");
             }
             // with the process's one shared loop (CoachMain) a frame is decided on the thread that read it, and
             // the instructions are written on that same thread; else the decision thread takes frames in turn
@@ -136,11 +138,12 @@ public final class Coach implements AutoCloseable {
             housekeeping.shutdownNow();
             throw e;
         }
-        if (!config.faults().isNone()) {
-            instructionFaults = new FaultInjector(config.faults(), FaultSpec.streamSeed(config.faultsSeed(),
+        CoachConfig.Faults faults = config.faults();
+        if (!faults.spec().isNone()) {
+            instructionFaults = new FaultInjector(faults.spec(), FaultSpec.streamSeed(faults.seed(),
                     FaultSpec.INSTRUCTIONS_STREAM), housekeeping);
             broadcaster.injectFaults(instructionFaults);
-            LOG.info("injecting faults {} (seed {}) into instructions", config.faults(), config.faultsSeed());
+            LOG.info("injecting faults {} (seed {}) into instructions", faults.spec(), faults.seed());
         } else {
             instructionFaults = null;
         }
@@ -150,7 +153,7 @@ public final class Coach implements AutoCloseable {
         // frees lapsed reservations on time (and logs it) even when nobody asks for a permit
         housekeeping.scheduleWithFixedDelay(registry::expire, 250, 250, TimeUnit.MILLISECONDS);
         LOG.info("coach for the {} team ({} mode) listening on {}:{}; vision {}, simulator {}",
-                config.side(), config.mode(), config.bindHost(), server.localPort(), config.vision(), config.sim());
+                config.side(), config.mode(), net.bindHost(), server.localPort(), net.vision(), net.sim());
     }
 
     /**
@@ -279,7 +282,7 @@ public final class Coach implements AutoCloseable {
                         + "connections closed; permits declined %d; faults %s: %d lost, %d duplicated, %d delayed, "
                         + "%d reordered; frames refused (not from the vision endpoint) %d",
                 t.malformed(), t.oversized(), t.nonAscii(), t.unknownChannel(), t.idleClosed(), registry.declined(),
-                config.faults(), f.lost(), f.duplicated(), f.delayed(), f.reordered(), vision.droppedNotFromVision());
+                config.faults().spec(), f.lost(), f.duplicated(), f.delayed(), f.reordered(), vision.droppedNotFromVision());
     }
 
     /** Stops everything; safe to call more than once. */

@@ -171,12 +171,11 @@ public final class CoachMain implements Callable<Integer> {
     /** The configuration the options describe; a bad combination is a usage error. */
     CoachConfig config() {
         try {
-            return CoachConfig.builder().port(port).bindHost(bind).vision(vision).sim(sim)
-                    .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
-                    .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
-                    .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).passMarginS(passMargin).passLineUpDeg(passLineUp).swapRule(swapRule)
-                    .supporters(supporters).formation(formation).build();
+            return new CoachConfig(new CoachConfig.Network(bind, port, vision, sim, advertiseHost), team, mode,
+                    new CoachConfig.Permits(teamSecret(), graceMs, idleMs),
+                    new PassRules(passPolicy, passMargin, passLineUp, passTimeoutFrames, passCooldownFrames),
+                    new CoachConfig.Roles(formation, swapRule, hysteresis, supporters),
+                    new CoachConfig.Faults(faults, faultsSeed));
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
@@ -202,9 +201,10 @@ public final class CoachMain implements Callable<Integer> {
             System.out.flush();
             stopped.countDown();
         }, "coach-shutdown"));
-        System.out.println("coach listening on " + config.bindHost() + ":" + coach.port() + " for the "
+        CoachConfig.Network net = config.network();
+        System.out.println("coach listening on " + net.bindHost() + ":" + coach.port() + " for the "
                 + config.side().name().toLowerCase(Locale.ROOT) + " team, " + config.mode().name()
-                .toLowerCase(Locale.ROOT) + " mode; vision " + config.vision() + ", simulator " + config.sim());
+                .toLowerCase(Locale.ROOT) + " mode; vision " + net.vision() + ", simulator " + net.sim());
         System.out.flush();
         try {
             stopped.await();

@@ -70,7 +70,7 @@ class CoachMainTest {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
         assertThat(main.config().passes().policy()).isEqualTo(PassPolicy.RATED);
-        assertThat(main.config().supporters()).isEqualTo(CoachConfig.DEFAULT_SUPPORTERS);
+        assertThat(main.config().roles().supporters()).isEqualTo(CoachConfig.DEFAULT_SUPPORTERS);
         assertThat(main.config().passes().lineUpDeg()).isEqualTo(PassRules.DEFAULT_LINE_UP_DEG);
         CoachMain loose = new CoachMain();
         new CommandLine(loose).parseArgs("--pass-line-up", "12", "--pass-margin", "0");
@@ -85,13 +85,13 @@ class CoachMainTest {
     void formationDefaultsToTheForwardAndDesignKeepsTheDesignsBackup() {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
-        assertThat(main.config().formation()).isEqualTo(Formation.FORWARD);
+        assertThat(main.config().roles().formation()).isEqualTo(Formation.FORWARD);
         CoachMain sweeper = new CoachMain();
         new CommandLine(sweeper).parseArgs("--formation", "sweeper");
-        assertThat(sweeper.config().formation()).isEqualTo(Formation.SWEEPER);
+        assertThat(sweeper.config().roles().formation()).isEqualTo(Formation.SWEEPER);
         CoachMain design = new CoachMain();
         new CommandLine(design).parseArgs("--formation", "DESIGN");
-        assertThat(design.config().formation()).isEqualTo(Formation.DESIGN);
+        assertThat(design.config().roles().formation()).isEqualTo(Formation.DESIGN);
     }
 
     @Test
@@ -101,23 +101,32 @@ class CoachMainTest {
                 "--sim", "10.0.0.5:41002", "--team", "EAST", "--mode", "sequential", "--hysteresis", "0",
                 "--grace-ms", "500", "--secret", "s3cret-team", "--advertise-host", "10.0.0.9");
         CoachConfig c = main.config();
-        assertThat(c.port()).isZero();
-        assertThat(c.bindHost()).isEqualTo("0.0.0.0");
-        assertThat(c.vision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
+        assertThat(c.network().port()).isZero();
+        assertThat(c.network().bindHost()).isEqualTo("0.0.0.0");
+        assertThat(c.network().vision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
         assertThat(c.side()).isEqualTo(Side.EAST);
         assertThat(c.mode()).isEqualTo(CoordinationMode.SEQUENTIAL);
-        assertThat(c.hysteresisRadii()).isZero();
-        assertThat(c.graceMillis()).isEqualTo(500);
-        assertThat(c.secret()).isEqualTo("s3cret-team");
+        assertThat(c.roles().hysteresisRadii()).isZero();
+        assertThat(c.permits().graceMillis()).isEqualTo(500);
+        assertThat(c.permits().secret()).isEqualTo("s3cret-team");
         // not a loopback host: passed on as given
-        assertThat(c.advertisedVision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
+        assertThat(c.network().advertisedVision()).isEqualTo(new Endpoint("10.0.0.5", 41001));
     }
 
     @Test
     void advertiseHostReplacesLoopbackEndpoints() {
         CoachConfig c = CoachConfig.builder().advertiseHost("192.168.0.7").build();
-        assertThat(c.advertisedVision()).isEqualTo(new Endpoint("192.168.0.7", 40001));
-        assertThat(c.advertisedSim()).isEqualTo(new Endpoint("192.168.0.7", 40002));
-        assertThat(CoachConfig.builder().build().advertisedVision()).isEqualTo(CoachConfig.DEFAULT_VISION);
+        assertThat(c.network().advertisedVision()).isEqualTo(new Endpoint("192.168.0.7", 40001));
+        assertThat(c.network().advertisedSim()).isEqualTo(new Endpoint("192.168.0.7", 40002));
+        assertThat(CoachConfig.builder().build().network().advertisedVision()).isEqualTo(CoachConfig.DEFAULT_VISION);
+    }
+
+    @Test
+    void aBuilderNeverChanges() {
+        CoachConfig.Builder base = CoachConfig.builder().side(Side.EAST);
+        CoachConfig.Builder moved = base.port(41000);
+        assertThat(base.build().network().port()).isEqualTo(CoachConfig.DEFAULT_PORT);
+        assertThat(moved.build().network().port()).isEqualTo(41000);
+        assertThat(moved.build().side()).isEqualTo(Side.EAST);
     }
 }

@@ -28,7 +28,7 @@ public record Decision(List<PlayerInstruction> players, List<SupportSpot> spots,
         spots = List.copyOf(spots);
     }
 
-    public boolean isEmpty() {
+    boolean isEmpty() {
         return players.isEmpty() && team == null;
     }
 

@@ -55,17 +55,18 @@ public final class DecisionCycle {
 
     public DecisionCycle(CoachConfig config) {
         this.world = new WorldModel(config.side());
-        this.roles = new RoleBook(config.side(), config.formation());
-        this.goalieSwap = new GoalieSwap(config.hysteresisRadii(), config.swapRule());
+        CoachConfig.Roles standing = config.roles();
+        this.roles = new RoleBook(config.side(), standing.formation());
+        this.goalieSwap = new GoalieSwap(standing.hysteresisRadii(), standing.swapRule());
         this.refresh = new RoleRefresh(config.side());
         PassRules rules = config.passes();
-        this.planner = new PassPlanner(rules.policy(), rules.marginS(), rules.lineUpDeg());
+        this.planner = new PassPlanner(rules);
         this.pass = new ActivePass(rules.timeoutFrames(), rules.cooldownFrames());
-        this.support = new SupportPlay(config.supporters());
+        this.support = new SupportPlay(standing.supporters());
         this.mode = config.mode();
     }
 
-    public WorldModel world() {
+    WorldModel world() {
         return world;
     }
 
@@ -86,7 +87,7 @@ public final class DecisionCycle {
     }
 
     /** Decides on the world model as it stands (one call per frame). */
-    public Decision decide(IntPredicate permitted) {
+    private Decision decide(IntPredicate permitted) {
         java.util.Arrays.fill(chosen, false);
         TeamStrategy team = null;
         GameState state = world.state();
@@ -285,7 +286,7 @@ public final class DecisionCycle {
         return passesPlanned;
     }
 
-    public long passesEnded() {
+    long passesEnded() {
         return passesEnded;
     }
 }

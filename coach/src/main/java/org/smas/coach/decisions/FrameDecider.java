@@ -60,8 +60,4 @@ public final class FrameDecider {
     public long reordered() {
         return reordered;
     }
-
-    public DecisionCycle cycle() {
-        return cycle;
-    }
 }

@@ -2,7 +2,6 @@ package org.smas.coach.instructions;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
-import java.util.concurrent.atomic.LongAdder;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.CopySigner;
@@ -24,7 +23,6 @@ public final class InstructionCopies implements AutoCloseable {
     private final UdpTransport socket;
     private final InetSocketAddress simulator;
     private final CopySigner signer;
-    private final LongAdder sent = new LongAdder();
 
     private InstructionCopies(UdpTransport socket, InetSocketAddress simulator, CopySigner signer) {
         this.socket = socket;
@@ -54,13 +52,7 @@ public final class InstructionCopies implements AutoCloseable {
             return;
         }
         InstructionCopy copy = new InstructionCopy(instruction);
-        if (socket.send(signer == null ? copy : signer.sign(copy), simulator)) {
-            sent.increment();
-        }
-    }
-
-    long sent() {
-        return sent.sum();
+        socket.send(signer == null ? copy : signer.sign(copy), simulator);
     }
 
     @Override

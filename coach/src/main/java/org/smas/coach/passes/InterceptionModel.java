@@ -81,15 +81,4 @@ final class InterceptionModel {
         double dx = px - x, dy = py - y;
         return REACTION_S + BallPhysics.touchSeconds(Math.sqrt(dx * dx + dy * dy));
     }
-
-    /** Seconds the nearest opponent needs to reach (x, y) (infinite when none is seen). */
-    static double opponentTime(WorldModel world, double x, double y) {
-        double best = Double.POSITIVE_INFINITY;
-        for (int o = 0; o < ObjectIds.TEAM_SIZE; o++) {
-            if (world.theirKnown(o)) {
-                best = Math.min(best, reachTime(world.theirX(o), world.theirY(o), x, y));
-            }
-        }
-        return best;
-    }
 }

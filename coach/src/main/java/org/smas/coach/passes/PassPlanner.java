@@ -17,8 +17,9 @@ import org.smas.protocol.ObjectIds;
  * P is a post of their goal: when the candidate is outside the triangle (ball, upper post, lower post), P is
  * the upper post if the candidate is above the ball (y &gt; ball.y), else the lower post; when inside, the
  * other way round. Triangles use {@link PointInTriangle} (closed; degenerate ones hold nothing).
- * Under {@link PassPolicy#SMART} and {@link PassPolicy#RATED} the first candidate that matches <em>and</em> is worth
- * the risk is taken, and their keeper standing in its goal area is not counted in the triangles.
+ * The policy's {@link PassRater} says which matches are worth it: the first candidate that matches <em>and</em> is
+ * worth the risk is taken; under {@link PassPolicy#SMART} and {@link PassPolicy#RATED} their keeper standing in its
+ * goal area is not counted in the triangles.
  */
 public final class PassPlanner {
 
@@ -34,34 +35,28 @@ public final class PassPlanner {
     static final double KEEPER_DEPTH = 0.2;
     static final double KEEPER_WIDTH = 0.1;
 
-    private final PassPolicy policy;
+    private final PassRater rater;
     /**
      * Under the rated and smart policies, their keeper in its goal area does not spoil the §4 triangles: it stands
      * in nearly every one of them, so the pure rule finds almost no receiver in a match; the interception model
      * still counts it when it rates the pass.
      */
     private final boolean keeperExempt;
-    private final WorthwhilePass worthwhile = new WorthwhilePass();
-    private final PassRating rating;
 
     /** The pure §4 pattern match. */
-    public PassPlanner() {
-        this(PassPolicy.DESIGN);
+    PassPlanner() {
+        this(new DesignPass());
     }
 
-    /** With {@link PassPolicy#SMART} a match is planned only when {@link WorthwhilePass} finds it worth it. */
-    public PassPlanner(PassPolicy policy) {
-        this(policy, PassRules.DEFAULT_MARGIN_S, PassRules.DEFAULT_LINE_UP_DEG);
+    /** The planner {@code rules} ask for: their policy's rater, with their margin and line-up. */
+    public PassPlanner(PassRules rules) {
+        this(rules.policy().rater(rules));
     }
 
-    /**
-     * @param ratedMarginS   under {@link PassPolicy#RATED}, the margin {@link PassRating} asks of every opponent
-     * @param ratedLineUpDeg under {@link PassPolicy#RATED}, the line-up {@link PassRating} asks of the carrier
-     */
-    public PassPlanner(PassPolicy policy, double ratedMarginS, double ratedLineUpDeg) {
-        this.policy = java.util.Objects.requireNonNull(policy, "policy");
-        this.keeperExempt = policy != PassPolicy.DESIGN;
-        this.rating = new PassRating(ratedMarginS, ratedLineUpDeg);
+    /** A match is planned only when {@code rater} finds it worthwhile. */
+    PassPlanner(PassRater rater) {
+        this.rater = java.util.Objects.requireNonNull(rater, "rater");
+        this.keeperExempt = rater.exemptsKeeper();
     }
 
     /**
@@ -86,19 +81,11 @@ public final class PassPlanner {
             double cx = world.ourX(s), cy = world.ourY(s);
             if (cx > bx && goodPosition(world, cx, cy, keeperExempt)
                     && clearPassingArea(world, bx, by, cx, cy, keeperExempt)
-                    && worth(world, carrierSlot, s)) {
+                    && rater.worthwhile(world, carrierSlot, s)) {
                 return new PassPlan(carrier, id);
             }
         }
         return null;
-    }
-
-    private boolean worth(WorldModel world, int carrierSlot, int receiverSlot) {
-        return switch (policy) {
-            case DESIGN -> true;
-            case SMART -> worthwhile.worthwhile(world, carrierSlot, receiverSlot);
-            case RATED -> rating.worthwhile(world, carrierSlot, receiverSlot);
-        };
     }
 
     /** No opponent inside the triangle (candidate, their upper post, their lower post). */

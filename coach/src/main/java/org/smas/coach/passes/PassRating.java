@@ -11,7 +11,7 @@ import org.smas.geom.Field;
  * (and before any other teammate) can reach any point up to there, with a safety margin, the ball stays on the
  * field until then, and the catch gains ground over where the ball is now ({@link InterceptionModel}).
  */
-final class PassRating {
+final class PassRating implements PassRater {
     static final double MIN_LENGTH = 0.25;
     static final double MAX_LENGTH = 1.0;
     /** The catch must be this much nearer their goal than the ball is. */
@@ -46,8 +46,15 @@ final class PassRating {
         this.cosLineUp = Math.cos(Math.toRadians(lineUpDeg));
     }
 
+    /** Their keeper in its goal area does not spoil the triangles; the interception model still counts it. */
+    @Override
+    public boolean exemptsKeeper() {
+        return true;
+    }
+
     /** Whether the pass from the carrier to the receiver should be made. */
-    boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
+    @Override
+    public boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
         Rating r = rate(world, carrierSlot, receiverSlot);
         return r != null && r.marginS() >= marginS;
     }

@@ -34,6 +34,9 @@ public record PassRules(PassPolicy policy, double marginS, double lineUpDeg, int
     static final double MAX_MARGIN_S = 2;
     /** Line-ups beyond this are no pass from behind the ball. */
     static final double MAX_LINE_UP_DEG = 90;
+    /** The rules a coach passes by unless told otherwise. */
+    public static final PassRules DEFAULT = new PassRules(PassPolicy.RATED, DEFAULT_MARGIN_S, DEFAULT_LINE_UP_DEG,
+            DEFAULT_TIMEOUT_FRAMES, DEFAULT_COOLDOWN_FRAMES);
 
     public PassRules {
         Objects.requireNonNull(policy, "policy");

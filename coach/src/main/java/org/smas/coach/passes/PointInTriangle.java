@@ -20,13 +20,13 @@ import org.smas.geom.Vec2;
  * </ul>
  * Vertex order (clockwise or counter-clockwise) does not matter.
  */
-public final class PointInTriangle {
+final class PointInTriangle {
 
     private PointInTriangle() {
     }
 
     /** True when (px, py) lies inside or on the boundary of the proper triangle (ax, ay), (bx, by), (cx, cy). */
-    public static boolean contains(double ax, double ay, double bx, double by, double cx, double cy,
+    static boolean contains(double ax, double ay, double bx, double by, double cx, double cy,
                                    double px, double py) {
         double max = px - ax, may = py - ay;
         double mbx = px - bx, mby = py - by;
@@ -41,7 +41,7 @@ public final class PointInTriangle {
     }
 
     /** {@link #contains(double, double, double, double, double, double, double, double)} on vectors. */
-    public static boolean contains(Vec2 a, Vec2 b, Vec2 c, Vec2 p) {
+    static boolean contains(Vec2 a, Vec2 b, Vec2 c, Vec2 p) {
         return contains(a.x(), a.y(), b.x(), b.y(), c.x(), c.y(), p.x(), p.y());
     }
 }

@@ -18,7 +18,7 @@ import org.smas.protocol.ObjectIds;
  *       ball, the receiver is unmarked, and the other teammates are off the path.</li>
  * </ul>
  */
-final class WorthwhilePass {
+final class WorthwhilePass implements PassRater {
     private static final double R = Field.ROBOT_RADIUS;
     static final double MIN_LENGTH = 0.3;
     static final double MAX_LENGTH = 0.85;
@@ -40,7 +40,14 @@ final class WorthwhilePass {
     static final double TEAMMATE_CLEARANCE = 3 * R;
     private static final int SAMPLES = 8;
 
-    boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
+    /** Their keeper in its goal area does not spoil the triangles: it stands in nearly every one of them. */
+    @Override
+    public boolean exemptsKeeper() {
+        return true;
+    }
+
+    @Override
+    public boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot) {
         double bx = world.ballX(), by = world.ballY();
         double rx = world.ourX(receiverSlot), ry = world.ourY(receiverSlot);
         double dx = rx - bx, dy = ry - by;

@@ -3,7 +3,6 @@ package org.smas.coach.permits;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.AtomicLong;
-import java.util.concurrent.atomic.LongAdder;
 import java.util.function.LongSupplier;
 import org.smas.auth.Hmac;
 import org.smas.auth.PermitAuth;
@@ -40,8 +39,6 @@ final class PermitChallenges {
     private final LongSupplier clockMillis;
     private final Map<Object, String[]> open = new ConcurrentHashMap<>();
     private final AtomicLong lastEpoch = new AtomicLong();
-    private final LongAdder challenges = new LongAdder();
-    private final LongAdder refused = new LongAdder();
 
     PermitChallenges(TeamSecret secret, LongSupplier clockMillis) {
         this.secret = secret;
@@ -51,27 +48,22 @@ final class PermitChallenges {
     Step check(Object connection, PermitRequest req) {
         if (req.secret() != null) {
             open.remove(connection);
-            refused.increment();
             return new Refuse("the team secret is never accepted in clear: answer the challenge (AN, AP)");
         }
         if (req.nonce() == null) {
-            refused.increment();
             return new Refuse("this coach requires the team secret: send a nonce (AN) and answer the challenge");
         }
         if (req.proof() == null) {
             String coachNonce = Hmac.nonce();
             open.put(connection, new String[] {coachNonce, req.nonce()});
-            challenges.increment();
             return new Challenge(coachNonce);
         }
         String[] c = open.remove(connection);
         if (c == null) {
-            refused.increment();
             return new Refuse("an answer without a challenge on this connection (replayed?)");
         }
         if (!c[1].equals(req.nonce())
                 || !PermitAuth.answerIsRight(secret, c[0], c[1], req.wantedId(), req.name(), req.proof())) {
-            refused.increment();
             return new Refuse("wrong answer to the challenge");
         }
         return new Pass(c[0], c[1]);
@@ -87,13 +79,5 @@ final class PermitChallenges {
     /** The connection is gone: its open challenge, if any, too. */
     void forget(Object connection) {
         open.remove(connection);
-    }
-
-    long challengesSent() {
-        return challenges.sum();
-    }
-
-    long refused() {
-        return refused.sum();
     }
 }

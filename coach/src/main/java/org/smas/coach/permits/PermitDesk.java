@@ -48,8 +48,8 @@ public final class PermitDesk implements ConnectionHandler {
         this.tags = tags;
         this.clock = clock;
         this.onGrant = onGrant;
-        this.challenges = config.secret() == null ? null
-                : new PermitChallenges(org.smas.auth.TeamSecret.of(config.secret()), clock);
+        String secret = config.permits().secret();
+        this.challenges = secret == null ? null : new PermitChallenges(org.smas.auth.TeamSecret.of(secret), clock);
     }
 
     @Override
@@ -93,7 +93,7 @@ public final class PermitDesk implements ConnectionHandler {
         if (outcome instanceof PermitRegistry.Granted g) {
             broadcaster.attach(g.robotId(), connection, clock.getAsLong());
             connection.send(new PermitGrant(tags.getAsLong(), g.robotId(), config.side(), config.mode(),
-                    config.advertisedVision(), config.advertisedSim(),
+                    config.network().advertisedVision(), config.network().advertisedSim(),
                     pass == null ? null : challenges.grantAuth(pass, g.robotId())));
             onGrant.accept(g.robotId());
         } else if (outcome instanceof PermitRegistry.Declined d) {

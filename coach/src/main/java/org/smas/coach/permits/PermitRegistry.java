@@ -33,15 +33,15 @@ public final class PermitRegistry {
     private static final Logger LOG = LoggerFactory.getLogger(PermitRegistry.class);
 
     /** The answer to a request. */
-    public sealed interface Outcome permits Granted, Declined {
+    sealed interface Outcome permits Granted, Declined {
     }
 
     /** Granted: {@code reconnect} tells an old permit was given back. */
-    public record Granted(int robotId, boolean reconnect) implements Outcome {
+    record Granted(int robotId, boolean reconnect) implements Outcome {
     }
 
     /** Declined with a {@link DeclineReason} code and a human-readable text. */
-    public record Declined(int reason, String text) implements Outcome {
+    record Declined(int reason, String text) implements Outcome {
     }
 
     private final Side side;
@@ -68,7 +68,7 @@ public final class PermitRegistry {
     }
 
     /** Answers a permit request arriving on {@code connection} from {@code host} ({@code remote} = host:port). */
-    public synchronized Outcome request(Object connection, String host, String remote, PermitRequest req) {
+    synchronized Outcome request(Object connection, String host, String remote, PermitRequest req) {
         return request(connection, host, remote, req, false);
     }
 
@@ -76,8 +76,8 @@ public final class PermitRegistry {
      * Answers a permit request; {@code authenticated}: the request's sender has proved it knows the team secret
      * (challenge–response at the {@link PermitDesk}), so the clear-text secret is not looked at.
      */
-    public synchronized Outcome request(Object connection, String host, String remote, PermitRequest req,
-                                        boolean authenticated) {
+    synchronized Outcome request(Object connection, String host, String remote, PermitRequest req,
+                                 boolean authenticated) {
         Objects.requireNonNull(connection, "connection");
         long now = clock.getAsLong();
         expire(now);
@@ -94,7 +94,7 @@ public final class PermitRegistry {
     }
 
     /** Counts (and logs) a request the {@link PermitDesk} declined before it got here (failed authentication). */
-    public synchronized void declinedAtDesk(String remote, String text) {
+    synchronized void declinedAtDesk(String remote, String text) {
         declined++;
         LOG.info("permit declined to {}: {}", remote, text);
     }
@@ -157,7 +157,7 @@ public final class PermitRegistry {
      *
      * @return the robot id reserved, or −1 when the connection held no permit
      */
-    public synchronized int release(Object connection) {
+    synchronized int release(Object connection) {
         long now = clock.getAsLong();
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             ControlPermit p = slots[s];
@@ -199,7 +199,7 @@ public final class PermitRegistry {
     }
 
     /** The robot id held by {@code connection}, or −1. */
-    public synchronized int robotOf(Object connection) {
+    synchronized int robotOf(Object connection) {
         for (ControlPermit p : slots) {
             if (p != null && p.connection() == connection) {
                 return p.robotId();

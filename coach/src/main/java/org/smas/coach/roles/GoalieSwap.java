@@ -115,11 +115,6 @@ public final class GoalieSwap {
         return guardsInTime(newGoalieD, ballS) && !guardsInTime(oldGoalieD, ballS);
     }
 
-    /** Margin in field units. */
-    public double margin() {
-        return margin;
-    }
-
     /**
      * Checks this frame and, when a swap is due, makes it in {@code roles}.
      *

@@ -56,12 +56,6 @@ public final class RoleBook {
         return object[slot(robotId)];
     }
 
-    public void assign(int robotId, int newRole, int newObject) {
-        int s = slot(robotId);
-        role[s] = newRole;
-        object[s] = newObject;
-    }
-
     /** The robot whose standing role is goalie, or −1 when nobody has it. */
     public int goalie() {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {

@@ -10,8 +10,8 @@ import org.smas.protocol.Side;
  */
 public final class RoleRefresh {
 
-    public static final int DEFAULT_PERIOD = 9;
-    public static final int DEFAULT_FIRST = 2;
+    static final int DEFAULT_PERIOD = 9;
+    static final int DEFAULT_FIRST = 2;
 
     private final int firstId;
     private final int period;
@@ -22,7 +22,7 @@ public final class RoleRefresh {
         this(side, DEFAULT_PERIOD, DEFAULT_FIRST);
     }
 
-    public RoleRefresh(Side side, int period, int first) {
+    private RoleRefresh(Side side, int period, int first) {
         if (period < 1 || first < 0) {
             throw new IllegalArgumentException("refresh period must be ≥ 1 and first frame ≥ 0");
         }
@@ -50,11 +50,6 @@ public final class RoleRefresh {
     /** True when {@code robotId} got no instruction in the {@code period} frames up to and including {@code n}. */
     public boolean isStale(int robotId, long n) {
         return lastInstructed[slot(robotId)] <= n - period;
-    }
-
-    /** Forgets a player's history (its permit was released; a newcomer must hear its role). */
-    public void forget(int robotId) {
-        lastInstructed[slot(robotId)] = Long.MIN_VALUE / 2;
     }
 
     private int slot(int robotId) {

@@ -35,16 +35,11 @@ public final class WorldModel {
     private long frameTag = -1;
     private long frames;
     private GameState state;
-    private boolean lockstep;
 
     public WorldModel(Side side) {
         this.side = side;
         this.firstOurId = ObjectIds.firstId(side);
         this.firstTheirId = ObjectIds.firstId(side.other());
-    }
-
-    public Side side() {
-        return side;
     }
 
     /** Takes in one frame. */
@@ -77,7 +72,6 @@ public final class WorldModel {
         if (frame.state() != null) {
             state = frame.state();
         }
-        lockstep = frame.lockstep();
         frames++;
     }
 
@@ -119,16 +113,11 @@ public final class WorldModel {
         return s;
     }
 
-    public boolean isOurs(int robotId) {
-        int s = robotId - firstOurId;
-        return s >= 0 && s < ObjectIds.TEAM_SIZE;
-    }
-
     public int ourId(int slot) {
         return firstOurId + slot;
     }
 
-    public int theirId(int slot) {
+    int theirId(int slot) {
         return firstTheirId + slot;
     }
 
@@ -174,18 +163,13 @@ public final class WorldModel {
     }
 
     /** Frames taken in so far. */
-    public long frames() {
+    long frames() {
         return frames;
     }
 
     /** Last game state a frame announced, or {@code null}. */
     public GameState state() {
         return state;
-    }
-
-    /** Whether the last frame came from the lockstep clock. */
-    public boolean lockstep() {
-        return lockstep;
     }
 
     /** Squared distance of our robot in {@code slot} to a point. */
@@ -233,7 +217,7 @@ public final class WorldModel {
     }
 
     /** Slot of the known opponent nearest the ball, or −1. */
-    public int theirNearestToBall() {
+    private int theirNearestToBall() {
         if (!ballKnown) {
             return -1;
         }

@@ -15,7 +15,7 @@ import org.smas.protocol.Side;
 class PassRatingTest {
 
     private static final IntPredicate ALL = id -> true;
-    private final PassPlanner rated = new PassPlanner(PassPolicy.RATED);
+    private final PassPlanner rated = new PassPlanner(new PassRating());
     private final PassRating rating = new PassRating();
 
     /** Ball at the centre, carrier 6 behind it on the pass line, 7 up ahead 0.67 away and open, the rest far off. */
@@ -53,7 +53,7 @@ class PassRatingTest {
         double a = Math.atan2(0.3, 0.6) + Math.toRadians(8);
         WorldModel w = openPass().placeOurs(6, -0.05 * Math.cos(a), -0.05 * Math.sin(a));
         assertThat(rated.plan(w, ALL)).isEqualTo(new PassPlanner.PassPlan(6, 7));
-        assertThat(new PassPlanner(PassPolicy.RATED, PassRules.DEFAULT_MARGIN_S, 6).plan(w, ALL)).isNull();
+        assertThat(new PassPlanner(new PassRating(PassRules.DEFAULT_MARGIN_S, 6)).plan(w, ALL)).isNull();
         double x = -0.05 * Math.cos(a), y = -0.05 * Math.sin(a);
         CoachConfig config = CoachConfig.builder().passLineUpDeg(6).build();
         assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, x, y).robot(7, 0.6, 0.3)
@@ -77,8 +77,8 @@ class PassRatingTest {
         WorldModel w = openPass().placeTheirs(12, 0.25, 0.25);
         double margin = rating.rate(w, w.ourSlot(6), w.ourSlot(7)).marginS();
         double lineUp = PassRules.DEFAULT_LINE_UP_DEG;
-        assertThat(new PassPlanner(PassPolicy.RATED, margin + 0.01, lineUp).plan(w, ALL)).isNull();
-        assertThat(new PassPlanner(PassPolicy.RATED, margin - 0.01, lineUp).plan(w, ALL))
+        assertThat(new PassPlanner(new PassRating(margin + 0.01, lineUp)).plan(w, ALL)).isNull();
+        assertThat(new PassPlanner(new PassRating(margin - 0.01, lineUp)).plan(w, ALL))
                 .isEqualTo(new PassPlanner.PassPlan(6, 7));
         CoachConfig config = CoachConfig.builder().passMarginS(margin - 0.01).build();
         assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, -0.045, -0.022)

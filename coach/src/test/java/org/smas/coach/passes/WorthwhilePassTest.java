@@ -13,8 +13,8 @@ import org.smas.protocol.Side;
 class WorthwhilePassTest {
 
     private static final IntPredicate ALL = id -> true;
-    private final PassPlanner design = new PassPlanner(PassPolicy.DESIGN);
-    private final PassPlanner smart = new PassPlanner(PassPolicy.SMART);
+    private final PassPlanner design = new PassPlanner(new DesignPass());
+    private final PassPlanner smart = new PassPlanner(new WorthwhilePass());
 
     /** Ball at the centre, carrier 6 just behind it, 7 up ahead 0.67 away and open, everyone else far off. */
     private static WorldModel openPass() {
@@ -87,5 +87,16 @@ class WorthwhilePassTest {
         assertThat(PassPolicy.parse("design")).isEqualTo(PassPolicy.DESIGN);
         assertThatThrownBy(() -> PassPolicy.parse("clever")).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("design, smart or rated");
+    }
+
+    @Test
+    void eachPolicyHasItsRater() {
+        assertThat(PassPolicy.DESIGN.rater(PassRules.DEFAULT)).isInstanceOf(DesignPass.class);
+        assertThat(PassPolicy.SMART.rater(PassRules.DEFAULT)).isInstanceOf(WorthwhilePass.class);
+        assertThat(PassPolicy.RATED.rater(PassRules.DEFAULT)).isInstanceOf(PassRating.class);
+        // only the design counts their keeper in its goal area in the triangles
+        assertThat(PassPolicy.DESIGN.rater(PassRules.DEFAULT).exemptsKeeper()).isFalse();
+        assertThat(PassPolicy.SMART.rater(PassRules.DEFAULT).exemptsKeeper()).isTrue();
+        assertThat(PassPolicy.RATED.rater(PassRules.DEFAULT).exemptsKeeper()).isTrue();
     }
 }

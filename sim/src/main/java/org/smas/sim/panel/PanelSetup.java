@@ -82,7 +82,7 @@ public record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpo
                 .side(coachedSide);
         if (isWildcard(bind)) {
             try {
-                b.advertiseHost(InetAddress.getLocalHost().getHostAddress());
+                b = b.advertiseHost(InetAddress.getLocalHost().getHostAddress());
             } catch (UnknownHostException e) {
                 // robots on this machine still reach the loopback endpoints
             }

@@ -95,8 +95,8 @@ class ControlPanelTest {
         await().atMost(Duration.ofSeconds(2)).until(() -> !onEdt(() -> f.coachButton().isEnabled()));
         await().atMost(Duration.ofSeconds(2)).until(() -> onEdt(f::hintText).contains("0 of 5 robots connected"));
         int coachPort = f.coachLauncher().coach().port();
-        assertThat(f.coachLauncher().coach().config().vision().port()).isEqualTo(sim.visionPort());
-        assertThat(f.coachLauncher().coach().config().sim().port()).isEqualTo(sim.actionPort());
+        assertThat(f.coachLauncher().coach().config().network().vision().port()).isEqualTo(sim.visionPort());
+        assertThat(f.coachLauncher().coach().config().network().sim().port()).isEqualTo(sim.actionPort());
         shot(f, "2-coach-running");
 
         // 3. five real RCS processes connect; the side panel lists them
