@@ -171,11 +171,11 @@ public final class CoachMain implements Callable<Integer> {
     /** The configuration the options describe; a bad combination is a usage error. */
     CoachConfig config() {
         try {
-            return new CoachConfig(new CoachConfig.Network(bind, port, vision, sim, advertiseHost), team, mode,
-                    new CoachConfig.Permits(teamSecret(), graceMs, idleMs),
-                    new PassRules(passPolicy, passMargin, passLineUp, passTimeoutFrames, passCooldownFrames),
-                    new CoachConfig.Roles(formation, swapRule, hysteresis, supporters),
-                    new CoachConfig.Faults(faults, faultsSeed));
+            return CoachConfig.builder().network(new CoachConfig.Network(bind, port, vision, sim, advertiseHost))
+                    .side(team).mode(mode).permits(new CoachConfig.Permits(teamSecret(), graceMs, idleMs))
+                    .passes(new PassRules(passPolicy, passMargin, passLineUp, passTimeoutFrames, passCooldownFrames))
+                    .roles(new CoachConfig.Roles(formation, swapRule, hysteresis, supporters))
+                    .faults(faults, faultsSeed).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
