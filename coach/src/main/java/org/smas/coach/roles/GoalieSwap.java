@@ -69,7 +69,7 @@ public final class GoalieSwap {
     private final Rule rule;
 
     /** @param marginRadii hysteresis margin in robot radii, ≥ 0 */
-    public GoalieSwap(double marginRadii) {
+    GoalieSwap(double marginRadii) {
         this(marginRadii, Rule.DESIGN);
     }
 
