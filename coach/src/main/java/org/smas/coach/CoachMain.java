@@ -3,16 +3,20 @@ package org.smas.coach;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
+import org.smas.coach.formation.Formation;
+import org.smas.coach.passes.PassPolicy;
+import org.smas.coach.passes.PassRules;
+import org.smas.coach.roles.GoalieSwap;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
 import org.smas.transport.fault.FaultSpec;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
+import picocli.CommandLine;
 
 /**
  * {@code smas coach}: runs the coaching system until interrupted, then prints its statistics.
@@ -167,12 +171,11 @@ public final class CoachMain implements Callable<Integer> {
     /** The configuration the options describe; a bad combination is a usage error. */
     CoachConfig config() {
         try {
-            return CoachConfig.builder().port(port).bindHost(bind).vision(vision).sim(sim)
-                    .advertiseHost(advertiseHost).side(team).mode(mode).hysteresisRadii(hysteresis)
-                    .graceMillis(graceMs).secret(teamSecret()).passTimeoutFrames(passTimeoutFrames)
-                    .passCooldownFrames(passCooldownFrames).faults(faults, faultsSeed).idleMillis(idleMs)
-                    .passPolicy(passPolicy).passMarginS(passMargin).passLineUpDeg(passLineUp).swapRule(swapRule)
-                    .supporters(supporters).formation(formation).build();
+            return CoachConfig.builder().network(new CoachConfig.Network(bind, port, vision, sim, advertiseHost))
+                    .side(team).mode(mode).permits(new CoachConfig.Permits(teamSecret(), graceMs, idleMs))
+                    .passes(new PassRules(passPolicy, passMargin, passLineUp, passTimeoutFrames, passCooldownFrames))
+                    .roles(new CoachConfig.Roles(formation, swapRule, hysteresis, supporters))
+                    .faults(faults, faultsSeed).build();
         } catch (IllegalArgumentException e) {
             throw new ParameterException(spec.commandLine(), e.getMessage());
         }
@@ -198,9 +201,10 @@ public final class CoachMain implements Callable<Integer> {
             System.out.flush();
             stopped.countDown();
         }, "coach-shutdown"));
-        System.out.println("coach listening on " + config.bindHost() + ":" + coach.port() + " for the "
+        CoachConfig.Network net = config.network();
+        System.out.println("coach listening on " + net.bindHost() + ":" + coach.port() + " for the "
                 + config.side().name().toLowerCase(Locale.ROOT) + " team, " + config.mode().name()
-                .toLowerCase(Locale.ROOT) + " mode; vision " + config.vision() + ", simulator " + config.sim());
+                .toLowerCase(Locale.ROOT) + " mode; vision " + net.vision() + ", simulator " + net.sim());
         System.out.flush();
         try {
             stopped.await();
