@@ -6,6 +6,7 @@ import java.util.concurrent.CountDownLatch;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
+import org.smas.report.ReportJson;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -124,6 +125,10 @@ public final class CoachMain implements Callable<Integer> {
             description = "seed of the injected faults (default ${DEFAULT-VALUE})")
     long faultsSeed = 1;
 
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "write the coach's report (counts and decision times) here as JSON when it stops")
+    java.nio.file.Path report;
+
     @Option(names = "--idle-ms", paramLabel = "MS",
             description = "close a connection silent this long: no permit request, no heartbeat (default "
                     + "${DEFAULT-VALUE}; 0 = never)")
@@ -193,7 +198,9 @@ public final class CoachMain implements Callable<Integer> {
         CountDownLatch stopped = new CountDownLatch(1);
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             coach.close();
-            System.out.println(coach.stats().summary());
+            CoachStats stats = coach.stats();
+            System.out.println(stats.summary());
+            writeReport(stats);
             System.out.println(coach.inputSummary());
             System.out.flush();
             stopped.countDown();
@@ -208,6 +215,17 @@ public final class CoachMain implements Callable<Integer> {
             Thread.currentThread().interrupt();
         }
         return 0;
+    }
+
+    private void writeReport(CoachStats stats) {
+        if (report == null) {
+            return;
+        }
+        try {
+            ReportJson.write(report, stats.report());
+        } catch (java.io.IOException e) {
+            System.err.println("smas coach: cannot write the report " + report + ": " + e.getMessage());
+        }
     }
 
     /** A converter that parses with a domain type's own {@code parse}: its message becomes picocli's. */

@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.Locale;
+import org.smas.report.CoachReport;
 
 /**
  * What the coach did so far.
@@ -23,6 +24,13 @@ public record CoachStats(int permitsHeld, long permitsGranted, long permitsDecli
                          long framesDropped, long goalieSwaps, long passesPlanned, long instructionsSent,
                          long instructionsDropped, double decisionMeanMicros, double decisionP50Micros,
                          double decisionP99Micros, double decisionMaxMicros) {
+
+    /** The report the match launcher reads (decision times rounded to 0.1 µs, as the console prints them). */
+    public CoachReport report() {
+        return new CoachReport(permitsGranted, permitsDeclined, permitsHeld, goalieSwaps, passesPlanned,
+                instructionsSent, instructionsDropped, frames, framesDropped, CoachReport.DecisionTimes.rounded(
+                        decisionMeanMicros, decisionP50Micros, decisionP99Micros, decisionMaxMicros));
+    }
 
     /** A few lines for the console. */
     public String summary() {

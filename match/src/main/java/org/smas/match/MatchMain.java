@@ -1,6 +1,5 @@
 package org.smas.match;
 
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.smas.match.cli.CoachOptions;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
@@ -16,6 +15,7 @@ import picocli.CommandLine.Option;
 
 import java.awt.GraphicsEnvironment;
 import java.io.IOException;
+import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -30,7 +30,8 @@ import java.util.stream.Stream;
         sortOptions = false,
         description = {"Plays one local match: starts the simulator (its control panel when a display is present, "
                 + "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops "
-                + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary.",
+                + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary. "
+                + "The summary's JSON goes to --summary FILE, or to standard output with --json.",
                 "In lockstep the match does not depend on timing: the waits for answers default to 20 s and the "
                 + "simulator's failsafe to 60 s, so only a hung process ends one early.",
                 "Under --faults in lockstep a tick whose frame, instruction or action was lost waits for the "
@@ -69,6 +70,10 @@ public final class MatchMain implements Callable<Integer> {
 
     @Option(names = "--summary", paramLabel = "FILE", description = "write the match summary JSON here")
     Path summary;
+
+    @Option(names = "--json", description = "print the match summary JSON on standard output (for scripts); "
+            + "everything else goes to standard error")
+    boolean json;
 
     @Option(names = "--base-port", paramLabel = "PORT", description = "coach port; vision and action ports are "
             + "PORT+1 and PORT+2. 0 picks free ports, so matches can run side by side (default ${DEFAULT-VALUE})")
@@ -181,8 +186,8 @@ public final class MatchMain implements Callable<Integer> {
             dropTemporaryLogs(logDir);
             return rc;
         }
-        MatchLauncher launcher = new MatchLauncher(Installation.locate(), System.out::println);
-        System.out.println("smas match: logs in " + logDir.toAbsolutePath());
+        MatchLauncher launcher = new MatchLauncher(Installation.locate(), console()::println);
+        console().println("smas match: logs in " + logDir.toAbsolutePath());
         MatchResult result;
         try {
             result = launcher.play(config);
@@ -196,10 +201,10 @@ public final class MatchMain implements Callable<Integer> {
         }
         for (MatchResult.ProcessRecord p : result.processes()) {
             if (p.killed()) {
-                System.out.println("smas match: " + p.name() + " did not stop when asked and was killed");
+                console().println("smas match: " + p.name() + " did not stop when asked and was killed");
             }
         }
-        printSummary(result.summary());
+        printSummary(result);
         dropTemporaryLogs(logDir);
         return 0;
     }
@@ -212,17 +217,25 @@ public final class MatchMain implements Callable<Integer> {
             System.err.println("smas match: FAILED: " + e.getMessage());
             return 1;
         }
-        printSummary(result.summary());
+        printSummary(result);
         return 0;
     }
 
-    private void printSummary(ObjectNode s) {
-        System.out.print(SummaryPrinter.human(s));
+    /** The human summary for a person; the JSON only in the --summary file, or on standard output with --json. */
+    private void printSummary(MatchResult result) {
+        PrintStream human = console();
+        human.print(SummaryPrinter.human(result.report()));
         if (summary != null) {
-            System.out.println("summary: " + summary.toAbsolutePath());
-        } else {
-            System.out.println(JsonFiles.pretty(s));
+            human.println("summary: " + summary.toAbsolutePath());
         }
+        if (json) {
+            System.out.println(JsonFiles.pretty(result.summary()));
+        }
+    }
+
+    /** Where lines for a person go: standard output, or standard error when it carries the JSON. */
+    private PrintStream console() {
+        return json ? System.err : System.out;
     }
 
     /** A value given on the command line; else, in lockstep, the one that keeps the match deterministic. */

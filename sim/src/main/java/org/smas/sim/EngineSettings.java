@@ -1,7 +1,7 @@
 package org.smas.sim;
 
 import java.nio.file.Path;
-import org.smas.sim.match.MatchSetup;
+import org.smas.sim.play.MatchSetup;
 
 /**
  * How an engine runs its match.

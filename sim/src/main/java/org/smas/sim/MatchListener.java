@@ -1,7 +1,7 @@
 package org.smas.sim;
 
 import org.smas.protocol.GameState;
-import org.smas.sim.match.Goal;
+import org.smas.sim.play.Goal;
 
 /**
  * Hears a running match. Called on the match thread: keep it short (hand work over to another thread, e.g.

@@ -7,8 +7,8 @@ import java.net.UnknownHostException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.smas.protocol.Endpoint;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 
 /**
  * Everything {@code smas sim} was told, checked: a bad value fails here, at start, with a message saying

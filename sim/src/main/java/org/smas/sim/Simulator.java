@@ -17,7 +17,9 @@ import org.smas.sim.net.FaultyVisionPublisher;
 import org.smas.sim.net.VisionPublisher;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
-import org.smas.sim.stats.MatchSummary;
+import org.smas.report.FaultReport;
+import org.smas.report.ReportJson;
+import org.smas.sim.stats.SimReports;
 import org.smas.sim.team.TeamRoster;
 import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
@@ -183,11 +185,7 @@ public final class Simulator implements AutoCloseable {
         }
         summaryWritten = true;
         try {
-            Map<String, Object> summary = MatchSummary.of(engine);
-            summary.put("input_rejected", rejectedInput());
-            summary.put("control", control());
-            summary.put("faults", faults());
-            MatchSummary.write(config.summary(), summary);
+            ReportJson.write(config.summary(), SimReports.of(engine).withProcessExtras(rejectedInput(), control(), faults()));
         } catch (IOException e) {
             LOG.error("cannot write the summary {}: {}", config.summary(), e.getMessage());
         }
@@ -227,24 +225,10 @@ public final class Simulator implements AutoCloseable {
     }
 
     /** What the fault layer did, when on. */
-    public Map<String, Object> faults() {
-        Map<String, Object> m = new LinkedHashMap<>();
-        m.put("spec", network.faults().toString());
-        m.put("seed", network.faultsSeed());
-        m.put("vision_frames", faultCounts(faultyPublisher == null ? FaultStats.ZERO : faultyPublisher.faultStats()));
-        m.put("actions", faultCounts(actionFaults == null ? FaultStats.ZERO : actionFaults.stats()));
-        return m;
-    }
-
-    private static Map<String, Object> faultCounts(FaultStats f) {
-        Map<String, Object> m = new LinkedHashMap<>();
-        m.put("offered", f.offered());
-        m.put("lost", f.lost());
-        m.put("duplicated", f.duplicated());
-        m.put("delayed", f.delayed());
-        m.put("reordered", f.reordered());
-        m.put("failed", f.failed());
-        return m;
+    public FaultReport faults() {
+        return new FaultReport(network.faults().toString(), network.faultsSeed(),
+                faultyPublisher == null ? FaultStats.ZERO : faultyPublisher.faultStats(),
+                actionFaults == null ? FaultStats.ZERO : actionFaults.stats(), null);
     }
 
     /** Ends the match, waits for the log to complete, writes the summary (once), closes the sockets. */

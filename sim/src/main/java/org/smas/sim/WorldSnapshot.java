@@ -2,7 +2,7 @@ package org.smas.sim;
 
 import java.util.List;
 import org.smas.protocol.GameState;
-import org.smas.sim.match.Goal;
+import org.smas.sim.play.Goal;
 import org.smas.sim.plan.CoachPlan;
 
 /**

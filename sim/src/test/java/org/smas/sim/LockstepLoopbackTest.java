@@ -24,7 +24,7 @@ import org.smas.protocol.RobotAction;
 import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.replay.ReplayReport;
 import org.smas.sim.replay.ReplayVerifier;

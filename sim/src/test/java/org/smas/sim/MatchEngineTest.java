@@ -11,9 +11,9 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.Test;
 import org.smas.protocol.GameState;
 import org.smas.protocol.VisionFrame;
-import org.smas.sim.match.Goal;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.Goal;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.net.FramePublisher;
 import org.smas.sim.testing.ChaserRoster;
 

@@ -13,7 +13,7 @@ import org.smas.protocol.GameState;
 import org.smas.protocol.RobotAction;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.UdpTransport;
 
 /** Real time: a remote robot that goes quiet is stopped by the failsafe and moves again when it resumes. */

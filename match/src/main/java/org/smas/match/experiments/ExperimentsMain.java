@@ -15,6 +15,7 @@ import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchLauncher;
+import org.smas.match.launch.MatchResult;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.SummaryPrinter;
 import picocli.CommandLine;
@@ -155,9 +156,10 @@ public final class ExperimentsMain implements Callable<Integer> {
         String what = c.west() + " " + c.clock() + " " + (c.remoteWest() ? c.mode() + " " : "") + "seed " + c.seed();
         System.out.println("experiments: " + what + " …");
         try {
-            ObjectNode s = launcher.play(c.withLogDir(dir)).summary();
+            MatchResult r = launcher.play(c.withLogDir(dir));
+            ObjectNode s = r.summary();
             JsonFiles.write(dir.resolve("summary.json"), s);
-            System.out.print(SummaryPrinter.human(s));
+            System.out.print(SummaryPrinter.human(r.report()));
             return java.util.Optional.of(s);
         } catch (MatchFailure e) {
             data.failures.add(what + ": " + e.getMessage());

@@ -1,6 +1,5 @@
 package org.smas.match.faults;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -18,6 +17,9 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchPorts;
 import org.smas.match.launch.Ports;
 import org.smas.match.launch.ProcessSupervisor;
+import org.smas.report.Latency;
+import org.smas.report.ReportJson;
+import org.smas.report.SimReport;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -134,7 +136,7 @@ public final class FaultSweepMain implements Callable<Integer> {
         try (ProcessSupervisor sup = new ProcessSupervisor(dir, null, Duration.ofSeconds(5))) {
             ChildProcess simProcess = sup.start("sim", commands.sim(summary), dir.resolve("sim.log"));
             await(() -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()), simProcess);
-            ChildProcess coachProcess = sup.start("coach", commands.coach(), dir.resolve("coach.log"));
+            ChildProcess coachProcess = sup.start("coach", commands.coach(dir.resolve("coach-report.json")), dir.resolve("coach.log"));
             await(() -> Ports.tcpListening(ports.coach()), coachProcess);
             for (int i = 1; i <= MatchConfig.ROBOTS; i++) {
                 sup.start("rcs-" + i, commands.rcs(i), dir.resolve("rcs-" + i + ".log"));
@@ -143,13 +145,10 @@ public final class FaultSweepMain implements Callable<Integer> {
                 throw new IllegalStateException("match " + spec + " seed " + seed + " did not end; logs in " + dir);
             }
         }
-        JsonNode s = new ObjectMapper().readTree(summary.toFile());
-        JsonNode resp = s.path("response_ms");
-        return new Run(spec, seed, s.path("score").path("west").asInt(), s.path("score").path("east").asInt(),
-                s.path("passes").path("started").asLong(), s.path("passes").path("completed").asLong(),
-                resp.path("p50").asDouble(), resp.path("p90").asDouble(), resp.path("p99").asDouble(),
-                s.path("faults").path("vision_frames").path("lost").asLong(),
-                s.path("faults").path("actions").path("lost").asLong());
+        SimReport s = ReportJson.read(summary, SimReport.class);
+        Latency resp = s.responseMs();
+        return new Run(spec, seed, s.score().west(), s.score().east(), s.passes().started(), s.passes().completed(),
+                resp.p50(), resp.p90(), resp.p99(), s.faults().visionFrames().lost(), s.faults().actions().lost());
     }
 
     private static void await(BooleanSupplier ready, ChildProcess p) throws InterruptedException, IOException {

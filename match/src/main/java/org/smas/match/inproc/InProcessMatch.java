@@ -1,7 +1,5 @@
 package org.smas.match.inproc;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
@@ -22,9 +20,11 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchPorts;
 import org.smas.match.launch.MatchResult;
-import org.smas.match.summary.CoachReport;
 import org.smas.match.summary.JsonFiles;
-import org.smas.match.summary.MatchSummary;
+import org.smas.match.summary.MatchReport;
+import org.smas.report.CoachReport;
+import org.smas.report.FaultReport;
+import org.smas.report.SimReport;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.rcs.DecisionStats;
@@ -35,9 +35,10 @@ import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
 import org.smas.sim.SimMain;
 import org.smas.sim.Simulator;
-import org.smas.sim.match.Roster;
+import org.smas.sim.play.Roster;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.stats.SimReports;
 import org.smas.sim.team.TeamRoster;
 import org.smas.protocol.ProtocolCodec;
 
@@ -57,7 +58,6 @@ import org.smas.protocol.ProtocolCodec;
  * <p>Thread-safe: every call builds its own parts, so matches can run side by side on a pool.
  */
 public final class InProcessMatch {
-    private static final ObjectMapper JSON = new ObjectMapper();
     /** A dummy endpoint: nothing is sent to it, the intake only counts by it. */
     private static final MatchPorts NO_PORTS = new MatchPorts(1, 2, 3);
 
@@ -171,30 +171,20 @@ public final class InProcessMatch {
 
         /** The summary ({@code smas match --summary} format), written where the configuration says. */
         public MatchResult result() throws IOException {
-            ObjectNode sim = JSON.valueToTree(org.smas.sim.stats.MatchSummary.of(engine));
-            sim.set("faults", faultsSummary());
-            ObjectNode coach = team == null ? null : CoachReport.of(team.stats());
-            ObjectNode summary = MatchSummary.merge(config, sim, coach, wall);
-            summary.put("engine", "inproc");
+            SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
+            CoachReport coach = team == null ? null : team.stats().report();
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing
-            summary.put("match_cpu_s", Math.round(cpuSeconds * 1000) / 1000.0);
-            summary.put("speed_x_cpu", cpuSeconds > 0
-                    ? Math.round(engine.match().tick() * MatchSummary.TICK_SECONDS / cpuSeconds * 10) / 10.0 : 0);
+            MatchReport report = MatchReport.of(config, sim, coach, wall).playedInProcess(cpuSeconds);
             if (config.summary() != null) {
-                JsonFiles.write(config.summary(), summary);
+                JsonFiles.write(config.summary(), report.toJson());
             }
-            return new MatchResult(summary, List.of(), config.logDir(), wall);
+            return new MatchResult(report, List.of(), config.logDir(), wall);
         }
 
         /** As the simulator's summary has it, with the coach's instructions, which the processes only log. */
-        private ObjectNode faultsSummary() {
-            ObjectNode f = JSON.createObjectNode();
-            f.put("spec", faults.spec().toString());
-            f.put("seed", faults.seed());
-            f.set("vision_frames", JSON.valueToTree(faults.frames()));
-            f.set("actions", JSON.valueToTree(faults.actions()));
-            f.set("instructions", JSON.valueToTree(faults.instructions()));
-            return f;
+        private FaultReport faultsSummary() {
+            return new FaultReport(faults.spec().toString(), faults.seed(), faults.frames(), faults.actions(),
+                    faults.instructions());
         }
     }
 

@@ -74,10 +74,11 @@ public final class MatchCommands {
         return cmd;
     }
 
-    /** The coach prints its statistics when it stops; they are read from its log ({@code CoachReport}). */
-    public List<String> coach() {
+    /** The coach writes its report to {@code report} when it stops. */
+    public List<String> coach(Path report) {
         List<String> cmd = javaJar("coach", List.of());
         cmd.addAll(coachArgs());
+        add(cmd, "--report", report.toString());
         return cmd;
     }
 

@@ -1,16 +1,19 @@
 package org.smas.match.launch;
 
-import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.smas.match.summary.CoachReport;
 import org.smas.match.summary.JsonFiles;
-import org.smas.match.summary.MatchSummary;
+import org.smas.match.summary.MatchReport;
+import org.smas.report.CoachReport;
+import org.smas.report.ReportJson;
+import org.smas.report.SimReport;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
@@ -18,8 +21,8 @@ import java.util.function.Consumer;
 /**
  * Plays one local match: the simulator, then the coach once the simulator's ports are bound, then five
  * RCS processes once the coach listens. The headless simulator starts the game when all five robots have
- * subscribed and exits at the end; the RCSs exit by themselves; the coach is then asked to stop and prints
- * its statistics. Any process that ends before its time stops the whole match.
+ * subscribed and exits at the end; the RCSs exit by themselves; the coach is then asked to stop and writes
+ * its report. Any process that ends before its time stops the whole match.
  */
 public final class MatchLauncher {
     private static final Duration READY_TIMEOUT = Duration.ofSeconds(45);
@@ -42,7 +45,9 @@ public final class MatchLauncher {
         MatchPorts ports = MatchPorts.from(config.basePort());
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path simSummary = logDir.resolve("sim-summary.json");
+        Path coachFile = logDir.resolve("coach-report.json");
         Files.deleteIfExists(simSummary);
+        Files.deleteIfExists(coachFile);
         Files.deleteIfExists(logDir.resolve("commands.txt"));
 
         long t0 = System.nanoTime();
@@ -53,7 +58,7 @@ public final class MatchLauncher {
             ChildProcess coach = null;
             if (config.remoteWest()) {
                 awaitReady(sup, "sim", () -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()));
-                coach = sup.start("coach", commands.coach(), logDir.resolve("coach.log"));
+                coach = sup.start("coach", commands.coach(coachFile), logDir.resolve("coach.log"));
                 awaitReady(sup, "coach", () -> Ports.tcpListening(ports.coach()));
                 for (int i = 1; i <= MatchConfig.ROBOTS; i++) {
                     rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
@@ -70,30 +75,32 @@ public final class MatchLauncher {
                 records.add(new MatchResult.ProcessRecord(c.name(), c.log(), c.isAlive() ? -1 : c.exitCode(),
                         c.forced()));
             }
-            ObjectNode simJson = readJson("sim", simSummary);
-            ObjectNode coachJson = coach == null ? null : CoachReport.fromLog(coach.log()).orElse(null);
-            ObjectNode summary = MatchSummary.merge(config, simJson, coachJson, wall);
-            ObjectNode exits = summary.putObject("exit_codes");
+            SimReport simReport = read("sim", simSummary, SimReport.class);
+            // a coach that was killed, or crashed, wrote no report
+            CoachReport coachReport = coach == null || !Files.isRegularFile(coachFile) ? null
+                    : read("coach", coachFile, CoachReport.class);
+            Map<String, Integer> exits = new LinkedHashMap<>();
             for (MatchResult.ProcessRecord p : records) {
                 exits.put(p.name(), p.exitCode());
             }
+            MatchReport report = MatchReport.of(config, simReport, coachReport, wall).withExitCodes(exits);
             if (config.summary() != null) {
-                JsonFiles.write(config.summary(), summary);
+                JsonFiles.write(config.summary(), report.toJson());
             }
             if (!config.headless() && sim.isAlive()) {
                 // the panel shows the match summary until its window is closed
                 console.accept("smas match: the match is over; close the control panel to finish");
                 sim.awaitExit(Duration.ofDays(1));
             }
-            return new MatchResult(summary, records, logDir, wall);
+            return new MatchResult(report, records, logDir, wall);
         }
     }
 
-    private static ObjectNode readJson(String process, Path file) throws MatchFailure {
+    private static <T> T read(String process, Path file, Class<T> type) throws MatchFailure {
         try {
-            return JsonFiles.readObject(file);
+            return ReportJson.read(file, type);
         } catch (IOException e) {
-            throw new MatchFailure(process, process + " left no readable summary " + file + ": " + e.getMessage());
+            throw new MatchFailure(process, process + " left no readable report " + file + ": " + e.getMessage());
         }
     }
 

@@ -1,6 +1,5 @@
 package org.smas.match.passtest;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
@@ -14,7 +13,9 @@ import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchResult;
-import org.smas.match.summary.MatchSummary;
+import org.smas.report.PassRecord;
+import org.smas.report.SimReport;
+import org.smas.report.SituationResult;
 import org.smas.sim.series.SituationFile;
 
 /**
@@ -52,20 +53,21 @@ public final class PassTest {
         // the words the processes would get, checked before anything starts (both engines run the same)
         InProcessMatch.check(config);
         MatchResult r = engine.runner().play(config);
-        JsonNode played = r.summary().path("sim").path("situations");
+        SimReport sim = r.report().sim();
+        List<SituationResult> played = sim.situations() == null ? List.of() : sim.situations();
         if (played.size() != scenarios.size()) {
             throw new MatchFailure("sim", "the simulator played " + played.size() + " of " + scenarios.size()
                     + " scenarios");
         }
         List<ObjectNode> records = new ArrayList<>();
         for (int i = 0; i < scenarios.size(); i++) {
-            records.add(record(scenarios.get(i), played.get(i)));
+            records.add(record(scenarios.get(i), played.get(i), sim.tickMs() / 1000.0));
         }
-        return new Run(records, r.summary().path("passes").path("planned").asLong(), r.wallSeconds());
+        return new Run(records, r.report().passes().planned(), r.wallSeconds());
     }
 
     /** The scenario and how it went: the first pass the tracker closed, else why the situation ended. */
-    static ObjectNode record(PassScenario sc, JsonNode played) {
+    static ObjectNode record(PassScenario sc, SituationResult played, double tickSeconds) {
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("scenario", sc.number());
         n.put("ball_x", round(sc.ballX()));
@@ -74,20 +76,18 @@ public final class PassTest {
         n.put("bearing_deg", round(Math.toDegrees(sc.bearing())));
         n.put("opponents", sc.opponents().size());
         n.put("lane_distance", round(sc.laneDistance()));
-        n.put("ticks", played.path("ticks").asLong());
-        JsonNode pass = played.path("passes").path(0);
-        boolean kicked = !pass.isMissingNode();
+        n.put("ticks", played.ticks());
+        boolean kicked = !played.passes().isEmpty();
         n.put("kicked", kicked);
         if (kicked) {
-            n.put("outcome", pass.path("outcome").asText());
-            int by = pass.path("touched_by").asInt();
-            n.put("touched_by", by);
-            n.put("kick_s", round(pass.path("kick_tick").asLong() * MatchSummary.TICK_SECONDS));
-            long travelTicks = pass.path("end_tick").asLong() - pass.path("kick_tick").asLong();
-            n.put("travel_s", round(travelTicks * MatchSummary.TICK_SECONDS));
+            PassRecord pass = played.passes().get(0);
+            n.put("outcome", pass.outcome());
+            n.put("touched_by", pass.touchedBy());
+            n.put("kick_s", round(pass.kickTick() * tickSeconds));
+            n.put("travel_s", round((pass.endTick() - pass.kickTick()) * tickSeconds));
         } else {
             // no pass: the carrier's kick window passed, or (should it ever happen) the scenario's time limit
-            n.put("outcome", played.path("end").asText().equals("time_limit") ? "time_limit" : "not_kicked");
+            n.put("outcome", played.end().equals("time_limit") ? "time_limit" : "not_kicked");
         }
         return n;
     }

@@ -26,8 +26,8 @@ import org.smas.match.tournament.TournamentMain;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.sim.MatchEngine;
-import org.smas.sim.match.RobotCommand;
-import org.smas.sim.match.Roster;
+import org.smas.sim.play.RobotCommand;
+import org.smas.sim.play.Roster;
 import picocli.CommandLine;
 
 /** Injected loss and duplication on the in-process engine: the same streams, seeds and meaning as the processes. */

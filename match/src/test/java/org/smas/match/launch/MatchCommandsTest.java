@@ -27,14 +27,14 @@ class MatchCommandsTest {
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
 
         String sim = String.join(" ", c.sim(Path.of("/s.json")));
-        String coach = String.join(" ", c.coach());
+        String coach = String.join(" ", c.coach(Path.of("/c.json")));
         String rcs = String.join(" ", c.rcs(3));
 
         assertThat(sim).startsWith("/jdk/bin/java -Dsmas.root=" + root + " -jar " + root + "/sim/target/smas-sim.jar")
                 .contains("--headless", "--seed 42", "--minutes 0.5", "--clock lockstep", "--west remote",
                         "--east dmod", "--vision-port 5001", "--action-port 5002", "--summary /s.json");
         assertThat(coach).contains("--port 5000", "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002",
-                "--team west", "--mode synchronized");
+                "--team west", "--mode synchronized", "--report /c.json");
         assertThat(rcs).contains("--coach 127.0.0.1:5000", "--name rcs-3");
     }
 
@@ -45,7 +45,7 @@ class MatchCommandsTest {
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
 
         // frames out and actions in at the simulator, instructions out at the coach
-        for (List<String> cmd : List.of(c.sim(Path.of("/s.json")), c.coach())) {
+        for (List<String> cmd : List.of(c.sim(Path.of("/s.json")), c.coach(Path.of("/c.json")))) {
             assertThat(cmd).containsSequence("--faults", "loss=0.2,delay=5ms", "--faults-seed", "7");
         }
         // the simulator already loses actions on receipt: the robots must not lose them a second time

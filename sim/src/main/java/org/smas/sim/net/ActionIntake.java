@@ -14,7 +14,7 @@ import org.smas.protocol.CodedAction;
 import org.smas.protocol.Message;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.RobotAction;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.RobotCommand;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.transport.MessageHandler;
 

@@ -34,7 +34,8 @@ import org.smas.protocol.GameState;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.stats.MatchSummary;
+import org.smas.report.ReportJson;
+import org.smas.sim.stats.SimReports;
 
 /**
  * The control panel window: the field, the commands, the team slots with their traffic, the fuzzy systems and,
@@ -329,7 +330,7 @@ final class PanelFrame extends JFrame {
     }
 
     private void showSummary() {
-        summaryText = SummaryText.of(MatchSummary.of(engine), setup.log());
+        summaryText = SummaryText.of(ReportJson.asMap(SimReports.of(engine)), setup.log());
         summaryDialog = SummaryText.dialog(this, summaryText);
         summaryDialog.setVisible(true);
         refreshControls();

@@ -11,7 +11,7 @@ import org.smas.protocol.Side;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.TransportStats;
 
 /**

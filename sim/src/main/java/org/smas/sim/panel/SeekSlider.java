@@ -12,7 +12,7 @@ import java.util.function.LongFunction;
 import javax.swing.JSlider;
 import javax.swing.plaf.basic.BasicSliderUI;
 import org.smas.protocol.Side;
-import org.smas.sim.match.Goal;
+import org.smas.sim.play.Goal;
 
 /**
  * The replay's seek slider over the whole match, one value per tick, with every goal marked in the scoring

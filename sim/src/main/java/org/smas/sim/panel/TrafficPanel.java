@@ -8,6 +8,7 @@ import javax.swing.BorderFactory;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import org.smas.coach.CoachStats;
+import org.smas.report.Latency;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.WorldSnapshot;
 import org.smas.sim.net.ActionIntake;
@@ -57,16 +58,12 @@ final class TrafficPanel extends JPanel {
             values.get(MALFORMED).setToolTipText("malformed " + actions.malformed() + ", oversized " + actions.oversized()
                     + ", non-ASCII " + actions.nonAscii() + ", unknown channel " + actions.unknownChannel());
         }
-        Map<String, Object> rt = engine.latency().responseMs();
-        set(RESPONSE, String.format(Locale.ROOT, "%.1f / %.1f ms", num(rt.get("p50")), num(rt.get("p99"))));
+        Latency rt = engine.latency().responseMs();
+        set(RESPONSE, String.format(Locale.ROOT, "%.1f / %.1f ms", rt.p50(), rt.p99()));
         set(COACH_FRAMES, coach == null ? "—" : Long.toString(coach.framesDropped()));
         set(COACH_DROPPED, coach == null ? "—" : Long.toString(coach.instructionsDropped()));
         set(COACH_DECLINED, coach == null ? "—" : Long.toString(coach.permitsDeclined()));
         set(COACH_DECISIONS, coach == null ? "—" : coach.goalieSwaps() + " / " + coach.passesPlanned());
-    }
-
-    private static double num(Object o) {
-        return o instanceof Number n ? n.doubleValue() : 0;
     }
 
     private void set(String key, String text) {

@@ -5,8 +5,8 @@ import java.io.Writer;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 
 /**
  * The header of a match log: {@code # smas-log 1} then {@code # key=value} lines. Holds what a replay needs

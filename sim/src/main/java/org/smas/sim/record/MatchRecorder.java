@@ -18,8 +18,8 @@ import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.RobotAction;
 import org.smas.protocol.VisionFrame;
-import org.smas.sim.match.Match;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.Match;
+import org.smas.sim.play.RobotCommand;
 import org.smas.sim.world.World;
 
 /**

@@ -42,7 +42,7 @@ public final class ReplayPlayer {
 
     /** A player over a whole recorded match. */
     public static ReplayPlayer of(RecordedMatch match) {
-        List<org.smas.sim.match.Goal> goals = match.goals();
+        List<org.smas.sim.play.Goal> goals = match.goals();
         long[] ticks = new long[goals.size()];
         for (int i = 0; i < ticks.length; i++) {
             ticks[i] = goals.get(i).tick();

@@ -1,13 +1,12 @@
 package org.smas.sim.series;
 
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
-import org.smas.sim.match.Match;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.Roster;
+import org.smas.sim.play.Match;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.Roster;
+import org.smas.report.SituationResult;
 import org.smas.sim.stats.PassTracker;
 
 /**
@@ -22,7 +21,7 @@ public final class SituationSeries {
     private static final Pilot FROZEN = frame -> null;
 
     private final List<Situation> situations;
-    private final List<Map<String, Object>> results = new ArrayList<>();
+    private final List<SituationResult> results = new ArrayList<>();
     private int current = -1;
 
     public SituationSeries(List<Situation> situations) {
@@ -69,19 +68,11 @@ public final class SituationSeries {
     /** Notes how the current situation went. */
     public void record(Match m, PassTracker passes, SituationEnd end) {
         Situation s = situations.get(current);
-        Map<String, Object> r = new LinkedHashMap<>();
-        r.put("number", s.number());
-        r.put("seed", s.seed());
-        r.put("ticks", m.tick());
-        r.put("end", end.label());
-        List<Map<String, Object>> list = new ArrayList<>();
-        passes.passes().forEach(p -> list.add(p.toMap()));
-        r.put("passes", list);
-        results.add(r);
+        results.add(new SituationResult(s.number(), s.seed(), m.tick(), end.label(), passes.records()));
     }
 
     /** One entry per situation played, in order: number, seed, ticks, end and the passes the tracker closed. */
-    public List<Map<String, Object>> results() {
+    public List<SituationResult> results() {
         return List.copyOf(results);
     }
 }

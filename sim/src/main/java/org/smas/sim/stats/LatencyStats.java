@@ -3,9 +3,8 @@ package org.smas.sim.stats;
 import java.util.ArrayList;
 import java.util.List;
 
-import java.util.LinkedHashMap;
-import java.util.Map;
 import org.HdrHistogram.Histogram;
+import org.smas.report.Latency;
 
 /**
  * The message cycle as the simulator sees it, per action: response time (frame sent → action received), the
@@ -34,15 +33,15 @@ public final class LatencyStats {
         return Math.max(0, Math.min(MAX_MICROS, v));
     }
 
-    public synchronized Map<String, Object> responseMs() {
+    public synchronized Latency responseMs() {
         return summary(response);
     }
 
-    public synchronized Map<String, Object> decisionMs() {
+    public synchronized Latency decisionMs() {
         return summary(decision);
     }
 
-    public synchronized Map<String, Object> networkMs() {
+    public synchronized Latency networkMs() {
         return summary(network);
     }
 
@@ -50,20 +49,8 @@ public final class LatencyStats {
         return response.getTotalCount();
     }
 
-    /** Mean response time in ms (0 with no data). */
-    public synchronized double meanResponseMs() {
-        return response.getTotalCount() == 0 ? 0 : response.getMean() / 1000.0;
-    }
-
-    private static Map<String, Object> summary(Histogram h) {
-        Map<String, Object> m = new LinkedHashMap<>();
+    private static Latency summary(Histogram h) {
         long n = h.getTotalCount();
-        m.put("p50", n == 0 ? 0.0 : h.getValueAtPercentile(50) / 1000.0);
-        m.put("p90", n == 0 ? 0.0 : h.getValueAtPercentile(90) / 1000.0);
-        m.put("p99", n == 0 ? 0.0 : h.getValueAtPercentile(99) / 1000.0);
-        m.put("max", n == 0 ? 0.0 : h.getMaxValue() / 1000.0);
-        m.put("mean", n == 0 ? 0.0 : h.getMean() / 1000.0);
-        m.put("count", n);
         // the whole distribution, HdrHistogram style: the value at each percentile, for a log-axis plot
         List<List<Double>> dist = new ArrayList<>();
         if (n > 0) {
@@ -71,8 +58,9 @@ public final class LatencyStats {
                 dist.add(List.of(p, h.getValueAtPercentile(p) / 1000.0));
             }
         }
-        m.put("distribution", dist);
-        return m;
+        return new Latency(n == 0 ? 0.0 : h.getValueAtPercentile(50) / 1000.0,
+                n == 0 ? 0.0 : h.getValueAtPercentile(90) / 1000.0, n == 0 ? 0.0 : h.getValueAtPercentile(99) / 1000.0,
+                n == 0 ? 0.0 : h.getMaxValue() / 1000.0, n == 0 ? 0.0 : h.getMean() / 1000.0, n, dist);
     }
 
     /** Percentiles of the reported distribution: each step halves what is left above it. */

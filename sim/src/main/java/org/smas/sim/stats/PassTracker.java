@@ -1,8 +1,8 @@
 package org.smas.sim.stats;
 
-import java.util.LinkedHashMap;
-import java.util.Map;
 import org.smas.protocol.ObjectIds;
+import org.smas.report.PassCounts;
+import org.smas.report.PassRecord;
 
 /**
  * Ground-truth pass accounting from the simulator's own view of touches and kicks. A pass starts when told
@@ -25,17 +25,10 @@ public final class PassTracker {
      */
     public record Pass(long plannedTick, long kickTick, long endTick, int passer, int receiver, double length,
                        Outcome outcome, int touchedBy) {
-        public Map<String, Object> toMap() {
-            Map<String, Object> m = new LinkedHashMap<>();
-            m.put("planned_tick", plannedTick < 0 ? null : plannedTick);
-            m.put("kick_tick", kickTick);
-            m.put("end_tick", endTick);
-            m.put("passer", passer);
-            m.put("receiver", receiver);
-            m.put("length", Double.isNaN(length) ? null : Math.round(length * 1000) / 1000.0);
-            m.put("outcome", outcome.name().toLowerCase(java.util.Locale.ROOT));
-            m.put("touched_by", touchedBy);
-            return m;
+        public PassRecord toRecord() {
+            return new PassRecord(plannedTick < 0 ? null : plannedTick, kickTick, endTick, passer, receiver,
+                    Double.isNaN(length) ? null : Math.round(length * 1000) / 1000.0,
+                    outcome.name().toLowerCase(java.util.Locale.ROOT), touchedBy);
         }
     }
 
@@ -157,14 +150,12 @@ public final class PassTracker {
         return completed;
     }
 
-    public Map<String, Object> summary() {
-        Map<String, Object> m = new LinkedHashMap<>();
-        m.put("started", started);
-        m.put("completed", completed);
-        m.put("completed_by_other_teammate", completedByTeammate);
-        m.put("intercepted", intercepted);
-        m.put("out_of_play", outOfPlay);
-        m.put("expired", expired);
-        return m;
+    public PassCounts counts() {
+        return new PassCounts(started, completed, completedByTeammate, intercepted, outOfPlay, expired);
+    }
+
+    /** Every pass that has ended, as reported. */
+    public java.util.List<PassRecord> records() {
+        return passes.stream().map(Pass::toRecord).toList();
     }
 }

@@ -5,8 +5,8 @@ import org.slf4j.LoggerFactory;
 import org.smas.protocol.VisionFrame;
 import org.smas.rcs.behaviour.Command;
 import org.smas.rcs.behaviour.PlayerBrain;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RobotCommand;
 
 /**
  * A built-in robot: the RCS behaviour code running in-process on the simulator's frame. A brain that fails on

@@ -5,11 +5,11 @@ import org.smas.protocol.ObjectIds;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.rcs.behaviour.PlayerBrain;
 import org.smas.rcs.behaviour.TeamStyle;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RelayedPilot;
-import org.smas.sim.match.Roster;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RelayedPilot;
+import org.smas.sim.play.Roster;
+import org.smas.sim.play.TeamKind;
 
 /**
  * Who pilots each robot of a match: the RCS behaviours in-process for built-in sides (SMAS style uncoached for

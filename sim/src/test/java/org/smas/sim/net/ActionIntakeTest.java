@@ -10,7 +10,7 @@ import org.smas.protocol.ActionOp;
 import org.smas.protocol.CodedAction;
 import org.smas.protocol.Heartbeat;
 import org.smas.protocol.RobotAction;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.RobotCommand;
 import org.smas.sim.stats.LatencyStats;
 
 class ActionIntakeTest {
@@ -135,8 +135,8 @@ class ActionIntakeTest {
         clock.addAndGet(12_000_000L);
         intake.onMessage(new RobotAction(42, 6, 0.1, 0.5, ActionOp.MOVE, 9_000), FROM);
         assertThat(latency.count()).isEqualTo(1);
-        assertThat((double) latency.responseMs().get("max")).isBetween(11.9, 12.1);
-        assertThat((double) latency.decisionMs().get("max")).isBetween(8.9, 9.1);
-        assertThat((double) latency.networkMs().get("max")).isBetween(2.9, 3.1);
+        assertThat(latency.responseMs().max()).isBetween(11.9, 12.1);
+        assertThat(latency.decisionMs().max()).isBetween(8.9, 9.1);
+        assertThat(latency.networkMs().max()).isBetween(2.9, 3.1);
     }
 }

@@ -23,9 +23,10 @@ import org.smas.sim.MatchEngine;
 import org.smas.sim.NetworkSettings;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.UdpTransport;
 import org.smas.transport.fault.FaultSpec;
+import org.smas.transport.fault.FaultStats;
 
 /** A real simulator on loopback: strangers' actions and garbage are refused and counted; play goes on. */
 class GuardedActionPortTest {
@@ -109,16 +110,14 @@ class GuardedActionPortTest {
             MatchEngine engine = sim.engine();
             engine.launch();
             await().atMost(Duration.ofSeconds(15)).until(() -> engine.intake().appliedBy(6) > 40);
-            @SuppressWarnings("unchecked")
-            Map<String, Object> visionFaults = (Map<String, Object>) sim.faults().get("vision_frames");
-            @SuppressWarnings("unchecked")
-            Map<String, Object> actionFaults = (Map<String, Object>) sim.faults().get("actions");
-            long offered = (Long) visionFaults.get("offered");
-            long lost = (Long) visionFaults.get("lost");
+            FaultStats visionFaults = sim.faults().visionFrames();
+            FaultStats actionFaults = sim.faults().actions();
+            long offered = visionFaults.offered();
+            long lost = visionFaults.lost();
             assertThat(lost).isBetween(offered / 4, offered * 3 / 4);
-            assertThat((Long) actionFaults.get("lost")).isPositive();
+            assertThat(actionFaults.lost()).isPositive();
             assertThat(frames.get()).isLessThan(offered - lost / 2);
-            assertThat(engine.intake().appliedBy(6)).isLessThan((Long) actionFaults.get("offered"));
+            assertThat(engine.intake().appliedBy(6)).isLessThan(actionFaults.offered());
         }
     }
 }

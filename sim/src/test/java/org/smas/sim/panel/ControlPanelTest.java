@@ -32,7 +32,7 @@ import org.smas.sim.ClockMode;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 
 /**
  * The control panel used as a person uses it (SPEC §1 set-up order), with real processes: open the panel, press

@@ -24,7 +24,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.smas.protocol.Side;
-import org.smas.sim.match.Goal;
+import org.smas.sim.play.Goal;
 import org.smas.sim.replay.RecordedMatch;
 import org.smas.sim.replay.ReplaySpeed;
 import org.smas.sim.testing.LogFixtures;

@@ -17,7 +17,7 @@ import org.smas.protocol.GameState;
 import org.smas.protocol.Side;
 import org.smas.sim.RobotView;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.match.Goal;
+import org.smas.sim.play.Goal;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.testing.LogFixtures;
 

@@ -4,7 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
+import org.smas.report.SituationResult;
 import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.smas.protocol.GameState;
@@ -12,8 +12,8 @@ import org.smas.sim.EngineSettings;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.MatchListener;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.team.TeamRoster;
 
 class SituationSeriesTest {
@@ -44,12 +44,12 @@ class SituationSeriesTest {
         });
         engine.run();
 
-        List<Map<String, Object>> results = series.results();
-        assertThat(results).extracting(r -> r.get("number")).containsExactly(1, 2);
-        assertThat(results).extracting(r -> r.get("seed")).containsExactly(101L, 102L);
+        List<SituationResult> results = series.results();
+        assertThat(results).extracting(SituationResult::number).containsExactly(1, 2);
+        assertThat(results).extracting(SituationResult::seed).containsExactly(101L, 102L);
         // 0.5 s and 1 s at 25 ms a tick, no pass (nobody is told to pass)
-        assertThat(results).extracting(r -> r.get("ticks")).containsExactly(20L, 40L);
-        assertThat(results).extracting(r -> r.get("end")).containsOnly("not_kicked");
+        assertThat(results).extracting(SituationResult::ticks).containsExactly(20L, 40L);
+        assertThat(results).extracting(SituationResult::end).containsOnly("not_kicked");
         // the second situation is shown in its waiting frames as arranged: ball at rest where it was put
         assertThat(setUps).isNotEmpty().allSatisfy(s -> {
             assertThat(s.ballX()).isEqualTo(0.4);

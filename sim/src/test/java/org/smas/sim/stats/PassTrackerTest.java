@@ -1,5 +1,7 @@
 package org.smas.sim.stats;
 
+import org.smas.report.PassCounts;
+import org.smas.report.PassRecord;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.api.Test;
@@ -25,9 +27,7 @@ class PassTrackerTest {
         t.passStarted(6, 8, 100);
         t.onStep(101, 6, 6, false);
         t.onStep(202, 0, 0, false);
-        assertThat(t.summary()).containsEntry("started", 5L).containsEntry("completed", 1L)
-                .containsEntry("completed_by_other_teammate", 1L).containsEntry("intercepted", 1L)
-                .containsEntry("out_of_play", 1L).containsEntry("expired", 1L);
+        assertThat(t.counts()).isEqualTo(new PassCounts(5, 1, 1, 1, 1, 1));
     }
 
     @Test
@@ -40,7 +40,8 @@ class PassTrackerTest {
         t.onStep(300, 8, 8, false);
         t.onStep(320, 6, 0, false);
         assertThat(t.passes()).extracting(PassTracker.Pass::plannedTick).containsExactly(112L, -1L);
-        assertThat(t.passes().get(0).toMap()).containsEntry("planned_tick", 112L).containsEntry("kick_tick", 130L);
-        assertThat(t.passes().get(1).toMap()).containsEntry("planned_tick", null);
+        assertThat(t.records().get(0)).extracting(PassRecord::plannedTick, PassRecord::kickTick)
+                .containsExactly(112L, 130L);
+        assertThat(t.records().get(1).plannedTick()).isNull();
     }
 }

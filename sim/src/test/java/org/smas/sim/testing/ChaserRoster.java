@@ -4,12 +4,12 @@ import java.nio.file.Path;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RelayedPilot;
-import org.smas.sim.match.RobotCommand;
-import org.smas.sim.match.Roster;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RelayedPilot;
+import org.smas.sim.play.RobotCommand;
+import org.smas.sim.play.Roster;
+import org.smas.sim.play.TeamKind;
 
 /**
  * A roster of simple deterministic pilots for tests that need matches without the RCS brains: every built-in

@@ -80,7 +80,7 @@ final class LiveMatch implements AutoCloseable {
     }
 
     ChildProcess startCoach(String name) throws IOException {
-        List<String> cmd = new ArrayList<>(commands.coach());
+        List<String> cmd = new ArrayList<>(commands.coach(dir.resolve(name + "-report.json")));
         cmd.addAll(coachExtra);
         ChildProcess c = supervisor.start(name, cmd, dir.resolve(name + ".log"));
         await().atMost(WAIT).until(() -> Ports.tcpListening(ports.coach()) || !c.isAlive());

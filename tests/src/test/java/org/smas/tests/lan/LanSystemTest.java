@@ -151,7 +151,7 @@ class LanSystemTest {
         }
 
         ChildProcess coach(String simEndpoint) throws IOException {
-            List<String> cmd = with(with(commands.coach(), "--bind", "0.0.0.0"), "--advertise-host", a());
+            List<String> cmd = with(with(commands.coach(dir.resolve("coach-report.json")), "--bind", "0.0.0.0"), "--advertise-host", a());
             cmd = with(cmd, "--sim", simEndpoint);
             cmd.addAll(secretArgs);
             ChildProcess p = start("a", "coach", cmd);

@@ -1,4 +1,4 @@
-package org.smas.sim.match;
+package org.smas.sim.play;
 
 import org.smas.protocol.VisionFrame;
 

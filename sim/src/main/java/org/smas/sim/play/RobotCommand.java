@@ -1,4 +1,4 @@
-package org.smas.sim.match;
+package org.smas.sim.play;
 
 /**
  * What a robot is told to do for one tick: desired heading (radians, field coordinates), speed fraction 0..1

@@ -1,0 +1,4 @@
+package org.smas.report;
+
+public record Score(int west, int east) {
+}
