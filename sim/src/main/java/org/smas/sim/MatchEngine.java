@@ -4,7 +4,6 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Set;
-import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
@@ -29,7 +28,6 @@ import org.smas.sim.net.InstructionIntake;
 import org.smas.sim.plan.CoachPlan;
 import org.smas.sim.plan.PlanTracker;
 import org.smas.sim.record.MatchRecorder;
-import org.smas.sim.series.SituationEnd;
 import org.smas.sim.series.SituationSeries;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.sim.stats.PassTracker;
@@ -47,8 +45,6 @@ import org.smas.sim.world.World;
  */
 public final class MatchEngine implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(MatchEngine.class);
-    /** Realtime: after falling this many ticks behind, stop catching up and carry on from now. */
-    private static final int MAX_CATCH_UP_TICKS = 4;
     /** How often the engine asks the vision system who subscribed. */
     private static final int SUBSCRIBER_REFRESH_TICKS = 20;
     /** Pass time limit (decided): a kicked pass must reach a robot within this many seconds. */
@@ -73,10 +69,11 @@ public final class MatchEngine implements AutoCloseable {
     /** The tick the copies being taken belong to, and the one sink that takes them (no lambda per tick). */
     private long copyTick;
     private final InstructionIntake.Sink takeCopy = this::takeCopy;
-    private final List<MatchListener> listeners = new CopyOnWriteArrayList<>();
+    private final MatchListeners listeners = new MatchListeners();
     private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
     private final CountDownLatch ended = new CountDownLatch(1);
-    private final long tickNanos;
+    private final MatchCounters counters = new MatchCounters();
+    private final TickPacer pacer;
 
     private volatile FramePublisher vision = FramePublisher.NONE;
     private volatile MatchRecorder recorder;
@@ -86,10 +83,6 @@ public final class MatchEngine implements AutoCloseable {
 
     // match thread only
     private long frameTag;
-    private long framesSent;
-    private long lateOrMissing;
-    private long lockstepTimeouts;
-    private long overruns;
     private Set<Integer> subscribed = Set.of();
     private GameState announcedState;
     private SituationSeries series;
@@ -112,7 +105,7 @@ public final class MatchEngine implements AutoCloseable {
         this.instructions = new InstructionIntake(frameTimes);
         this.instructions.onCopy(this::wake);
         this.passes = newPassTracker();
-        this.tickNanos = setup.tickMs() * 1_000_000L;
+        this.pacer = new TickPacer(settings, remoteIds.length > 0, state::get, this::allAnswered, counters);
         this.snapshot = buildSnapshot(GameState.WAITING);
     }
 
@@ -161,10 +154,6 @@ public final class MatchEngine implements AutoCloseable {
 
     public void addListener(MatchListener l) {
         listeners.add(l);
-    }
-
-    public void removeListener(MatchListener l) {
-        listeners.remove(l);
     }
 
     // ---- commands (any thread) ----
@@ -265,8 +254,8 @@ public final class MatchEngine implements AutoCloseable {
                     takeCopies();
                     broadcast(match.frame(), st);
                     snapshot = buildSnapshot(st);
-                    fireAfterTick(snapshot);
-                    deadline = sleepUntil(deadline + tickNanos, st);
+                    listeners.afterTick(snapshot);
+                    deadline = pacer.sleepUntil(deadline + pacer.tickNanos(), st);
                     continue;
                 }
                 if (!announced) {
@@ -274,12 +263,12 @@ public final class MatchEngine implements AutoCloseable {
                     broadcast(match.frame(), GameState.RUNNING);
                     announced = true;
                     deadline = System.nanoTime();
-                    deadline = pace(deadline);
+                    deadline = pacer.pace(deadline);
                     continue;
                 }
                 playTick();
                 if (series != null) {
-                    deadline = pace(deadline);
+                    deadline = pacer.pace(deadline);
                     if (situationOver()) {
                         announced = false;
                     }
@@ -289,7 +278,7 @@ public final class MatchEngine implements AutoCloseable {
                     state.compareAndSet(GameState.RUNNING, GameState.ENDED);
                     continue;
                 }
-                deadline = pace(deadline);
+                deadline = pacer.pace(deadline);
             }
         } catch (RuntimeException e) {
             LOG.error("match stopped by an error at tick {}", match.tick(), e);
@@ -321,7 +310,7 @@ public final class MatchEngine implements AutoCloseable {
     private void playTick() {
         for (int id : remoteIds) {
             if (!intake.hasAnswered(id, frameTag)) {
-                lateOrMissing++;
+                counters.lateOrMissingAnswer();
             }
             RelayedPilot relay = roster.relayed(id);
             relay.set(intake.next(id, relay.current()));
@@ -355,11 +344,9 @@ public final class MatchEngine implements AutoCloseable {
         if (call == Referee.Call.WEST_SCORES || call == Referee.Call.EAST_SCORES) {
             Goal g = new Goal(played, call == Referee.Call.WEST_SCORES ? org.smas.protocol.Side.WEST
                     : org.smas.protocol.Side.EAST);
-            for (MatchListener l : listeners) {
-                safely(() -> l.onGoal(g, s));
-            }
+            listeners.goal(g, s);
         }
-        fireAfterTick(s);
+        listeners.afterTick(s);
     }
 
     /**
@@ -386,11 +373,9 @@ public final class MatchEngine implements AutoCloseable {
      * or ends the series after the last. Returns whether the situation ended.
      */
     private boolean situationOver() {
-        SituationEnd end = series.end(match, passes);
-        if (end == null) {
+        if (!series.endIfOver(match, passes)) {
             return false;
         }
-        series.record(match, passes, end);
         if (!series.hasNext()) {
             state.compareAndSet(GameState.RUNNING, GameState.ENDED);
             return true;
@@ -401,43 +386,14 @@ public final class MatchEngine implements AutoCloseable {
         for (int i = 0; i < SETUP_FRAMES && state.get() == GameState.RUNNING; i++) {
             broadcast(match.frame(), GameState.WAITING);
             snapshot = buildSnapshot(GameState.WAITING);
-            fireAfterTick(snapshot);
-            deadline = pace(deadline);
+            listeners.afterTick(snapshot);
+            deadline = pacer.pace(deadline);
         }
         return true;
     }
 
     private PassTracker newPassTracker() {
         return new PassTracker(Math.round(PASS_LIMIT_SECONDS * 1000 / setup.tickMs()));
-    }
-
-    /** Waits for the next tick: the wall clock in real time, the remote robots' answers in lockstep. */
-    private long pace(long deadline) {
-        if (settings.clock() == ClockMode.REALTIME) {
-            long next = deadline + tickNanos;
-            long now = System.nanoTime();
-            if (now - next > MAX_CATCH_UP_TICKS * tickNanos) {
-                overruns++;
-                next = now;
-            }
-            return sleepUntil(next, GameState.RUNNING);
-        }
-        if (remoteIds.length == 0) {
-            return deadline;
-        }
-        long limit = System.nanoTime() + settings.lockstepTimeoutMs() * 1_000_000L;
-        while (!allAnswered()) {
-            long left = limit - System.nanoTime();
-            if (left <= 0) {
-                lockstepTimeouts++;
-                break;
-            }
-            if (state.get() != GameState.RUNNING) {
-                break;
-            }
-            LockSupport.parkNanos(this, left);
-        }
-        return System.nanoTime();
     }
 
     private boolean allAnswered() {
@@ -452,22 +408,13 @@ public final class MatchEngine implements AutoCloseable {
         return true;
     }
 
-    /** Parks until {@code deadline} or until the state leaves {@code while_}; returns the deadline. */
-    private long sleepUntil(long deadline, GameState while_) {
-        long left;
-        while ((left = deadline - System.nanoTime()) > 0 && state.get() == while_) {
-            LockSupport.parkNanos(this, left);
-        }
-        return deadline;
-    }
-
     private void broadcast(VisionFrame frame, GameState st) {
         long tag = ++frameTag;
         VisionFrame out = FrameBuilder.forSending(frame, tag, -1, st);
         frameTimes.sent(tag, System.nanoTime());
         instructions.frameSent(tag, match.tick(), st == GameState.RUNNING);
         vision.publish(out);
-        framesSent++;
+        counters.frameSent();
     }
 
     private void finish(GameState seen) {
@@ -478,7 +425,7 @@ public final class MatchEngine implements AutoCloseable {
             broadcast(match.frame(), GameState.ENDED);
             vision.publishState(new GameStateChange(frameTag, GameState.ENDED));
             snapshot = buildSnapshot(GameState.ENDED);
-            fireAfterTick(snapshot);
+            listeners.afterTick(snapshot);
             MatchRecorder rec = recorder;
             if (rec != null) {
                 rec.finish(match);
@@ -494,23 +441,7 @@ public final class MatchEngine implements AutoCloseable {
         }
         announcedState = to;
         vision.publishState(new GameStateChange(frameTag, to));
-        for (MatchListener l : listeners) {
-            safely(() -> l.onStateChange(from, to));
-        }
-    }
-
-    private void fireAfterTick(WorldSnapshot s) {
-        for (MatchListener l : listeners) {
-            safely(() -> l.afterTick(s));
-        }
-    }
-
-    private void safely(Runnable r) {
-        try {
-            r.run();
-        } catch (RuntimeException e) {
-            LOG.warn("match listener failed: {}", e.toString());
-        }
+        listeners.stateChanged(from, to);
     }
 
     private WorldSnapshot buildSnapshot(GameState st) {
@@ -525,7 +456,7 @@ public final class MatchEngine implements AutoCloseable {
         }
         return new WorldSnapshot(match.tick(), match.totalTicks(), setup.tickMs(), st, settings.clock(),
                 match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), List.of(robots),
-                match.goals(), match.lastToucher(), framesSent, lateOrMissing, plan.plan());
+                match.goals(), match.lastToucher(), counters.framesSent(), counters.lateOrMissing(), plan.plan());
     }
 
     /** Feeds the ground-truth pass accounting (from the match thread, e.g. a listener). */
@@ -543,20 +474,9 @@ public final class MatchEngine implements AutoCloseable {
         return latency;
     }
 
-    public long framesSent() {
-        return framesSent;
-    }
-
-    public long lateOrMissing() {
-        return lateOrMissing;
-    }
-
-    public long lockstepTimeouts() {
-        return lockstepTimeouts;
-    }
-
-    public long realtimeOverruns() {
-        return overruns;
+    /** Frames, late answers, lockstep time-outs and real-time overruns (read after the end). */
+    public MatchCounters counters() {
+        return counters;
     }
 
     public long sendFailures() {

@@ -72,8 +72,8 @@ class LockstepLoopbackTest {
             match.join(5_000);
             MatchEngine e = sim.engine();
             assertThat(e.match().tick()).isEqualTo(120);
-            assertThat(e.lockstepTimeouts()).isZero();
-            assertThat(e.lateOrMissing()).isZero();
+            assertThat(e.counters().lockstepTimeouts()).isZero();
+            assertThat(e.counters().lateOrMissing()).isZero();
             assertThat(e.intake().applied()).isGreaterThanOrEqualTo(5 * 120);
             assertThat(e.intake().droppedTotal()).isZero();
             assertThat(e.latency().count()).isGreaterThanOrEqualTo(5 * 120);

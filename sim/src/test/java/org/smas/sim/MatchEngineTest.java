@@ -124,6 +124,6 @@ class MatchEngineTest {
         assertThat(goals).isEqualTo(engine.match().goals());
         assertThat(s.goals()).isEqualTo(goals);
         assertThat(s.robots()).hasSize(10);
-        assertThat(engine.framesSent()).isGreaterThanOrEqualTo(7201);
+        assertThat(engine.counters().framesSent()).isGreaterThanOrEqualTo(7201);
     }
 }

@@ -56,7 +56,7 @@ class RealtimeFailsafeTest {
             answering.set(1);
             await().atMost(Duration.ofSeconds(5)).until(() -> !engine.snapshot().robot(6).failsafe()
                     && engine.snapshot().robot(6).x() != stopped.x());
-            assertThat(engine.lateOrMissing()).isPositive();
+            assertThat(engine.counters().lateOrMissing()).isPositive();
         } finally {
             if (robot != null) {
                 robot.close();

@@ -94,12 +94,4 @@ public final class CopyGate {
         refused.forEach((k, v) -> m.put(k, v.sum()));
         return m;
     }
-
-    public synchronized long refusedTotal() {
-        long n = 0;
-        for (LongAdder a : refused.values()) {
-            n += a.sum();
-        }
-        return n;
-    }
 }

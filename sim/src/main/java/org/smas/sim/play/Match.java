@@ -147,10 +147,6 @@ public final class Match {
         return goalsView;
     }
 
-    public int goalCount() {
-        return goals.size();
-    }
-
     public int scoreWest() {
         return referee.scoreWest();
     }

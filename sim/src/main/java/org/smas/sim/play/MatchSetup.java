@@ -52,8 +52,4 @@ public record MatchSetup(long seed, double minutes, int tickMs, TeamKind west, T
     public boolean isRemote(int robotId) {
         return team(org.smas.protocol.ObjectIds.sideOf(robotId)) == TeamKind.REMOTE;
     }
-
-    public boolean anyRemote() {
-        return west == TeamKind.REMOTE || east == TeamKind.REMOTE;
-    }
 }

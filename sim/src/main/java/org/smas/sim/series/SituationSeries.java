@@ -65,6 +65,16 @@ public final class SituationSeries {
         return m.finished() ? SituationEnd.TIME_LIMIT : null;
     }
 
+    /** Ends the current situation if it is over (see {@link #end}) and notes how it went; returns whether it did. */
+    public boolean endIfOver(Match m, PassTracker passes) {
+        SituationEnd end = end(m, passes);
+        if (end == null) {
+            return false;
+        }
+        record(m, passes, end);
+        return true;
+    }
+
     /** Notes how the current situation went. */
     public void record(Match m, PassTracker passes, SituationEnd end) {
         Situation s = situations.get(current);

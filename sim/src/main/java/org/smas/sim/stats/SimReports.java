@@ -31,10 +31,10 @@ public final class SimReports {
                 new Score(match.scoreWest(), match.scoreEast()), match.tick(), match.finished(),
                 match.goals().stream()
                         .map(g -> new GoalRecord(g.tick(), g.side().name().toLowerCase(Locale.ROOT))).toList(),
-                engine.framesSent(), engine.sendFailures(), intake.applied(), dropped,
+                engine.counters().framesSent(), engine.sendFailures(), intake.applied(), dropped,
                 new InstructionCopies(engine.instructions().accepted(), engine.instructions().unknownFrame()),
-                intake.clamped(), intake.failsafeStops(), engine.lateOrMissing(), engine.lockstepTimeouts(),
-                engine.realtimeOverruns(), engine.latency().responseMs(), engine.latency().networkMs(),
+                intake.clamped(), intake.failsafeStops(), engine.counters().lateOrMissing(),
+                engine.counters().lockstepTimeouts(), engine.counters().realtimeOverruns(), engine.latency().responseMs(), engine.latency().networkMs(),
                 engine.latency().decisionMs(), engine.passes().counts(), engine.passes().records(),
                 // a series: score, ticks and passes above are its last situation's; each one's outcome is here
                 engine.series() == null ? null : engine.series().results(),

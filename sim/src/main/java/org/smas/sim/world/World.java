@@ -379,18 +379,6 @@ public final class World {
         return heading[index];
     }
 
-    public double commandedHeading(int index) {
-        return wantHeading[index];
-    }
-
-    public double commandedSpeed(int index) {
-        return wantSpeed[index];
-    }
-
-    public boolean commandedKick(int index) {
-        return wantKick[index];
-    }
-
     public double ballX() {
         return ballX;
     }
