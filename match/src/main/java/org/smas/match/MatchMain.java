@@ -1,6 +1,8 @@
 package org.smas.match;
 
 import org.smas.match.cli.CoachOptions;
+import org.smas.match.cli.StatusLine;
+import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
@@ -186,19 +188,24 @@ public final class MatchMain implements Callable<Integer> {
             dropTemporaryLogs(logDir);
             return rc;
         }
-        MatchLauncher launcher = new MatchLauncher(Installation.locate(), console()::println);
+        StatusLine status = statusLine(config);
+        MatchLauncher launcher = new MatchLauncher(Installation.locate(), console()::println,
+                status == null ? s -> { } : status);
         console().println("smas match: logs in " + logDir.toAbsolutePath());
         MatchResult result;
         try {
             result = launcher.play(config);
         } catch (MatchFailure e) {
+            finish(status);
             System.err.println("smas match: FAILED: " + e.getMessage());
             System.err.println("smas match: every process's log is in " + logDir.toAbsolutePath());
             return 1;
         } catch (IllegalStateException e) {
+            finish(status);
             System.err.println("smas match: " + e.getMessage());
             return 1;
         }
+        finish(status);
         for (MatchResult.ProcessRecord p : result.processes()) {
             if (p.killed()) {
                 console().println("smas match: " + p.name() + " did not stop when asked and was killed");
@@ -210,13 +217,16 @@ public final class MatchMain implements Callable<Integer> {
     }
 
     private int playInProcess(MatchConfig config) throws IOException, InterruptedException {
+        StatusLine status = statusLine(config);
         MatchResult result;
         try {
-            result = MatchEngineKind.INPROC.runner().play(config);
+            result = InProcessMatch.play(config, status);
         } catch (MatchFailure e) {
+            finish(status);
             System.err.println("smas match: FAILED: " + e.getMessage());
             return 1;
         }
+        finish(status);
         printSummary(result);
         return 0;
     }
@@ -230,6 +240,20 @@ public final class MatchMain implements Callable<Integer> {
         }
         if (json) {
             System.out.println(JsonFiles.pretty(result.summary()));
+        }
+    }
+
+    /**
+     * The live status line of a headless match (the control panel shows the match itself; with --echo the
+     * processes' lines would break it): one updating line on a terminal, a plain line now and then elsewhere.
+     */
+    private StatusLine statusLine(MatchConfig config) {
+        return config.headless() && !echo ? StatusLine.on(console(), System.console() != null) : null;
+    }
+
+    private static void finish(StatusLine status) {
+        if (status != null) {
+            status.finish();
         }
     }
 

@@ -8,6 +8,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.util.Map;
 
 /** Reads and writes the report records as JSON: snake_case keys in component order, indented. */
@@ -33,7 +34,10 @@ public final class ReportJson {
         if (parent != null) {
             Files.createDirectories(parent);
         }
-        Files.writeString(file, toJson(report) + "\n");
+        // written beside it and moved in place, so a reader never sees half a report
+        Path part = file.resolveSibling(file.getFileName() + ".part");
+        Files.writeString(part, toJson(report) + "\n");
+        Files.move(part, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
     }
 
     public static <T> T read(Path file, Class<T> type) throws IOException {

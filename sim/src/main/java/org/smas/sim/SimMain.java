@@ -13,6 +13,10 @@ import org.smas.vision.VisionOptions;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
+import org.smas.report.MatchStatus;
+import org.smas.report.ReportJson;
+import org.smas.sim.stats.StatusFeed;
+import java.time.Duration;
 
 /** {@code smas sim}: the simulator, its built-in teams and the vision system, headless or with its panel. */
 @Command(name = "smas sim", mixinStandardHelpOptions = true, versionProvider = SimMain.Version.class,
@@ -74,6 +78,10 @@ public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--summary", paramLabel = "FILE", description = "write the JSON summary here at the end")
     Path summary;
+
+    @Option(names = "--status", paramLabel = "FILE", description = "keep the match's status (clock, score, "
+            + "passes) here as JSON, rewritten every second of wall time (smas match shows it)")
+    Path status;
 
     @Option(names = "--scenarios", paramLabel = "FILE",
             description = "play the arranged situations of FILE one after another instead of a match, each until "
@@ -159,6 +167,9 @@ public final class SimMain implements Callable<Integer> {
         if (series != null) {
             sim.engine().playSeries(series);
         }
+        if (status != null) {
+            StatusFeed.attach(sim.engine(), Duration.ofSeconds(1), this::writeStatus);
+        }
         Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));
         if (window != null) {
             window.open(sim, config);
@@ -171,6 +182,14 @@ public final class SimMain implements Callable<Integer> {
             window.awaitClosed(); // the window shows the match summary until the user closes it
         }
         return 0;
+    }
+
+    private void writeStatus(MatchStatus s) {
+        try {
+            ReportJson.write(status, s);
+        } catch (java.io.IOException e) {
+            System.err.println("smas sim: cannot write the status " + status + ": " + e.getMessage());
+        }
     }
 
     /**

@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.IntPredicate;
+import java.util.function.Consumer;
 import java.util.function.UnaryOperator;
 import org.HdrHistogram.Histogram;
 import org.smas.coach.CoachConfig;
@@ -24,6 +25,7 @@ import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.MatchReport;
 import org.smas.report.CoachReport;
 import org.smas.report.FaultReport;
+import org.smas.report.MatchStatus;
 import org.smas.report.SimReport;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
@@ -39,6 +41,7 @@ import org.smas.sim.play.Roster;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.sim.stats.SimReports;
+import org.smas.sim.stats.StatusFeed;
 import org.smas.sim.team.TeamRoster;
 import org.smas.protocol.ProtocolCodec;
 
@@ -85,7 +88,16 @@ public final class InProcessMatch {
 
     /** Plays the match to its end; writes the log and summary the configuration names. */
     public static MatchResult play(MatchConfig requested) throws MatchFailure, IOException {
+        return play(requested, null);
+    }
+
+    /** Likewise, handing the match's status to {@code status} every second of wall time (null: nobody). */
+    public static MatchResult play(MatchConfig requested, Consumer<MatchStatus> status)
+            throws MatchFailure, IOException {
         Session session = Session.open(requested, UnaryOperator.identity());
+        if (status != null) {
+            StatusFeed.attach(session.engine(), Duration.ofSeconds(1), status);
+        }
         session.run();
         return session.result();
     }

@@ -37,6 +37,13 @@ public final class MatchCommands {
         return cmd;
     }
 
+    /** The simulator, also keeping its live status in {@code status}. */
+    public List<String> sim(Path simSummary, Path status) {
+        List<String> cmd = sim(simSummary);
+        add(cmd, "--status", status.toString());
+        return cmd;
+    }
+
     /** The simulator's options (what follows its jar on the command line). */
     public List<String> simArgs(Path simSummary) {
         List<String> cmd = new ArrayList<>();

@@ -3,6 +3,7 @@ package org.smas.match.launch;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.MatchReport;
 import org.smas.report.CoachReport;
+import org.smas.report.MatchStatus;
 import org.smas.report.ReportJson;
 import org.smas.report.SimReport;
 
@@ -32,11 +33,18 @@ public final class MatchLauncher {
 
     private final Installation install;
     private final Consumer<String> console;
+    private final Consumer<MatchStatus> status;
 
     /** {@code console} receives progress lines (and, with {@code echo}, every process's output). */
     public MatchLauncher(Installation install, Consumer<String> console) {
+        this(install, console, s -> { });
+    }
+
+    /** Also hands the simulator's live status to {@code status} about every second while the match runs. */
+    public MatchLauncher(Installation install, Consumer<String> console, Consumer<MatchStatus> status) {
         this.install = install;
         this.console = console;
+        this.status = status;
     }
 
     public MatchResult play(MatchConfig config) throws MatchFailure, IOException, InterruptedException {
@@ -48,12 +56,14 @@ public final class MatchLauncher {
         Path coachFile = logDir.resolve("coach-report.json");
         Files.deleteIfExists(simSummary);
         Files.deleteIfExists(coachFile);
+        Path statusFile = logDir.resolve("sim-status.json");
+        Files.deleteIfExists(statusFile);
         Files.deleteIfExists(logDir.resolve("commands.txt"));
 
         long t0 = System.nanoTime();
         long deadline = config.matchTimeout() == null ? Long.MAX_VALUE : t0 + config.matchTimeout().toNanos();
         try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.echo() ? console : null, GRACE)) {
-            ChildProcess sim = sup.start("sim", commands.sim(simSummary), logDir.resolve("sim.log"));
+            ChildProcess sim = sup.start("sim", commands.sim(simSummary, statusFile), logDir.resolve("sim.log"));
             List<ChildProcess> rcs = new ArrayList<>();
             ChildProcess coach = null;
             if (config.remoteWest()) {
@@ -64,7 +74,8 @@ public final class MatchLauncher {
                     rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
                 }
             }
-            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.headless() ? null : simSummary);
+            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.headless() ? null : simSummary, statusFile);
+            showStatus(statusFile);
             double wall = (System.nanoTime() - t0) / 1e9;
             awaitRobotsExit(sup, rcs);
             if (coach != null) {
@@ -125,11 +136,12 @@ public final class MatchLauncher {
      * {@link #AFTER_MATCH}. Any other exit fails the match. With the control panel the simulator stays up after
      * the match (its window shows the summary): then the summary file it writes at the end marks the end.
      */
-    private static void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline,
-                                      Path endMark) throws MatchFailure, InterruptedException {
+    private void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline,
+                               Path endMark, Path statusFile) throws MatchFailure, InterruptedException {
         ChildProcess firstDone = null;
         long simDue = Long.MAX_VALUE;
         while (true) {
+            showStatus(statusFile);
             long now = System.nanoTime();
             if (now - deadline >= 0) {
                 throw new MatchFailure("sim", "the match did not end within its time-out");
@@ -161,6 +173,18 @@ public final class MatchLauncher {
                 continue;
             }
             throw died(ended, "before the match ended");
+        }
+    }
+
+    /** Hands on the simulator's latest status, when it has written one. */
+    private void showStatus(Path statusFile) {
+        if (!Files.isRegularFile(statusFile)) {
+            return;
+        }
+        try {
+            status.accept(ReportJson.read(statusFile, MatchStatus.class));
+        } catch (IOException e) {
+            // the simulator writes the file anew every second; the next read will do
         }
     }
 
