@@ -8,6 +8,10 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchLauncher;
 import org.smas.match.launch.MatchResult;
+import org.smas.match.launch.SideSetup;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.SummaryPrinter;
 import org.smas.transport.fault.FaultSpec;
@@ -142,18 +146,19 @@ public final class MatchMain implements Callable<Integer> {
     public Integer call() throws IOException, InterruptedException {
         boolean noDisplay = headless || GraphicsEnvironment.isHeadless() || System.getenv("DISPLAY") == null;
         Path logDir = keepLogs != null ? keepLogs : Files.createTempDirectory("smas-match-");
-        Duration timeout = timeoutSeconds != null ? Duration.ofSeconds(timeoutSeconds)
-                : noDisplay ? MatchConfig.defaultTimeout(clock, minutes) : null;
         MatchConfig config;
         try {
-            boolean lockstep = clock.equals("lockstep");
+            ClockMode clockMode = ClockMode.parse(clock);
+            boolean lockstep = clockMode == ClockMode.LOCKSTEP;
+            Duration timeout = timeoutSeconds != null ? Duration.ofSeconds(timeoutSeconds)
+                    : noDisplay ? MatchConfig.defaultTimeout(clockMode, minutes) : null;
+            SideSetup westSide = SideSetup.of(TeamKind.parse(west)).withMode(CoordinationMode.parse(mode));
             config = new MatchConfig.Builder().build().with(b -> {
                 b.seed = seed;
                 b.minutes = minutes;
-                b.clock = clock;
-                b.mode = mode;
-                b.west = west;
-                b.opponent = opponent;
+                b.clock = clockMode;
+                b.west = westSide.coached() ? westSide.withCoachArgs(coachOptions.args()) : westSide;
+                b.east = SideSetup.of(TeamKind.parse(opponent));
                 b.record = record;
                 b.summary = summary;
                 b.basePort = basePort;
@@ -169,7 +174,6 @@ public final class MatchMain implements Callable<Integer> {
                 b.answerTimeoutMs = orDeterministic(answerTimeoutMs, lockstep,
                         MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS);
                 b.fclDir = fclDir;
-                b.coachArgs = coachOptions.args();
                 if (faults != null) {
                     FaultSpec.parse(faults); // a bad spec fails here, before anything starts
                     b.faults = faults;
@@ -248,7 +252,7 @@ public final class MatchMain implements Callable<Integer> {
      * processes' lines would break it): one updating line on a terminal, a plain line now and then elsewhere.
      */
     private StatusLine statusLine(MatchConfig config) {
-        return config.headless() && !echo ? StatusLine.on(console(), System.console() != null) : null;
+        return config.processes().headless() && !echo ? StatusLine.on(console(), System.console() != null) : null;
     }
 
     private static void finish(StatusLine status) {

@@ -25,7 +25,7 @@ class EngineCheckTest {
     @ParameterizedTest
     @EnumSource(MatchEngineKind.class)
     void badCoachOptionsAreRefusedUpFront(MatchEngineKind engine) {
-        MatchConfig c = MatchConfig.lockstep(1, 0.1, tmp.resolve("x")).with(b -> b.coachArgs = List.of("--supporters", "5"));
+        MatchConfig c = MatchConfig.lockstep(1, 0.1, tmp.resolve("x")).with(b -> b.coachArgs(List.of("--supporters", "5")));
         assertThatThrownBy(() -> engine.check(c)).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("supporters must be 0..3");
         assertThat(new CommandLine(new MatchMain()).execute("--engine", engine.label(), "--clock", "lockstep",

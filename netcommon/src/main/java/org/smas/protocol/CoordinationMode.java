@@ -14,6 +14,20 @@ public enum CoordinationMode {
         return code;
     }
 
+    /** {@code synchronized} or {@code sequential}, as options and summaries spell it. */
+    public String label() {
+        return name().toLowerCase(java.util.Locale.ROOT);
+    }
+
+    public static CoordinationMode parse(String s) {
+        for (CoordinationMode m : values()) {
+            if (m.label().equalsIgnoreCase(s.trim())) {
+                return m;
+            }
+        }
+        throw new IllegalArgumentException("mode must be synchronized or sequential, got '" + s + "'");
+    }
+
     public static CoordinationMode fromCode(int code) {
         return switch (code) {
             case 1 -> SYNCHRONIZED;

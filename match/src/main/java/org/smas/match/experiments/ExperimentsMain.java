@@ -13,6 +13,8 @@ import org.smas.match.tournament.TournamentPlan;
 import org.smas.match.tournament.TournamentRunner;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchLauncher;
 import org.smas.match.launch.MatchResult;
@@ -94,14 +96,15 @@ public final class ExperimentsMain implements Callable<Integer> {
 
         MatchConfig base = MatchConfig.lockstep(firstSeed, minutes, workDir);
         if (realtimeMinutes > 0) {
-            for (String mode : List.of("synchronized", "sequential")) {
-                MatchConfig c = base.withMinutes(realtimeMinutes).withClockAndMode("realtime", mode);
-                play(launcher, c, workDir.resolve("realtime-" + mode), data).ifPresent(s -> data.realtimeByMode.put(mode, s));
+            for (CoordinationMode mode : CoordinationMode.values()) {
+                MatchConfig c = base.withMinutes(realtimeMinutes).withClockAndMode(ClockMode.REALTIME, mode);
+                play(launcher, c, workDir.resolve("realtime-" + mode.label()), data)
+                        .ifPresent(s -> data.realtimeByMode.put(mode.label(), s));
             }
         }
         for (int i = 0; i < speedMatches; i++) {
             MatchConfig c = base.withSeed(firstSeed + i).withMinutes(5);
-            play(launcher, c, workDir.resolve("speed-" + c.seed()), data).ifPresent(data.speed::add);
+            play(launcher, c, workDir.resolve("speed-" + c.game().seed()), data).ifPresent(data.speed::add);
         }
         long t0 = System.nanoTime();
         playTeams(workDir.resolve("tournament"), data);
@@ -153,7 +156,8 @@ public final class ExperimentsMain implements Callable<Integer> {
 
     private static java.util.Optional<ObjectNode> play(MatchLauncher launcher, MatchConfig c, Path dir,
                                                        ExperimentData data) throws IOException, InterruptedException {
-        String what = c.west() + " " + c.clock() + " " + (c.remoteWest() ? c.mode() + " " : "") + "seed " + c.seed();
+        String what = c.west().label() + " " + c.game().clock().label() + " "
+                + (c.remoteWest() ? c.west().mode().label() + " " : "") + "seed " + c.game().seed();
         System.out.println("experiments: " + what + " …");
         try {
             MatchResult r = launcher.play(c.withLogDir(dir));

@@ -18,6 +18,7 @@ import org.smas.match.launch.MatchPorts;
 import org.smas.match.launch.Ports;
 import org.smas.match.launch.ProcessSupervisor;
 import org.smas.report.Latency;
+import org.smas.sim.ClockMode;
 import org.smas.report.ReportJson;
 import org.smas.report.SimReport;
 import org.smas.transport.fault.FaultSpec;
@@ -119,11 +120,12 @@ public final class FaultSweepMain implements Callable<Integer> {
 
     private Run play(Installation install, String spec, long seed, Path dir) throws Exception {
         Files.createDirectories(dir);
-        boolean lockstep = clock.equals("lockstep");
+        ClockMode clockMode = ClockMode.parse(clock);
+        boolean lockstep = clockMode == ClockMode.LOCKSTEP;
         MatchConfig config = new MatchConfig.Builder().noTimeout().build().with(b -> {
             b.seed = seed;
             b.minutes = minutes;
-            b.clock = clock;
+            b.clock = clockMode;
             b.logDir = dir;
             b.lockstepTimeoutMs = lockstep ? lockstepTimeoutMs : null;
             b.failsafeMs = null;

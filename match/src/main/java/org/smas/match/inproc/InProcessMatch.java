@@ -32,6 +32,7 @@ import org.smas.protocol.Side;
 import org.smas.rcs.DecisionStats;
 import org.smas.rcs.RobotDecider;
 import org.smas.rcs.behaviour.FuzzyRules;
+import org.smas.sim.ClockMode;
 import org.smas.sim.EngineSettings;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
@@ -69,7 +70,7 @@ public final class InProcessMatch {
 
     /** Refuses, with a one-line reason, what this engine cannot play. */
     public static void check(MatchConfig config) {
-        if (!config.clock().equals("lockstep")) {
+        if (config.game().clock() != ClockMode.LOCKSTEP) {
             throw new IllegalArgumentException("the inproc engine plays lockstep matches only (--clock lockstep); "
                     + "use --engine processes for real time");
         }
@@ -79,7 +80,7 @@ public final class InProcessMatch {
     /** Refuses simulator and coach options their processes would refuse (any engine); returns the simulator's. */
     public static SimMain.Parsed checkOptions(MatchConfig config) {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-        SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+        SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
         if (config.remoteWest()) {
             CoachMain.configOf(commands.coachArgs());
         }
@@ -135,9 +136,9 @@ public final class InProcessMatch {
             } catch (IllegalArgumentException e) {
                 throw new MatchFailure("inproc", e.getMessage());
             }
-            Files.createDirectories(config.logDir());
+            Files.createDirectories(config.outputs().logDir());
             MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
             SimConfig simConfig = sim.config();
             // every answer is in when a frame's publish returns, or was lost: waiting would only cost wall time
             EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
@@ -187,10 +188,10 @@ public final class InProcessMatch {
             CoachReport coach = team == null ? null : team.stats().report();
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing
             MatchReport report = MatchReport.of(config, sim, coach, wall).playedInProcess(cpuSeconds);
-            if (config.summary() != null) {
-                JsonFiles.write(config.summary(), report.toJson());
+            if (config.outputs().summary() != null) {
+                JsonFiles.write(config.outputs().summary(), report.toJson());
             }
-            return new MatchResult(report, List.of(), config.logDir(), wall);
+            return new MatchResult(report, List.of(), config.outputs().logDir(), wall);
         }
 
         /** As the simulator's summary has it, with the coach's instructions, which the processes only log. */
@@ -225,9 +226,9 @@ public final class InProcessMatch {
         static Team coached(MatchConfig config, MatchCommands commands) {
             CoachConfig coachConfig = CoachMain.configOf(commands.coachArgs());
             Team t = new Team(coachConfig);
-            FuzzyRules rules = config.fclDir() == null ? FuzzyRules.bundled() : FuzzyRules.fromDirectory(config.fclDir());
-            long answerTimeout = Duration.ofMillis(config.answerTimeoutMs() == null
-                    ? MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS : config.answerTimeoutMs()).toNanos();
+            FuzzyRules rules = config.game().fclDir() == null ? FuzzyRules.bundled() : FuzzyRules.fromDirectory(config.game().fclDir());
+            long answerTimeout = Duration.ofMillis(config.waits().answerTimeoutMs() == null
+                    ? MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS : config.waits().answerTimeoutMs()).toNanos();
             int first = coachConfig.side() == Side.WEST ? ObjectIds.WEST_FIRST : ObjectIds.EAST_FIRST;
             for (int i = 0; i < MatchConfig.ROBOTS; i++) {
                 int robotId = first + i; // the permit desk hands out the free ids in order

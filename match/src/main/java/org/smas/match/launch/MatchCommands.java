@@ -23,7 +23,7 @@ public final class MatchCommands {
     private List<String> javaJar(String module, List<String> extraOpts) {
         List<String> cmd = new ArrayList<>();
         cmd.add(install.java().toString());
-        cmd.addAll(config.javaOpts());
+        cmd.addAll(config.processes().javaOpts());
         cmd.addAll(extraOpts);
         cmd.add("-Dsmas.root=" + install.root());
         cmd.add("-jar");
@@ -47,35 +47,35 @@ public final class MatchCommands {
     /** The simulator's options (what follows its jar on the command line). */
     public List<String> simArgs(Path simSummary) {
         List<String> cmd = new ArrayList<>();
-        if (config.headless()) {
+        if (config.processes().headless()) {
             cmd.add("--headless");
         } else {
             // the panel shows the match, which starts by itself once the five robots see the world
             add(cmd, "--start-when", Integer.toString(MatchConfig.ROBOTS));
         }
-        add(cmd, "--seed", Long.toString(config.seed()));
-        add(cmd, "--minutes", minutes(config.minutes()));
-        add(cmd, "--clock", config.clock());
-        add(cmd, "--west", config.west());
-        add(cmd, "--east", config.opponent());
+        add(cmd, "--seed", Long.toString(config.game().seed()));
+        add(cmd, "--minutes", minutes(config.game().minutes()));
+        add(cmd, "--clock", config.game().clock().label());
+        add(cmd, "--west", config.west().label());
+        add(cmd, "--east", config.east().label());
         add(cmd, "--bind", HOST);
         add(cmd, "--vision-port", Integer.toString(ports.vision()));
         add(cmd, "--action-port", Integer.toString(ports.action()));
         add(cmd, "--summary", simSummary.toString());
-        if (config.record() != null) {
-            add(cmd, "--record", config.record().toAbsolutePath().toString());
+        if (config.outputs().record() != null) {
+            add(cmd, "--record", config.outputs().record().toAbsolutePath().toString());
         }
-        if (config.lockstepTimeoutMs() != null) {
-            add(cmd, "--lockstep-timeout-ms", config.lockstepTimeoutMs().toString());
+        if (config.waits().lockstepTimeoutMs() != null) {
+            add(cmd, "--lockstep-timeout-ms", config.waits().lockstepTimeoutMs().toString());
         }
-        if (config.failsafeMs() != null) {
-            add(cmd, "--failsafe-ms", config.failsafeMs().toString());
+        if (config.waits().failsafeMs() != null) {
+            add(cmd, "--failsafe-ms", config.waits().failsafeMs().toString());
         }
-        if (config.fclDir() != null) {
-            add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
+        if (config.game().fclDir() != null) {
+            add(cmd, "--fcl-dir", config.game().fclDir().toAbsolutePath().toString());
         }
-        if (config.situations() != null) {
-            add(cmd, "--scenarios", config.situations().toAbsolutePath().toString());
+        if (config.game().situations() != null) {
+            add(cmd, "--scenarios", config.game().situations().toAbsolutePath().toString());
         }
         addFaults(cmd);
         return cmd;
@@ -97,14 +97,14 @@ public final class MatchCommands {
         add(cmd, "--vision", HOST + ":" + ports.vision());
         add(cmd, "--sim", HOST + ":" + ports.action());
         add(cmd, "--team", "west");
-        add(cmd, "--mode", config.mode());
+        add(cmd, "--mode", config.west().mode().label());
         addFaults(cmd);
-        cmd.addAll(config.coachArgs());
+        cmd.addAll(config.west().coachArgs());
         return cmd;
     }
 
     public List<String> rcs(int number) {
-        List<String> cmd = javaJar("rcs", config.rcsJavaOpts());
+        List<String> cmd = javaJar("rcs", config.processes().rcsJavaOpts());
         cmd.addAll(rcsArgs(number));
         return cmd;
     }
@@ -115,11 +115,11 @@ public final class MatchCommands {
         add(cmd, "--coach", HOST + ":" + ports.coach());
         add(cmd, "--name", "rcs-" + number);
         add(cmd, "--bind", HOST);
-        if (config.answerTimeoutMs() != null) {
-            add(cmd, "--answer-timeout-ms", config.answerTimeoutMs().toString());
+        if (config.waits().answerTimeoutMs() != null) {
+            add(cmd, "--answer-timeout-ms", config.waits().answerTimeoutMs().toString());
         }
-        if (config.fclDir() != null) {
-            add(cmd, "--fcl-dir", config.fclDir().toAbsolutePath().toString());
+        if (config.game().fclDir() != null) {
+            add(cmd, "--fcl-dir", config.game().fclDir().toAbsolutePath().toString());
         }
         return cmd;
     }
@@ -130,9 +130,9 @@ public final class MatchCommands {
      * loss twice.) Each stream draws from its own generator derived from the seed.
      */
     private void addFaults(List<String> cmd) {
-        if (config.faults() != null) {
-            add(cmd, "--faults", config.faults());
-            add(cmd, "--faults-seed", Long.toString(config.faultsSeed()));
+        if (config.network().faults() != null) {
+            add(cmd, "--faults", config.network().faults());
+            add(cmd, "--faults-seed", Long.toString(config.network().faultsSeed()));
         }
     }
 

@@ -4,54 +4,79 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.function.Consumer;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 
 /**
- * Everything one local match needs.
+ * Everything one local match needs, in groups: the game, who plays each side, how long the processes wait,
+ * the network, the outputs and how the processes run. {@link #with} and {@link Builder} make changed copies.
  *
- * @param west         who plays west: {@code remote} (coach + five RCS processes), {@code baseline} (our
- *                     behaviours inside the simulator, uncoached) or {@code dmod}
- * @param basePort     coach port; vision and action ports follow (+1, +2). 0 picks free ports
- * @param logDir       per-process logs, the simulator's own summary and the coach's statistics
- * @param matchTimeout the whole match must end within this, else every process is stopped; null = none
- * @param lockstepTimeoutMs simulator: longest lockstep wait for the robots' answers; null = its default
- * @param failsafeMs   simulator: a robot whose actions stopped this long is stopped; null = its default
- * @param answerTimeoutMs RCS: longest lockstep wait for the coach's answer to a frame; null = its default
- * @param faults       network faults injected into frames, actions and instructions ({@code FaultSpec} text);
- *                     null = none
- * @param faultsSeed   seed of the injected faults (each process derives its own stream from it)
- * @param coachArgs    extra options for the coach, as on {@code smas coach}'s command line (e.g.
- *                     {@code --pass-policy design}); checked before anything starts
- * @param situations   the simulator plays these arranged situations one after another instead of a match
- *                     ({@code smas sim --scenarios FILE}; each lasts at most {@code minutes}); null = a match
+ * @param west the west team; {@code east} the east team (a built-in team: baseline or dmod)
  */
-public record MatchConfig(long seed, double minutes, String clock, String mode, String west, String opponent,
-                          Path record, Path summary, int basePort, Path logDir, boolean headless, boolean echo,
-                          List<String> javaOpts, List<String> rcsJavaOpts, Duration matchTimeout,
-                          Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs, Path fclDir,
-                          String faults, long faultsSeed, List<String> coachArgs, Path situations) {
+public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits, Network network, Outputs outputs,
+                          Processes processes) {
 
     public static final int ROBOTS = 5;
-    /** The teams a side can field. */
-    public static final List<String> TEAMS = List.of("remote", "baseline", "dmod");
+
+    /**
+     * What is played.
+     *
+     * @param fclDir     fuzzy rule files of the simulator's teams and the RCSs; null = the bundled ones
+     * @param situations the simulator plays these arranged situations one after another instead of a match
+     *                   ({@code smas sim --scenarios FILE}; each lasts at most {@code minutes}); null = a match
+     */
+    public record Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations) {
+        public Game {
+            if (!(minutes > 0)) {
+                throw new IllegalArgumentException("minutes must be positive");
+            }
+            if (clock == null) {
+                throw new IllegalArgumentException("a match needs a clock");
+            }
+        }
+    }
+
+    /**
+     * How long things may take; a null wait is the process's own default.
+     *
+     * @param matchTimeout      the whole match must end within this, else every process is stopped; null = none
+     * @param lockstepTimeoutMs simulator: longest lockstep wait for the robots' answers
+     * @param failsafeMs        simulator: a robot whose actions stopped this long is stopped
+     * @param answerTimeoutMs   RCS: longest lockstep wait for the coach's answer to a frame
+     */
+    public record Waits(Duration matchTimeout, Integer lockstepTimeoutMs, Integer failsafeMs, Integer answerTimeoutMs) {
+    }
+
+    /**
+     * @param basePort   coach port; vision and action ports follow (+1, +2). 0 picks free ports
+     * @param faults     network faults injected into frames, actions and instructions ({@code FaultSpec} text);
+     *                   null = none
+     * @param faultsSeed seed of the injected faults (each process derives its own stream from it)
+     */
+    public record Network(int basePort, String faults, long faultsSeed) {
+    }
+
+    /**
+     * @param logDir  per-process logs, the simulator's own report and the coach's
+     * @param record  the match log; null = none
+     * @param summary the match summary JSON; null = none
+     * @param echo    every process's output also to the console
+     */
+    public record Outputs(Path logDir, Path record, Path summary, boolean echo) {
+    }
+
+    /** How the processes run: with or without the control panel, and their JVM options. */
+    public record Processes(boolean headless, List<String> javaOpts, List<String> rcsJavaOpts) {
+        public Processes {
+            javaOpts = List.copyOf(javaOpts);
+            rcsJavaOpts = List.copyOf(rcsJavaOpts);
+        }
+    }
 
     public MatchConfig {
-        javaOpts = List.copyOf(javaOpts);
-        rcsJavaOpts = List.copyOf(rcsJavaOpts);
-        coachArgs = List.copyOf(coachArgs);
-        if (!clock.equals("realtime") && !clock.equals("lockstep")) {
-            throw new IllegalArgumentException("clock must be realtime or lockstep, not " + clock);
-        }
-        if (!mode.equals("synchronized") && !mode.equals("sequential")) {
-            throw new IllegalArgumentException("mode must be synchronized or sequential, not " + mode);
-        }
-        if (!TEAMS.contains(west)) {
-            throw new IllegalArgumentException("west must be remote, baseline or dmod, not " + west);
-        }
-        if (!List.of("baseline", "dmod").contains(opponent)) {
-            throw new IllegalArgumentException("east must be baseline or dmod, not " + opponent);
-        }
-        if (!(minutes > 0)) {
-            throw new IllegalArgumentException("minutes must be positive");
+        if (east.coached()) {
+            throw new IllegalArgumentException("east must be baseline or dmod, not " + east.label());
         }
     }
 
@@ -78,8 +103,8 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
     }
 
     /** Real time needs the match length plus start-up; lockstep is far faster but gets the same bound. */
-    public static Duration defaultTimeout(String clock, double minutes) {
-        return Duration.ofSeconds(Math.round(minutes * 60 * (clock.equals("realtime") ? 1.0 : 0.5)) + 90);
+    public static Duration defaultTimeout(ClockMode clock, double minutes) {
+        return Duration.ofSeconds(Math.round(minutes * 60 * (clock == ClockMode.REALTIME ? 1.0 : 0.5)) + 90);
     }
 
     /** This configuration with the changes {@code edit} makes to a copy of its fields. */
@@ -96,8 +121,9 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         });
     }
 
+    /** Whether a coach and five RCS processes play west. */
     public boolean remoteWest() {
-        return west.equals("remote");
+        return west.coached();
     }
 
     public MatchConfig withSeed(long s) {
@@ -112,17 +138,17 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         return with(b -> b.record = file);
     }
 
-    public MatchConfig withWest(String w) {
+    public MatchConfig withWest(SideSetup w) {
         return with(b -> b.west = w);
     }
 
     /** Real time takes the simulator's own lockstep and failsafe settings. */
-    public MatchConfig withClockAndMode(String c, String m) {
-        boolean rt = c.equals("realtime");
+    public MatchConfig withClockAndMode(ClockMode c, CoordinationMode m) {
+        boolean rt = c == ClockMode.REALTIME;
         return with(b -> {
             b.clock = c;
-            b.mode = m;
-            b.matchTimeout = defaultTimeout(c, minutes);
+            b.west = b.west.withMode(m);
+            b.matchTimeout = defaultTimeout(c, game.minutes());
             if (rt) {
                 b.lockstepTimeoutMs = null;
                 b.failsafeMs = null;
@@ -134,7 +160,7 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
     public MatchConfig withMinutes(double min) {
         return with(b -> {
             b.minutes = min;
-            b.matchTimeout = defaultTimeout(clock, min);
+            b.matchTimeout = defaultTimeout(game.clock(), min);
         });
     }
 
@@ -145,10 +171,9 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
     public static final class Builder {
         public long seed = 1;
         public double minutes = 5;
-        public String clock = "lockstep";
-        public String mode = "synchronized";
-        public String west = "remote";
-        public String opponent = "dmod";
+        public ClockMode clock = ClockMode.LOCKSTEP;
+        public SideSetup west = SideSetup.of(TeamKind.REMOTE);
+        public SideSetup east = SideSetup.of(TeamKind.DMOD);
         public Path record;
         public Path summary;
         public int basePort;
@@ -165,7 +190,6 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         public Path fclDir;
         public String faults;
         public long faultsSeed = 1;
-        public List<String> coachArgs = List.of();
         public Path situations;
         private boolean timeoutSet;
 
@@ -173,30 +197,34 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
         }
 
         Builder(MatchConfig c) {
-            seed = c.seed;
-            minutes = c.minutes;
-            clock = c.clock;
-            mode = c.mode;
+            seed = c.game.seed();
+            minutes = c.game.minutes();
+            clock = c.game.clock();
+            fclDir = c.game.fclDir();
+            situations = c.game.situations();
             west = c.west;
-            opponent = c.opponent;
-            record = c.record;
-            summary = c.summary;
-            basePort = c.basePort;
-            logDir = c.logDir;
-            headless = c.headless;
-            echo = c.echo;
-            javaOpts = c.javaOpts;
-            rcsJavaOpts = c.rcsJavaOpts;
-            matchTimeout = c.matchTimeout;
+            east = c.east;
+            matchTimeout = c.waits.matchTimeout();
             timeoutSet = true;
-            lockstepTimeoutMs = c.lockstepTimeoutMs;
-            failsafeMs = c.failsafeMs;
-            answerTimeoutMs = c.answerTimeoutMs;
-            fclDir = c.fclDir;
-            faults = c.faults;
-            faultsSeed = c.faultsSeed;
-            coachArgs = c.coachArgs;
-            situations = c.situations;
+            lockstepTimeoutMs = c.waits.lockstepTimeoutMs();
+            failsafeMs = c.waits.failsafeMs();
+            answerTimeoutMs = c.waits.answerTimeoutMs();
+            basePort = c.network.basePort();
+            faults = c.network.faults();
+            faultsSeed = c.network.faultsSeed();
+            logDir = c.outputs.logDir();
+            record = c.outputs.record();
+            summary = c.outputs.summary();
+            echo = c.outputs.echo();
+            headless = c.processes.headless();
+            javaOpts = c.processes.javaOpts();
+            rcsJavaOpts = c.processes.rcsJavaOpts();
+        }
+
+        /** The coached west team's coach options. */
+        public Builder coachArgs(List<String> args) {
+            west = west.withCoachArgs(args);
+            return this;
         }
 
         /** No time-out at all (a match watched in the control panel). */
@@ -208,9 +236,9 @@ public record MatchConfig(long seed, double minutes, String clock, String mode, 
 
         public MatchConfig build() {
             Duration t = matchTimeout != null || timeoutSet ? matchTimeout : defaultTimeout(clock, minutes);
-            return new MatchConfig(seed, minutes, clock, mode, west, opponent, record, summary, basePort, logDir,
-                    headless, echo, javaOpts, rcsJavaOpts, t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs, fclDir,
-                    faults, faultsSeed, coachArgs, situations);
+            return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations), west, east,
+                    new Waits(t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs), new Network(basePort, faults, faultsSeed),
+                    new Outputs(logDir, record, summary, echo), new Processes(headless, javaOpts, rcsJavaOpts));
         }
     }
 }

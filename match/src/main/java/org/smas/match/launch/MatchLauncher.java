@@ -48,9 +48,9 @@ public final class MatchLauncher {
     }
 
     public MatchResult play(MatchConfig config) throws MatchFailure, IOException, InterruptedException {
-        Path logDir = config.logDir().toAbsolutePath();
+        Path logDir = config.outputs().logDir().toAbsolutePath();
         Files.createDirectories(logDir);
-        MatchPorts ports = MatchPorts.from(config.basePort());
+        MatchPorts ports = MatchPorts.from(config.network().basePort());
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path simSummary = logDir.resolve("sim-summary.json");
         Path coachFile = logDir.resolve("coach-report.json");
@@ -61,8 +61,8 @@ public final class MatchLauncher {
         Files.deleteIfExists(logDir.resolve("commands.txt"));
 
         long t0 = System.nanoTime();
-        long deadline = config.matchTimeout() == null ? Long.MAX_VALUE : t0 + config.matchTimeout().toNanos();
-        try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.echo() ? console : null, GRACE)) {
+        long deadline = config.waits().matchTimeout() == null ? Long.MAX_VALUE : t0 + config.waits().matchTimeout().toNanos();
+        try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.outputs().echo() ? console : null, GRACE)) {
             ChildProcess sim = sup.start("sim", commands.sim(simSummary, statusFile), logDir.resolve("sim.log"));
             List<ChildProcess> rcs = new ArrayList<>();
             ChildProcess coach = null;
@@ -74,7 +74,7 @@ public final class MatchLauncher {
                     rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
                 }
             }
-            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.headless() ? null : simSummary, statusFile);
+            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.processes().headless() ? null : simSummary, statusFile);
             showStatus(statusFile);
             double wall = (System.nanoTime() - t0) / 1e9;
             awaitRobotsExit(sup, rcs);
@@ -95,10 +95,10 @@ public final class MatchLauncher {
                 exits.put(p.name(), p.exitCode());
             }
             MatchReport report = MatchReport.of(config, simReport, coachReport, wall).withExitCodes(exits);
-            if (config.summary() != null) {
-                JsonFiles.write(config.summary(), report.toJson());
+            if (config.outputs().summary() != null) {
+                JsonFiles.write(config.outputs().summary(), report.toJson());
             }
-            if (!config.headless() && sim.isAlive()) {
+            if (!config.processes().headless() && sim.isAlive()) {
                 // the panel shows the match summary until its window is closed
                 console.accept("smas match: the match is over; close the control panel to finish");
                 sim.awaitExit(Duration.ofDays(1));

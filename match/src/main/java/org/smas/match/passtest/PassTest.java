@@ -46,7 +46,7 @@ public final class PassTest {
         long seed = scenarios.get(0).seed();
         MatchConfig config = MatchConfig.lockstep(seed, SCENARIO_MINUTES, workDir.resolve(engine.label()))
                 .with(b -> {
-                    b.coachArgs = coachArgs;
+                    b.coachArgs(coachArgs);
                     b.situations = file;
                     b.matchTimeout = Duration.ofSeconds(90).plus(TIMEOUT_PER_SCENARIO.multipliedBy(scenarios.size()));
                 });

@@ -32,8 +32,9 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
 
     /** The report of a match played from {@code cfg}; {@code coach} null when no coach played. */
     public static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, double wallSeconds) {
-        return new MatchReport(cfg.seed(), cfg.minutes(), cfg.clock(), cfg.remoteWest() ? cfg.mode() : "none",
-                cfg.west(), cfg.opponent(), sim, coach, wallSeconds, Map.of(), null);
+        return new MatchReport(cfg.game().seed(), cfg.game().minutes(), cfg.game().clock().label(),
+                cfg.remoteWest() ? cfg.west().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
+                coach, wallSeconds, Map.of(), null);
     }
 
     public MatchReport withExitCodes(Map<String, Integer> codes) {

@@ -12,6 +12,9 @@ import java.util.Objects;
 import java.util.Set;
 import org.smas.coach.CoachMain;
 import org.smas.match.launch.MatchConfig;
+import org.smas.match.launch.SideSetup;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
 
@@ -162,12 +165,11 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
 
     /** This side's fields of a match configuration. */
     public void apply(MatchConfig.Builder b) {
-        b.west = west;
-        b.mode = mode;
+        SideSetup side = SideSetup.of(TeamKind.parse(west)).withMode(CoordinationMode.parse(mode));
+        b.west = side.coached() ? side.withCoachArgs(coachArgs) : side;
         b.fclDir = fclDir;
         b.faults = faults;
         b.faultsSeed = faultsSeed;
-        b.coachArgs = coachArgs;
     }
 
     public ObjectNode toJson() {

@@ -259,7 +259,7 @@ public final class TournamentMain implements Callable<Integer> {
                 b.matchTimeout = java.time.Duration.ofSeconds(timeoutSeconds);
             }
             if (record) {
-                b.record = c.logDir().resolve("match.log");
+                b.record = c.outputs().logDir().resolve("match.log");
             }
         });
     }

@@ -10,6 +10,8 @@ import java.util.List;
 import java.util.Set;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
+import org.smas.match.launch.SideSetup;
+import org.smas.sim.play.TeamKind;
 
 /**
  * What a tournament plays: one west team (or two, compared on the same seeds) against one east team, over a
@@ -78,7 +80,7 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
         return MatchConfig.lockstep(m.seed(), minutes, logDir).with(b -> {
             m.spec().apply(b);
             b.faultsSeed = org.smas.transport.fault.FaultSpec.streamSeed(b.faultsSeed, "match-" + m.seed());
-            b.opponent = east;
+            b.east = SideSetup.of(TeamKind.parse(east));
         });
     }
 

@@ -1,6 +1,9 @@
 package org.smas.match.launch;
 
 import org.junit.jupiter.api.Test;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 import org.junit.jupiter.api.io.TempDir;
 
 import java.nio.file.Files;
@@ -69,9 +72,12 @@ class MatchCommandsTest {
     @Test
     void badSettingsAreRejected(@TempDir Path dir) {
         MatchConfig ok = MatchConfig.lockstep(1, 1, dir);
-        assertThatThrownBy(() -> ok.withClockAndMode("fast", "synchronized")).hasMessageContaining("clock");
-        assertThatThrownBy(() -> ok.withClockAndMode("lockstep", "chaotic")).hasMessageContaining("mode");
-        assertThatThrownBy(() -> ok.withWest("martians")).hasMessageContaining("west");
+        assertThatThrownBy(() -> ClockMode.parse("fast")).hasMessageContaining("clock");
+        assertThatThrownBy(() -> CoordinationMode.parse("chaotic")).hasMessageContaining("mode");
+        assertThatThrownBy(() -> TeamKind.parse("martians")).hasMessageContaining("team");
+        assertThatThrownBy(() -> ok.with(b -> b.east = SideSetup.of(TeamKind.REMOTE))).hasMessageContaining("east");
+        assertThatThrownBy(() -> SideSetup.builtIn(TeamKind.DMOD).withCoachArgs(List.of("--supporters", "2")))
+                .hasMessageContaining("coached team");
         assertThatThrownBy(() -> ok.withMinutes(0)).hasMessageContaining("minutes");
     }
 }

@@ -33,18 +33,18 @@ final class FakeRunner implements MatchRunner {
     public MatchResult play(MatchConfig c) throws MatchFailure {
         calls.incrementAndGet();
         configs.add(c);
-        if (failing.contains(c.seed())) {
+        if (failing.contains(c.game().seed())) {
             throw new MatchFailure("coach", "coach exited with 3 before the match ended");
         }
-        long s = c.seed();
-        int bonus = c.coachArgs().contains("smart") ? 1 : 0;
-        int team = c.west().equals("remote") ? 0 : 1;
+        long s = c.game().seed();
+        int bonus = c.west().coachArgs().contains("smart") ? 1 : 0;
+        int team = c.remoteWest() ? 0 : 1;
         long kicked = 10 + s % 6 + bonus;
         // the wall time varies, and must not reach the aggregate
         SimReport sim = TestReports.sim(new Score((int) ((s * 7 + team) % 4) + (s % 3 == 0 ? bonus : 0),
-                        (int) ((s * 5 + 1) % 3)), Math.round(c.minutes() * 60 * 40),
+                        (int) ((s * 5 + 1) % 3)), Math.round(c.game().minutes() * 60 * 40),
                 new PassCounts(kicked, kicked - 2 - s % 3, 1, s % 3, 1, 0), 1.0 + s % 5);
         CoachReport coach = c.remoteWest() ? TestReports.coach(s % 4, kicked + 2) : null;
-        return new MatchResult(MatchReport.of(c, sim, coach, 2.0 + s), List.of(), c.logDir(), 2.0 + s);
+        return new MatchResult(MatchReport.of(c, sim, coach, 2.0 + s), List.of(), c.outputs().logDir(), 2.0 + s);
     }
 }

@@ -14,6 +14,9 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.smas.match.launch.MatchConfig;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 import org.smas.match.summary.JsonFiles;
 
 class TournamentTest {
@@ -96,14 +99,14 @@ class TournamentTest {
         Run r = run(runner, args(out, "--east", "baseline", "--pass-policy", "smart", "--mode", "sequential"));
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(runner.configs).hasSize(12);
-        assertThat(runner.configs.stream().map(MatchConfig::logDir).distinct()).hasSize(12);
+        assertThat(runner.configs.stream().map(c -> c.outputs().logDir()).distinct()).hasSize(12);
         for (MatchConfig c : runner.configs) {
-            assertThat(c.logDir()).isEqualTo(out.resolve("logs").resolve("coached-" + c.seed()));
-            assertThat(c.clock()).isEqualTo("lockstep");
-            assertThat(c.minutes()).isEqualTo(0.5);
-            assertThat(c.opponent()).isEqualTo("baseline");
-            assertThat(c.mode()).isEqualTo("sequential");
-            assertThat(c.coachArgs()).containsExactly("--pass-policy", "smart");
+            assertThat(c.outputs().logDir()).isEqualTo(out.resolve("logs").resolve("coached-" + c.game().seed()));
+            assertThat(c.game().clock()).isEqualTo(ClockMode.LOCKSTEP);
+            assertThat(c.game().minutes()).isEqualTo(0.5);
+            assertThat(c.east().kind()).isEqualTo(TeamKind.BASELINE);
+            assertThat(c.west().mode()).isEqualTo(CoordinationMode.SEQUENTIAL);
+            assertThat(c.west().coachArgs()).containsExactly("--pass-policy", "smart");
         }
     }
 
@@ -115,10 +118,10 @@ class TournamentTest {
                 "--rcs-java-opts", "-Xmx64m"));
         assertThat(r.exit()).as(r.err()).isZero();
         for (MatchConfig c : runner.configs) {
-            assertThat(c.record()).isEqualTo(c.logDir().resolve("match.log"));
-            assertThat(c.matchTimeout()).isEqualTo(java.time.Duration.ofSeconds(77));
-            assertThat(c.javaOpts()).containsExactly("-Xmx256m", "-Xss1m");
-            assertThat(c.rcsJavaOpts()).containsExactly("-Xmx64m");
+            assertThat(c.outputs().record()).isEqualTo(c.outputs().logDir().resolve("match.log"));
+            assertThat(c.waits().matchTimeout()).isEqualTo(java.time.Duration.ofSeconds(77));
+            assertThat(c.processes().javaOpts()).containsExactly("-Xmx256m", "-Xss1m");
+            assertThat(c.processes().rcsJavaOpts()).containsExactly("-Xmx64m");
         }
         Path plain = tmp.resolve("plain");
         assertThat(run(new FakeRunner(), args(plain)).exit()).isZero();
@@ -192,7 +195,7 @@ class TournamentTest {
     void aRunnerThatThrowsSomethingElseIsAFailedMatchNamedByTheException() throws Exception {
         FakeRunner fake = new FakeRunner();
         org.smas.match.MatchRunner runner = c -> {
-            if (c.seed() == 2) {
+            if (c.game().seed() == 2) {
                 throw new IllegalStateException("no robots");
             }
             return fake.play(c);
@@ -216,7 +219,7 @@ class TournamentTest {
         FakeRunner again = new FakeRunner();
         Run r = run(again, args(out, "--resume"));
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(again.configs.stream().map(MatchConfig::seed)).containsExactlyInAnyOrder(5L, 9L, 11L, 12L);
+        assertThat(again.configs.stream().map(c -> c.game().seed())).containsExactlyInAnyOrder(5L, 9L, 11L, 12L);
         assertThat(r.out()).contains("resuming: 8 of 12 matches already played");
         Path clean = tmp.resolve("clean");
         assertThat(run(new FakeRunner(), args(clean)).exit()).isZero();
@@ -262,8 +265,8 @@ class TournamentTest {
                 "--compare", "coached", "coached --pass-policy smart");
         assertThat(r.exit()).as(r.err()).isZero();
         assertThat(runner.calls.get()).isEqualTo(24);
-        assertThat(runner.configs.stream().filter(c -> c.coachArgs().equals(List.of("--hysteresis", "3")))).hasSize(12);
-        assertThat(runner.configs.stream().filter(c -> c.coachArgs()
+        assertThat(runner.configs.stream().filter(c -> c.west().coachArgs().equals(List.of("--hysteresis", "3")))).hasSize(12);
+        assertThat(runner.configs.stream().filter(c -> c.west().coachArgs()
                 .equals(List.of("--hysteresis", "3", "--pass-policy", "smart")))).hasSize(12);
         assertThat(out.resolve("matches/coached_pass-policy_smart-3.json")).exists();
         assertThat(out.resolve("logs/coached_pass-policy_smart-3")).isDirectory();
@@ -296,7 +299,7 @@ class TournamentTest {
         Run r = run(runner, "--seeds", "2", "--out", tmp.resolve("t").toString(), "--compare", "coached",
                 "coached:--hysteresis=1000");
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(runner.configs.stream().map(MatchConfig::coachArgs))
+        assertThat(runner.configs.stream().map(c -> c.west().coachArgs()))
                 .containsOnly(List.of(), List.of("--hysteresis", "1000"));
         assertThat(tmp.resolve("t/matches/coached_hysteresis-1000-2.json")).exists();
     }
@@ -306,7 +309,7 @@ class TournamentTest {
         FakeRunner runner = new FakeRunner();
         Run r = run(runner, "--seeds", "3", "--out", tmp.resolve("t").toString(), "--compare", "coached", "baseline");
         assertThat(r.exit()).as(r.err()).isZero();
-        assertThat(runner.configs.stream().map(MatchConfig::west)).containsOnly("remote", "baseline");
+        assertThat(runner.configs.stream().map(c -> c.west().kind())).containsOnly(TeamKind.REMOTE, TeamKind.BASELINE);
         assertThat(tmp.resolve("t/matches/baseline-3.json")).exists();
     }
 }

@@ -201,7 +201,7 @@ class BadInputSystemTest {
             assertThat(coachLog).contains("permits 5 granted");
 
             Path out = dir.resolve("replay.txt");
-            assertThat(FaultTestSupport.replay(m.config.record(), out)).as(Files.readString(out)).isZero();
+            assertThat(FaultTestSupport.replay(m.config.outputs().record(), out)).as(Files.readString(out)).isZero();
         }
     }
 }

@@ -1,5 +1,8 @@
 package org.smas.tests.faults;
 
+import org.smas.match.launch.SideSetup;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -49,8 +52,8 @@ final class LiveMatch implements AutoCloseable {
         this.config = new MatchConfig.Builder().noTimeout().build().with(b -> {
             b.seed = 5;
             b.minutes = minutes;
-            b.clock = "realtime";
-            b.west = west;
+            b.clock = ClockMode.REALTIME;
+            b.west = SideSetup.of(TeamKind.parse(west));
             b.record = dir.resolve("match.log");
             b.logDir = dir;
             b.javaOpts = STAMPED_LOGS;

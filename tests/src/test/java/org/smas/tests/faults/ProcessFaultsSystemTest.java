@@ -129,7 +129,7 @@ class ProcessFaultsSystemTest {
             assertThat(summary.path("late_or_missing_actions").asLong()).isPositive();
             assertThat(summary.path("control").path("refused_not_subscriber").asLong()).isZero();
             Path out = dir.resolve("replay.txt");
-            assertThat(FaultTestSupport.replay(m.config.record(), out)).as(Files.readString(out)).isZero();
+            assertThat(FaultTestSupport.replay(m.config.outputs().record(), out)).as(Files.readString(out)).isZero();
             assertThat(Files.readString(out)).contains("replay OK").contains(summary.path("ticks").asText() + " ticks");
         }
     }
@@ -148,7 +148,7 @@ class ProcessFaultsSystemTest {
                 lastSeen = watch.tick();
             }
             Path out = dir.resolve("replay.txt");
-            int code = FaultTestSupport.replay(m.config.record(), out);
+            int code = FaultTestSupport.replay(m.config.outputs().record(), out);
             String said = Files.readString(out);
             assertThat(code).as(said).isZero();
             java.util.regex.Matcher at = java.util.regex.Pattern.compile("log ends at tick (\\d+) \\(truncated\\)")

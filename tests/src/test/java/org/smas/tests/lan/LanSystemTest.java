@@ -456,7 +456,7 @@ class LanSystemTest {
         return new MatchConfig.Builder().noTimeout().build().with(b -> {
             b.seed = seed;
             b.minutes = minutes;
-            b.clock = "realtime";
+            b.clock = org.smas.sim.ClockMode.REALTIME;
             b.logDir = dir;
             b.record = record;
             b.javaOpts = javaOpts;

@@ -1,5 +1,6 @@
 package org.smas.tests.system;
 
+import org.smas.protocol.CoordinationMode;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.TestInfo;
 import org.junit.jupiter.api.Timeout;
@@ -32,7 +33,7 @@ class EnginesAgreeSystemTest {
             "9, sequential", "10, sequential"})
     void processesAndInProcessWriteTheSameLog(long seed, String mode, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
-        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.mode = mode);
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.west = b.west.withMode(CoordinationMode.parse(mode)));
 
         MatchResult processes = SystemMatches.play(base.withLogDir(dir.resolve("processes"))
                 .withRecord(dir.resolve("processes.log")));

@@ -49,7 +49,7 @@ class RegressionMatchesTest {
     void matchReproducesItsStoredSummaryAndReplays(long seed, String passPolicy, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
         List<String> coach = passPolicy == null ? List.of() : List.of("--pass-policy", passPolicy);
-        ObjectNode actual = playRecorded(MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.coachArgs = coach), dir);
+        ObjectNode actual = playRecorded(MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.coachArgs(coach)), dir);
 
         Path stored = storedFile(passPolicy == null ? "seed-" + seed : "seed-" + seed + "-" + passPolicy);
         if (RERECORD) {
@@ -65,7 +65,7 @@ class RegressionMatchesTest {
         // the in-process engine plays the very same match
         Path inprocLog = dir.resolve("inproc.log");
         MatchResult inproc = MatchEngineKind.INPROC.runner().play(MatchConfig.lockstep(seed, MINUTES,
-                dir.resolve("inproc")).with(b -> b.coachArgs = coach).withRecord(inprocLog));
+                dir.resolve("inproc")).with(b -> b.coachArgs(coach)).withRecord(inprocLog));
         assertThat(JsonDiff.diff(actual, RegressionRecord.of(inproc.summary(), MatchLogDigest.sha256(inprocLog))))
                 .as("the inproc engine's record of seed %d (processes → inproc)", seed).isEmpty();
 

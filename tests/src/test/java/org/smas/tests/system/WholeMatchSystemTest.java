@@ -1,5 +1,7 @@
 package org.smas.tests.system;
 
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
 import com.fasterxml.jackson.databind.JsonNode;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -84,7 +86,7 @@ class WholeMatchSystemTest {
     @Test
     void aDyingRobotStopsTheMatchAndEveryProcess(TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
-        MatchConfig cfg = MatchConfig.lockstep(5, 1, dir).withClockAndMode("realtime", "synchronized");
+        MatchConfig cfg = MatchConfig.lockstep(5, 1, dir).withClockAndMode(ClockMode.REALTIME, CoordinationMode.SYNCHRONIZED);
         CompletableFuture<MatchResult> match = CompletableFuture.supplyAsync(() -> {
             try {
                 return SystemMatches.play(cfg);
