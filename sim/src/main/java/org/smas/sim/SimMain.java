@@ -230,16 +230,15 @@ public final class SimMain implements Callable<Integer> {
     }
 
     SimConfig config() {
-        return new SimConfig(headless, seed, minutes, tickMs, ClockMode.parse(clock), TeamKind.parse(west),
-                TeamKind.parse(east), bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
-                endpoint("--multicast", multicast), interfaceName, record, summary, failsafeMs, lockstepTimeoutMs,
-                fclDir, startWhen);
+        return new SimConfig(headless, new SimConfig.Game(seed, minutes, tickMs, ClockMode.parse(clock),
+                TeamKind.parse(west), TeamKind.parse(east), fclDir),
+                new SimConfig.Sockets(bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
+                        endpoint("--multicast", multicast), interfaceName),
+                new SimConfig.Outputs(record, summary), new SimConfig.Waits(failsafeMs, lockstepTimeoutMs, startWhen));
     }
 
     private static SimConfig withHeadless(SimConfig c) {
-        return new SimConfig(true, c.seed(), c.minutes(), c.tickMs(), c.clock(), c.west(), c.east(), c.bind(),
-                c.visionPort(), c.actionPort(), c.broadcast(), c.multicast(), c.interfaceName(), c.record(),
-                c.summary(), c.failsafeMs(), c.lockstepTimeoutMs(), c.fclDir(), c.startWhen());
+        return c.toBuilder().headless(true).build();
     }
 
     private static Endpoint endpoint(String option, String value) {

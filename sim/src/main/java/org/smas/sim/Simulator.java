@@ -75,8 +75,8 @@ public final class Simulator implements AutoCloseable {
     /** Opens sockets and the log with these network settings; the match does not run yet. */
     public static Simulator open(SimConfig config, NetworkSettings network) throws IOException {
         EngineSettings settings = config.engineSettings();
-        MatchEngine engine = new MatchEngine(settings, TeamRoster.of(settings.setup(), config.fclDir()));
-        VisionOptions vo = VisionOptions.defaults().withBind(config.bind(), config.visionPort());
+        MatchEngine engine = new MatchEngine(settings, TeamRoster.of(settings.setup(), config.game().fclDir()));
+        VisionOptions vo = VisionOptions.defaults().withBind(config.sockets().bind(), config.sockets().visionPort());
         if (config.extraTarget() != null) {
             vo = vo.withExtraTarget(config.extraTarget(), config.networkInterface());
         }
@@ -93,7 +93,7 @@ public final class Simulator implements AutoCloseable {
         // the coach's instruction copies share the action port; only the coach's are taken (CopyGate)
         engine.instructions().guardWith(new CopyGate(network.secret(), COACH_HOLD_MS, System::nanoTime));
         try {
-            actions = UdpTransport.bind(config.bind(), config.actionPort(), (m, sender) -> {
+            actions = UdpTransport.bind(config.sockets().bind(), config.sockets().actionPort(), (m, sender) -> {
                 if (m instanceof InstructionCopy) {
                     engine.instructions().onMessage(m, sender);
                 } else {
@@ -123,10 +123,10 @@ public final class Simulator implements AutoCloseable {
             LOG.info("robot actions must be signed under the team secret (per-permit keys, MAC and counter)");
         }
         engine.publishTo(faultyPublisher != null ? faultyPublisher : new VisionPublisher(vision));
-        if (config.record() != null) {
+        if (config.outputs().record() != null) {
             LogHeader header = new LogHeader(settings.setup(),
-                    config.fclDir() == null ? null : config.fclDir().toAbsolutePath().toString(), version());
-            engine.recordTo(MatchRecorder.open(config.record(), new ProtocolCodec(), header));
+                    config.game().fclDir() == null ? null : config.game().fclDir().toAbsolutePath().toString(), version());
+            engine.recordTo(MatchRecorder.open(config.outputs().record(), new ProtocolCodec(), header));
         }
         return new Simulator(config, engine, vision, actions, network, faultyPublisher, actionFaults, authGate);
     }
@@ -173,21 +173,21 @@ public final class Simulator implements AutoCloseable {
     /** Runs the match on the calling thread until it ends, then writes the summary. */
     public void runToEnd() {
         LOG.info("match: {} vs {}, {} min, seed {}, {} clock; vision UDP {}, actions UDP {}",
-                config.west().label(), config.east().label(), config.minutes(), config.seed(), config.clock().label(),
+                config.game().west().label(), config.game().east().label(), config.game().minutes(), config.game().seed(), config.game().clock().label(),
                 vision.localAddress(), actions.localAddress());
         engine.run();
         writeSummary();
     }
 
     private synchronized void writeSummary() {
-        if (config.summary() == null || summaryWritten) {
+        if (config.outputs().summary() == null || summaryWritten) {
             return;
         }
         summaryWritten = true;
         try {
-            ReportJson.write(config.summary(), SimReports.of(engine).withProcessExtras(rejectedInput(), control(), faults()));
+            ReportJson.write(config.outputs().summary(), SimReports.of(engine).withProcessExtras(rejectedInput(), control(), faults()));
         } catch (IOException e) {
-            LOG.error("cannot write the summary {}: {}", config.summary(), e.getMessage());
+            LOG.error("cannot write the summary {}: {}", config.outputs().summary(), e.getMessage());
         }
     }
 

@@ -38,8 +38,9 @@ class LockstepLoopbackTest {
     void lockstepWaitsForEveryRemoteRobotAndTheLogReplays(@TempDir Path dir) throws Exception {
         Path log = dir.resolve("match.log");
         Path summary = dir.resolve("summary.json");
-        SimConfig config = new SimConfig(true, 11, 0.05, 25, ClockMode.LOCKSTEP, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, log, summary, 5_000, 5_000, null, -1);
+        SimConfig config = SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(11, 0.05, 25, ClockMode.LOCKSTEP, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(log, summary).waits(5_000, 5_000, -1).build();
         List<UdpTransport> robots = new ArrayList<>();
         AtomicLong sentMicros = new AtomicLong(-1);
         AtomicLong lastTick = new AtomicLong(-1);

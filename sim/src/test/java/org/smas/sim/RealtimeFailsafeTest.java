@@ -21,8 +21,9 @@ class RealtimeFailsafeTest {
 
     @Test
     void aRobotWhoseActionsStopIsStoppedAndMovesAgainWhenTheyResume() throws Exception {
-        SimConfig config = new SimConfig(true, 3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, null, null, 250, 100, null, 1);
+        SimConfig config = SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(null, null).waits(250, 100, 1).build();
         AtomicInteger answering = new AtomicInteger(1);
         UdpTransport robot = null;
         try (Simulator sim = Simulator.open(config)) {

@@ -144,7 +144,7 @@ public final class InProcessMatch {
             EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
             LinkFaults faults = LinkFaults.of(sim.network().faults(), sim.network().faultsSeed());
             MatchEngine engine = new MatchEngine(settings,
-                    roster.apply(TeamRoster.of(settings.setup(), simConfig.fclDir())));
+                    roster.apply(TeamRoster.of(settings.setup(), simConfig.game().fclDir())));
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
@@ -155,11 +155,11 @@ public final class InProcessMatch {
                 team.links.copyInstructionsTo(engine.instructions());
                 engine.publishTo(team.links);
             }
-            if (simConfig.record() != null) {
+            if (simConfig.outputs().record() != null) {
                 LogHeader header = new LogHeader(settings.setup(),
-                        simConfig.fclDir() == null ? null : simConfig.fclDir().toAbsolutePath().toString(),
+                        simConfig.game().fclDir() == null ? null : simConfig.game().fclDir().toAbsolutePath().toString(),
                         Simulator.version());
-                engine.recordTo(MatchRecorder.open(simConfig.record(), new ProtocolCodec(), header));
+                engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
             return new Session(config, engine, team, faults);
         }

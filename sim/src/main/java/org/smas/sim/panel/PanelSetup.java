@@ -40,21 +40,21 @@ public record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpo
 
     /** For a simulator that is open (its ports bound), with the coach on {@code coachPort}. */
     public static PanelSetup of(Simulator sim, SimConfig config, int coachPort) {
-        String host = reachable(config.bind());
-        return new PanelSetup(sim.engine(), config.bind(), new Endpoint(host, sim.visionPort()),
-                new Endpoint(host, sim.actionPort()), coachPort, coachedSide(config), config.record(),
+        String host = reachable(config.sockets().bind());
+        return new PanelSetup(sim.engine(), config.sockets().bind(), new Endpoint(host, sim.visionPort()),
+                new Endpoint(host, sim.actionPort()), coachPort, coachedSide(config), config.outputs().record(),
                 sim::actionTraffic);
     }
 
     /** For an engine alone: the ports as configured, no traffic counters. */
     public static PanelSetup of(MatchEngine engine, SimConfig config, int coachPort) {
-        String host = reachable(config.bind());
-        return new PanelSetup(engine, config.bind(), new Endpoint(host, config.visionPort()),
-                new Endpoint(host, config.actionPort()), coachPort, coachedSide(config), config.record(), null);
+        String host = reachable(config.sockets().bind());
+        return new PanelSetup(engine, config.sockets().bind(), new Endpoint(host, config.sockets().visionPort()),
+                new Endpoint(host, config.sockets().actionPort()), coachPort, coachedSide(config), config.outputs().record(), null);
     }
 
     private static Side coachedSide(SimConfig config) {
-        return config.west() != TeamKind.REMOTE && config.east() == TeamKind.REMOTE ? Side.EAST : Side.WEST;
+        return config.game().west() != TeamKind.REMOTE && config.game().east() == TeamKind.REMOTE ? Side.EAST : Side.WEST;
     }
 
     /** A wildcard bind address is reached on loopback from this machine. */

@@ -32,8 +32,9 @@ import org.smas.transport.fault.FaultStats;
 class GuardedActionPortTest {
 
     private static SimConfig realtime() {
-        return new SimConfig(true, 3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, "127.0.0.1", 0, 0,
-                null, null, null, null, null, 250, 100, null, 1);
+        return SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(null, null).waits(250, 100, 1).build();
     }
 
     /** A robot 6 controller answering every running frame from its own socket. */

@@ -61,8 +61,9 @@ class ControlPanelTest {
         assertThat(rcsJar).as("the RCS jar (built by the rcs module before sim: mvn package)").exists();
         Files.createDirectories(SHOTS);
         Path log = SHOTS.resolve("match.log");
-        SimConfig config = new SimConfig(false, 7, 5, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, log, null, 250, 100, null, -1);
+        SimConfig config = SimConfig.builder().headless(false)
+                .game(new SimConfig.Game(7, 5, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(log, null).waits(250, 100, -1).build();
         sim = Simulator.open(config);
         assertThat(sim.engine().settings().autoStart()).as("with a panel the match waits for Start").isFalse();
         panel = new ControlPanel(0);
