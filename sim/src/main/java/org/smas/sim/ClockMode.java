@@ -16,6 +16,11 @@ public enum ClockMode {
         return name().toLowerCase(Locale.ROOT);
     }
 
+    /** The clock a match set-up announces. */
+    public static ClockMode of(org.smas.sim.play.MatchSetup setup) {
+        return setup.lockstep() ? LOCKSTEP : REALTIME;
+    }
+
     public static ClockMode parse(String s) {
         for (ClockMode m : values()) {
             if (m.label().equalsIgnoreCase(s.trim())) {

@@ -1,5 +1,6 @@
 package org.smas.sim;
 
+import org.smas.report.Score;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
@@ -454,9 +455,11 @@ public final class MatchEngine implements AutoCloseable {
                     remote && subscribed.contains(id), remote ? intake.appliedBy(id) : 0,
                     remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id));
         }
-        return new WorldSnapshot(match.tick(), match.totalTicks(), setup.tickMs(), st, settings.clock(),
-                match.scoreWest(), match.scoreEast(), w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), List.of(robots),
-                match.goals(), match.lastToucher(), counters.framesSent(), counters.lateOrMissing(), plan.plan());
+        return new WorldSnapshot(new WorldSnapshot.Time(match.tick(), match.totalTicks(), setup.tickMs(), st,
+                settings.clock()), new Score(match.scoreWest(), match.scoreEast()), match.goals(),
+                new WorldSnapshot.Ball(w.ballX(), w.ballY(), w.ballVx(), w.ballVy(), match.lastToucher()),
+                List.of(robots), new WorldSnapshot.Traffic(counters.framesSent(), counters.lateOrMissing()),
+                plan.plan());
     }
 
     /** Feeds the ground-truth pass accounting (from the match thread, e.g. a listener). */

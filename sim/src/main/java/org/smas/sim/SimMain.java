@@ -176,7 +176,7 @@ public final class SimMain implements Callable<Integer> {
         }
         sim.runToEnd();
         var s = sim.engine().snapshot();
-        System.out.println("final score " + s.scoreWest() + "-" + s.scoreEast() + " after " + s.tick() + " ticks");
+        System.out.println("final score " + s.score().west() + "-" + s.score().east() + " after " + s.time().tick() + " ticks");
         sim.close();
         if (window != null) {
             window.awaitClosed(); // the window shows the match summary until the user closes it

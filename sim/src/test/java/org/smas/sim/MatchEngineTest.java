@@ -62,23 +62,23 @@ class MatchEngineTest {
             await().atMost(Duration.ofSeconds(5)).until(() -> vision.frames.size() >= 3);
             assertThat(engine.state()).isEqualTo(GameState.WAITING);
             assertThat(vision.last().state()).isEqualTo(GameState.WAITING);
-            assertThat(engine.snapshot().tick()).isZero();
+            assertThat(engine.snapshot().time().tick()).isZero();
             assertThat(engine.resume()).isFalse();
 
             assertThat(engine.start()).isTrue();
-            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().tick() >= 10);
+            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().time().tick() >= 10);
             assertThat(vision.last().state()).isEqualTo(GameState.RUNNING);
 
             assertThat(engine.pause()).isTrue();
             await().atMost(Duration.ofSeconds(5)).until(() -> vision.last().state() == GameState.PAUSED);
-            long pausedAt = engine.snapshot().tick();
+            long pausedAt = engine.snapshot().time().tick();
             int sent = vision.frames.size();
             await().atMost(Duration.ofSeconds(5)).until(() -> vision.frames.size() >= sent + 3);
-            assertThat(engine.snapshot().tick()).isEqualTo(pausedAt);
+            assertThat(engine.snapshot().time().tick()).isEqualTo(pausedAt);
             assertThat(vision.last().tick()).isEqualTo(pausedAt);
 
             assertThat(engine.resume()).isTrue();
-            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().tick() > pausedAt + 5);
+            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().time().tick() > pausedAt + 5);
             assertThat(engine.end()).isTrue();
             assertThat(engine.awaitEnd(Duration.ofSeconds(5))).isTrue();
         } finally {
@@ -104,7 +104,7 @@ class MatchEngineTest {
         engine.addListener(new MatchListener() {
             @Override
             public void afterTick(WorldSnapshot s) {
-                if (s.state() == GameState.RUNNING || s.tick() == s.totalTicks()) {
+                if (s.time().state() == GameState.RUNNING || s.time().tick() == s.time().totalTicks()) {
                     ticks.incrementAndGet();
                 }
             }
@@ -112,13 +112,13 @@ class MatchEngineTest {
             @Override
             public void onGoal(Goal goal, WorldSnapshot s) {
                 goals.add(goal);
-                assertThat(s.scoreWest() + s.scoreEast()).isEqualTo(goals.size());
+                assertThat(s.score().west() + s.score().east()).isEqualTo(goals.size());
             }
         });
         engine.run();
         WorldSnapshot s = engine.snapshot();
-        assertThat(s.state()).isEqualTo(GameState.ENDED);
-        assertThat(s.tick()).isEqualTo(7200);
+        assertThat(s.time().state()).isEqualTo(GameState.ENDED);
+        assertThat(s.time().tick()).isEqualTo(7200);
         assertThat(s.remainingSeconds()).isZero();
         assertThat(ticks.get()).isGreaterThanOrEqualTo(7200);
         assertThat(goals).isEqualTo(engine.match().goals());

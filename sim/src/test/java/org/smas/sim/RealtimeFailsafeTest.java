@@ -40,15 +40,15 @@ class RealtimeFailsafeTest {
                     new InetSocketAddress("127.0.0.1", sim.visionPort()));
             sim.engine().launch();
             MatchEngine engine = sim.engine();
-            await().atMost(Duration.ofSeconds(10)).until(() -> engine.snapshot().tick() > 10
+            await().atMost(Duration.ofSeconds(10)).until(() -> engine.snapshot().time().tick() > 10
                     && engine.intake().applied() > 5 && !engine.snapshot().robot(6).failsafe());
             long stopsBefore = engine.intake().failsafeStops();
 
             answering.set(0);
             await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().robot(6).failsafe());
             RobotView stopped = engine.snapshot().robot(6);
-            long at = engine.snapshot().tick();
-            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().tick() > at + 8);
+            long at = engine.snapshot().time().tick();
+            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().time().tick() > at + 8);
             RobotView later = engine.snapshot().robot(6);
             assertThat(later.x()).isEqualTo(stopped.x());
             assertThat(later.y()).isEqualTo(stopped.y());

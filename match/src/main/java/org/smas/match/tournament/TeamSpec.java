@@ -30,7 +30,7 @@ import picocli.CommandLine;
  * @param west      MatchConfig's west: {@code remote} (coached), {@code baseline} or {@code dmod}
  * @param coachArgs the coach options, as on {@code smas coach}'s command line
  */
-public record TeamSpec(String label, String west, String mode, Path fclDir, String faults, long faultsSeed,
+public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path fclDir, String faults, long faultsSeed,
                        List<String> coachArgs) {
 
     /** The teams a tournament's west side can be, as the user names them. */
@@ -42,15 +42,16 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
     public TeamSpec {
         Objects.requireNonNull(label);
         Objects.requireNonNull(west);
+        Objects.requireNonNull(mode);
         coachArgs = List.copyOf(coachArgs);
     }
 
-    /** {@code coached} → {@code remote}; the uncoached teams keep their names. */
-    public static String westOf(String team) {
+    /** {@code coached} (or {@code remote}) is the coached team; the uncoached teams keep their names. */
+    public static TeamKind westOf(String team) {
         return switch (team) {
-            case "coached", "remote" -> "remote";
-            case "baseline" -> "baseline";
-            case "dmod" -> "dmod";
+            case "coached", "remote" -> TeamKind.REMOTE;
+            case "baseline" -> TeamKind.BASELINE;
+            case "dmod" -> TeamKind.DMOD;
             default -> throw new IllegalArgumentException("team must be coached, baseline or dmod, not '" + team + "'");
         };
     }
@@ -67,7 +68,7 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
         if (!rest.isEmpty()) {
             words.addAll(Arrays.asList(rest.split("\\s+")));
         }
-        String west = westOf(team);
+        TeamKind west = westOf(team);
         TeamOptions own = new TeamOptions();
         if (!words.isEmpty()) {
             try {
@@ -76,7 +77,7 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
                 throw new IllegalArgumentException("team '" + s + "': " + e.getMessage());
             }
         }
-        String name = west.equals("remote") ? "coached" : team;
+        String name = west == TeamKind.REMOTE ? "coached" : team;
         String label = words.isEmpty() ? name : name + " " + String.join(" ", words);
         return combine(label, west, common, own);
     }
@@ -90,15 +91,13 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
         return -1;
     }
 
-    static TeamSpec combine(String label, String west, TeamOptions common, TeamOptions own) {
-        boolean coached = west.equals("remote");
+    static TeamSpec combine(String label, TeamKind west, TeamOptions common, TeamOptions own) {
+        boolean coached = west == TeamKind.REMOTE;
         if (!coached && own.hasCoachOptions()) {
             throw new IllegalArgumentException("team '" + label + "': coach options need the coached team");
         }
-        String mode = own.mode != null ? own.mode : common.mode != null ? common.mode : "synchronized";
-        if (!mode.equals("synchronized") && !mode.equals("sequential")) {
-            throw new IllegalArgumentException("mode must be synchronized or sequential, not '" + mode + "'");
-        }
+        CoordinationMode mode = CoordinationMode.parse(own.mode != null ? own.mode
+                : common.mode != null ? common.mode : CoordinationMode.SYNCHRONIZED.label());
         Path fcl = own.fclDir != null ? own.fclDir : common.fclDir;
         String faults = own.faults != null ? own.faults : common.faults;
         if (faults != null) {
@@ -143,7 +142,7 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
 
     /** True when both play the same way, whatever their labels say. */
     public boolean sameTeamAs(TeamSpec o) {
-        return west.equals(o.west) && mode.equals(o.mode) && Objects.equals(fclDir, o.fclDir)
+        return west == o.west && mode == o.mode && Objects.equals(fclDir, o.fclDir)
                 && Objects.equals(faults, o.faults) && (faults == null || faultsSeed == o.faultsSeed)
                 && coachArgs.equals(o.coachArgs);
     }
@@ -165,7 +164,7 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
 
     /** This side's fields of a match configuration. */
     public void apply(MatchConfig.Builder b) {
-        SideSetup side = SideSetup.of(TeamKind.parse(west)).withMode(CoordinationMode.parse(mode));
+        SideSetup side = SideSetup.of(west).withMode(mode);
         b.west = side.coached() ? side.withCoachArgs(coachArgs) : side;
         b.fclDir = fclDir;
         b.faults = faults;
@@ -175,8 +174,8 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
     public ObjectNode toJson() {
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("label", label);
-        n.put("west", west);
-        n.put("mode", mode);
+        n.put("west", west.label());
+        n.put("mode", mode.label());
         if (fclDir != null) {
             n.put("fcl_dir", fclDir.toString());
         } else {
@@ -195,7 +194,8 @@ public record TeamSpec(String label, String west, String mode, Path fclDir, Stri
     public static TeamSpec fromJson(JsonNode n) {
         List<String> args = new ArrayList<>();
         n.path("coach_args").forEach(a -> args.add(a.asText()));
-        return new TeamSpec(n.path("label").asText(), n.path("west").asText(), n.path("mode").asText(),
+        return new TeamSpec(n.path("label").asText(), TeamKind.parse(n.path("west").asText()),
+                CoordinationMode.parse(n.path("mode").asText()),
                 n.path("fcl_dir").isTextual() ? Path.of(n.get("fcl_dir").asText()) : null,
                 n.path("faults").isTextual() ? n.get("faults").asText() : null, n.path("faults_seed").asLong(1), args);
     }

@@ -14,6 +14,7 @@ import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import java.util.function.Function;
 import org.smas.match.MatchEngineKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.match.MatchRunner;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.summary.JsonFiles;
@@ -170,7 +171,7 @@ public final class TournamentMain implements Callable<Integer> {
             if (!TeamSpec.TEAMS.contains(w) && !w.equals("remote")) {
                 throw new IllegalArgumentException("--west must be coached, baseline or dmod, not '" + w + "'");
             }
-            if (!TeamSpec.westOf(w).equals("remote") && common.hasCoachOptions()) {
+            if (TeamSpec.westOf(w) != TeamKind.REMOTE && common.hasCoachOptions()) {
                 throw new IllegalArgumentException("coach options need the coached team, not --west " + w);
             }
             teams.add(TeamSpec.parse(w, common));

@@ -57,7 +57,7 @@ public final class TournamentReport {
             List<Line> lines = new ArrayList<>();
             Aggregate.rowsOf(t.label(), rows).forEach(r -> lines.add(new Line(r.seed(), r.csv())));
             failures.stream().filter(x -> x.team().equals(t.label())).forEach(x -> lines.add(new Line(x.seed(),
-                    MatchRow.failedCsv(t.label(), x.seed(), t.west(), plan.east()))));
+                    MatchRow.failedCsv(t.label(), x.seed(), t.west().label(), plan.east()))));
             lines.stream().sorted(Comparator.comparingLong(Line::seed)).forEach(l -> b.append(l.text()).append('\n'));
         }
         return b.toString();

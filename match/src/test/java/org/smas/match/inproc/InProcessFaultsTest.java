@@ -122,7 +122,7 @@ class InProcessFaultsTest {
         List<RobotCommand> applied = new ArrayList<>();
         List<Long> accepted = new ArrayList<>();
         engine.addListener(snapshot -> {
-            if (snapshot.state() == GameState.RUNNING && snapshot.tick() > 0) {
+            if (snapshot.time().state() == GameState.RUNNING && snapshot.time().tick() > 0) {
                 applied.add(roster.get().relayed(robot).current());
                 accepted.add(engine.intake().acceptedFrom(robot));
             }

@@ -5,6 +5,8 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.play.TeamKind;
 import picocli.CommandLine;
 
 class TeamSpecTest {
@@ -19,8 +21,8 @@ class TeamSpecTest {
     void aBareTeamTakesTheCommonOptions() {
         TeamSpec t = TeamSpec.parse("coached", common("--pass-policy", "smart", "--mode", "sequential"));
         assertThat(t.label()).isEqualTo("coached");
-        assertThat(t.west()).isEqualTo("remote");
-        assertThat(t.mode()).isEqualTo("sequential");
+        assertThat(t.west()).isEqualTo(TeamKind.REMOTE);
+        assertThat(t.mode()).isEqualTo(CoordinationMode.SEQUENTIAL);
         assertThat(t.coachArgs()).containsExactly("--pass-policy", "smart");
         assertThat(t.slug()).isEqualTo("coached");
     }
@@ -46,7 +48,7 @@ class TeamSpecTest {
     @Test
     void uncoachedTeamsTakeNoCoachOptions() {
         TeamSpec b = TeamSpec.parse("baseline", common("--pass-policy", "smart"));
-        assertThat(b.west()).isEqualTo("baseline");
+        assertThat(b.west()).isEqualTo(TeamKind.BASELINE);
         assertThat(b.coachArgs()).isEmpty();
         assertThatThrownBy(() -> TeamSpec.parse("dmod --hysteresis 3", common()))
                 .hasMessageContaining("coach options need the coached team");

@@ -116,8 +116,8 @@ final class FieldView extends JComponent {
             for (RobotView r : s.robots()) {
                 drawRobot(g, f, r);
             }
-            drawBall(g, f, s.ballX(), s.ballY());
-            drawState(g, f, s.state());
+            drawBall(g, f, s.ball().x(), s.ball().y());
+            drawState(g, f, s.time().state());
             drawZoom(g, f);
         } finally {
             g.dispose();

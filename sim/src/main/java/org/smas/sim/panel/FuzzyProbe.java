@@ -76,7 +76,7 @@ final class FuzzyProbe {
         Avoidance a = avoidance(view);
         List<PassInput> inputs = new ArrayList<>();
         double correction = passAngle(view, inputs);
-        return new Reading(robotId, s.tick(), a, List.copyOf(inputs), correction);
+        return new Reading(robotId, s.time().tick(), a, List.copyOf(inputs), correction);
     }
 
     private Avoidance avoidance(WorldView w) {
@@ -150,10 +150,10 @@ final class FuzzyProbe {
     /** The frame the vision system sends for this snapshot (positions and headings; tags do not matter here). */
     static VisionFrame frameOf(WorldSnapshot s) {
         List<SeenObject> objects = new ArrayList<>(11);
-        objects.add(new SeenObject(ObjectIds.BALL, ObjectIds.FLAG_BALL, s.ballX(), s.ballY(), 0));
+        objects.add(new SeenObject(ObjectIds.BALL, ObjectIds.FLAG_BALL, s.ball().x(), s.ball().y(), 0));
         for (RobotView r : s.robots()) {
             objects.add(new SeenObject(r.id(), ObjectIds.flagOf(r.id()), r.x(), r.y(), r.heading()));
         }
-        return new VisionFrame(s.tick(), s.scoreWest(), s.scoreEast(), objects, s.tick(), -1, s.state(), false);
+        return new VisionFrame(s.time().tick(), s.score().west(), s.score().east(), objects, s.time().tick(), -1, s.time().state(), false);
     }
 }

@@ -263,15 +263,15 @@ final class PanelFrame extends JFrame {
     private void pump() {
         WorldSnapshot s = engine.snapshot();
         field.show(s);
-        String sc = "West " + s.scoreWest() + " : " + s.scoreEast() + " East";
+        String sc = "West " + s.score().west() + " : " + s.score().east() + " East";
         if (!sc.equals(score.getText())) {
             score.setText(sc);
         }
-        String cl = MatchClock.of(s.simulatedSeconds(), s.totalTicks() * s.tickMs() / 1000.0);
+        String cl = MatchClock.of(s.simulatedSeconds(), s.time().totalTicks() * s.time().tickMs() / 1000.0);
         if (!cl.equals(clock.getText())) {
             clock.setText(cl);
         }
-        String st = s.state().name().toLowerCase(Locale.ROOT);
+        String st = s.time().state().name().toLowerCase(Locale.ROOT);
         if (!st.equals(state.getText())) {
             state.setText(st);
         }
@@ -287,7 +287,7 @@ final class PanelFrame extends JFrame {
         if (frames % FUZZY_EVERY == 0 && tabs.getSelectedComponent() == fuzzy) {
             fuzzy.update(s);
         }
-        if (s.state() == GameState.ENDED && engine.isEnded() && summaryText == null) {
+        if (s.time().state() == GameState.ENDED && engine.isEnded() && summaryText == null) {
             showSummary();
         }
     }

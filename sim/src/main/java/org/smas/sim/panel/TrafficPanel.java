@@ -45,8 +45,8 @@ final class TrafficPanel extends JPanel {
 
     void update(MatchEngine engine, WorldSnapshot s, TransportStats actions, CoachStats coach) {
         ActionIntake intake = engine.intake();
-        set(FRAMES, Long.toString(s.framesSent()));
-        set(LATE, Long.toString(s.lateOrMissing()));
+        set(FRAMES, Long.toString(s.traffic().framesSent()));
+        set(LATE, Long.toString(s.traffic().lateOrMissing()));
         set(DROPPED, Long.toString(intake.droppedTotal()));
         StringBuilder why = new StringBuilder("<html>");
         for (DropReason r : DropReason.values()) {

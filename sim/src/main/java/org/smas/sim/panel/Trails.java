@@ -21,14 +21,14 @@ final class Trails {
     private long lastTick = -1;
 
     void sample(WorldSnapshot s) {
-        if (s.tick() == lastTick) {
+        if (s.time().tick() == lastTick) {
             return;
         }
-        if (s.tick() < lastTick) {
+        if (s.time().tick() < lastTick) {
             clear();
         }
-        lastTick = s.tick();
-        add(0, s.ballX(), s.ballY());
+        lastTick = s.time().tick();
+        add(0, s.ball().x(), s.ball().y());
         for (int i = 0; i < s.robots().size() && i + 1 < BODIES; i++) {
             RobotView r = s.robots().get(i);
             add(i + 1, r.x(), r.y());

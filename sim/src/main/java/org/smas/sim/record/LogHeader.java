@@ -3,8 +3,8 @@ package org.smas.sim.record;
 import java.io.IOException;
 import java.io.Writer;
 import java.util.LinkedHashMap;
-import java.util.Locale;
 import java.util.Map;
+import org.smas.sim.ClockMode;
 import org.smas.sim.play.MatchSetup;
 import org.smas.sim.play.TeamKind;
 
@@ -37,7 +37,7 @@ public record LogHeader(MatchSetup setup, String fclDir, String version) {
         m.put("tick_ms", Integer.toString(setup.tickMs()));
         m.put("west", setup.west().label());
         m.put("east", setup.east().label());
-        m.put("clock", setup.lockstep() ? "lockstep" : "realtime");
+        m.put("clock", ClockMode.of(setup).label());
         m.put("fcl", fclDir == null ? "bundled" : fclDir);
         m.put("version", version);
         m.put("protocol", "1");
@@ -52,12 +52,9 @@ public record LogHeader(MatchSetup setup, String fclDir, String version) {
             int tickMs = Integer.parseInt(require(fields, "tick_ms"));
             TeamKind west = TeamKind.parse(require(fields, "west"));
             TeamKind east = TeamKind.parse(require(fields, "east"));
-            String clock = require(fields, "clock").toLowerCase(Locale.ROOT);
-            if (!clock.equals("lockstep") && !clock.equals("realtime")) {
-                throw new IllegalArgumentException("clock must be lockstep or realtime, got " + clock);
-            }
+            ClockMode clock = ClockMode.parse(require(fields, "clock"));
             String fcl = fields.getOrDefault("fcl", "bundled");
-            return new LogHeader(new MatchSetup(seed, minutes, tickMs, west, east, clock.equals("lockstep")),
+            return new LogHeader(new MatchSetup(seed, minutes, tickMs, west, east, clock == ClockMode.LOCKSTEP),
                     fcl.equals("bundled") ? null : fcl, fields.getOrDefault("version", "unknown"));
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException("bad number in log header: " + e.getMessage(), e);

@@ -1,5 +1,6 @@
 package org.smas.sim.replay;
 
+import org.smas.report.Score;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -354,9 +355,10 @@ public final class RecordedMatch {
         double dt = (next - prev) * setup.dt();
         double vx = dt > 0 ? (bodies[next * stride()] - bodies[prev * stride()]) / dt : 0;
         double vy = dt > 0 ? (bodies[next * stride() + 1] - bodies[prev * stride() + 1]) / dt : 0;
-        return new WorldSnapshot(t, setup.totalTicks(), setup.tickMs(), state(t),
-                setup.lockstep() ? ClockMode.LOCKSTEP : ClockMode.REALTIME, scoreWest[t], scoreEast[t],
-                bodies[at], bodies[at + 1], vx, vy, List.of(robots), goalsBefore(t), 0, t + 1L, 0, plan(t));
+        return new WorldSnapshot(new WorldSnapshot.Time(t, setup.totalTicks(), setup.tickMs(), state(t),
+                ClockMode.of(setup)), new Score(scoreWest[t], scoreEast[t]), goalsBefore(t),
+                new WorldSnapshot.Ball(bodies[at], bodies[at + 1], vx, vy, 0), List.of(robots),
+                new WorldSnapshot.Traffic(t + 1L, 0), plan(t));
     }
 
     private int index(long tick) {

@@ -41,14 +41,14 @@ public final class StatusFeed implements MatchListener {
     @Override
     public void afterTick(WorldSnapshot s) {
         long now = clock.getAsLong();
-        boolean last = s.state() == GameState.ENDED;
+        boolean last = s.time().state() == GameState.ENDED;
         if (!last && started && now - next < 0) {
             return;
         }
         started = true;
         next = now + periodNanos;
         PassCounts p = engine.passes().counts();
-        watcher.accept(new MatchStatus(s.state().name().toLowerCase(Locale.ROOT), s.tick(), s.totalTicks(),
-                s.tickMs(), new Score(s.scoreWest(), s.scoreEast()), p.started(), p.completed()));
+        watcher.accept(new MatchStatus(s.time().state().name().toLowerCase(Locale.ROOT), s.time().tick(), s.time().totalTicks(),
+                s.time().tickMs(), new Score(s.score().west(), s.score().east()), p.started(), p.completed()));
     }
 }

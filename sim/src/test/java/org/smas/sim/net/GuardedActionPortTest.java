@@ -70,7 +70,7 @@ class GuardedActionPortTest {
 
             // well-formed actions for the live robot from another socket on the same host
             for (int i = 0; i < 50; i++) {
-                stranger.send(new RobotAction(engine.snapshot().tick(), 6, 0, 1, ActionOp.MOVE_AND_KICK, -1), actions);
+                stranger.send(new RobotAction(engine.snapshot().time().tick(), 6, 0, 1, ActionOp.MOVE_AND_KICK, -1), actions);
             }
             byte[][] garbage = {"CH 7;TAG x;ID 6 0 1 10;".getBytes(StandardCharsets.US_ASCII), {(byte) 0xff, 0, 1},
                     "CH 9;TAG 1;".getBytes(StandardCharsets.US_ASCII), "x".repeat(5000).getBytes(StandardCharsets.US_ASCII)};
@@ -83,9 +83,9 @@ class GuardedActionPortTest {
             await().atMost(Duration.ofSeconds(10)).until(() -> engine.intake().dropped(DropReason.NOT_PERMITTED) >= 50
                     && sim.actionTraffic().inboundDropped() >= 160);
             long applied = engine.intake().appliedBy(6);
-            long tick = engine.snapshot().tick();
+            long tick = engine.snapshot().time().tick();
             await().atMost(Duration.ofSeconds(10)).until(() -> engine.intake().appliedBy(6) > applied + 10
-                    && engine.snapshot().tick() > tick + 10);
+                    && engine.snapshot().time().tick() > tick + 10);
 
             assertThat(engine.intake().guard().refusedHeldByOther()).isGreaterThanOrEqualTo(50);
             Map<String, Object> rejected = sim.rejectedInput();

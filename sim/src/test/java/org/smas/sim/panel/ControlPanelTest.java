@@ -128,7 +128,7 @@ class ControlPanelTest {
         await().atMost(Duration.ofSeconds(5)).until(() -> playedSeconds(onEdt(f::clockText)) >= 1.0);
         await().atMost(Duration.ofSeconds(20)).until(() -> {
             WorldSnapshot shown = onEdt(() -> f.field().shown());
-            return Math.hypot(shown.ballX() - before.ballX(), shown.ballY() - before.ballY()) > 0.02;
+            return Math.hypot(shown.ball().x() - before.ball().x(), shown.ball().y() - before.ball().y()) > 0.02;
         });
         await().atMost(Duration.ofSeconds(5)).until(() -> {
             for (int row = 0; row < 5; row++) {
@@ -195,7 +195,7 @@ class ControlPanelTest {
         String summary = onEdt(f::summaryText);
         assertThat(summary).contains("Score", "Passes", "Response time", "p99", log.toAbsolutePath().toString());
         WorldSnapshot last = sim.engine().snapshot();
-        assertThat(summary).contains("west " + last.scoreWest() + " : " + last.scoreEast() + " east");
+        assertThat(summary).contains("west " + last.score().west() + " : " + last.score().east() + " east");
         assertThat(onEdt(() -> f.endButton().isEnabled())).isFalse();
         assertThat(onEdt(() -> f.pauseButton().isEnabled())).isFalse();
         shot(f, "6-ended");

@@ -1,5 +1,6 @@
 package org.smas.sim.panel;
 
+import org.smas.report.Score;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
@@ -80,7 +81,8 @@ class FuzzyProbeTest {
             }
             robots.add(new RobotView(id, ObjectIds.sideOf(id), p[0], p[1], 0, false, false, 0, 0, false));
         }
-        return new WorldSnapshot(10, 1000, 25, GameState.RUNNING, ClockMode.REALTIME, 0, 0, bx, by, 0, 0, robots,
-                List.of(), 0, 10, 0);
+        return new WorldSnapshot(new WorldSnapshot.Time(10, 1000, 25, GameState.RUNNING, ClockMode.REALTIME),
+                new Score(0, 0), List.of(), new WorldSnapshot.Ball(bx, by, 0, 0, 0), robots,
+                new WorldSnapshot.Traffic(10, 0), null);
     }
 }

@@ -1,5 +1,6 @@
 package org.smas.sim.panel;
 
+import org.smas.report.Score;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Color;
@@ -26,8 +27,9 @@ class PlanLayerTest {
             double y = id <= ObjectIds.WEST_LAST ? (id % 2 == 0 ? 0.3 : -0.3) : -0.6 + 0.3 * (id - 11);
             robots.add(new RobotView(id, ObjectIds.sideOf(id), x, y, 0, true, true, 0, 0, false));
         }
-        return new WorldSnapshot(10, 1000, 25, GameState.RUNNING, ClockMode.LOCKSTEP, 0, 0, -0.2, 0.1, 0, 0, robots,
-                List.of(), 0, 10, 0, plan);
+        return new WorldSnapshot(new WorldSnapshot.Time(10, 1000, 25, GameState.RUNNING, ClockMode.LOCKSTEP),
+                new Score(0, 0), List.of(), new WorldSnapshot.Ball(-0.2, 0.1, 0, 0, 0), robots,
+                new WorldSnapshot.Traffic(10, 0), plan);
     }
 
     /** Pixels painted in {@code c} over the grass (the layer's colours are translucent). */

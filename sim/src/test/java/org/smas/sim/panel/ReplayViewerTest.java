@@ -98,7 +98,7 @@ class ReplayViewerTest {
         await().atMost(Duration.ofSeconds(10)).until(() -> played(onEdt(f::clockText)) >= 1.0);
         assertThat(onEdt(f::stateText)).isEqualTo("playing ×1");
         assertThat(onEdt(() -> f.playButton().getText())).isEqualTo("Pause");
-        assertThat(onEdt(() -> f.field().shown().tick())).isPositive();
+        assertThat(onEdt(() -> f.field().shown().time().tick())).isPositive();
         shot(f, "2-playing");
 
         // Space pauses: the clock stops
@@ -116,7 +116,7 @@ class ReplayViewerTest {
         assertThat(onEdt(() -> f.player().tick())).isEqualTo(at + 201);
         press(f, KeyEvent.VK_LEFT, 0);
         assertThat(onEdt(() -> f.player().tick())).isEqualTo(at + 200);
-        assertThat(onEdt(() -> f.field().shown().tick())).isEqualTo(at + 200);
+        assertThat(onEdt(() -> f.field().shown().time().tick())).isEqualTo(at + 200);
         assertThat(onEdt(() -> f.slider().getValue())).isEqualTo((int) (at + 200));
         press(f, KeyEvent.VK_HOME, 0);
         assertThat(onEdt(f::clockText)).isEqualTo("0:00.0 / 1:00.0");
@@ -153,7 +153,7 @@ class ReplayViewerTest {
             return null;
         });
         assertThat(onEdt(f::clockText)).isEqualTo("0:30.0 / 1:00.0");
-        assertThat(onEdt(() -> f.field().shown().tick())).isEqualTo(1200);
+        assertThat(onEdt(() -> f.field().shown().time().tick())).isEqualTo(1200);
         // after a jump the trails show the ticks before it at once (no goal nearby cuts them)
         assertThat(onEdt(() -> f.field().trailSamples(0))).isEqualTo(Trails.LENGTH);
         assertThat(onEdt(() -> f.field().trailSamples(10))).isEqualTo(Trails.LENGTH);
@@ -173,7 +173,7 @@ class ReplayViewerTest {
         long perPixel = 2400 / Math.max(1, xEnd - x0) + 1;
         assertThat(onEdt(() -> f.player().tick())).isBetween(1800 - perPixel, 1800 + perPixel);
         assertThat(onEdt(() -> f.slider().getValueIsAdjusting())).isFalse();
-        assertThat(onEdt(() -> f.field().shown().tick())).isEqualTo(onEdt(() -> f.player().tick()));
+        assertThat(onEdt(() -> f.field().shown().time().tick())).isEqualTo(onEdt(() -> f.player().tick()));
         String tip = onEdt(() -> f.slider().getToolTipText(new java.awt.event.MouseEvent(f.slider(),
                 java.awt.event.MouseEvent.MOUSE_MOVED, 0, 0, xGoal, y, 0, false)));
         assertThat(tip).isEqualTo("0:19.5 west scores: 1-0 (tick " + goals.get(0).tick() + ")");
@@ -192,7 +192,7 @@ class ReplayViewerTest {
         assertThat(onEdt(f::tickText)).isEqualTo("tick 2400 / 2400");
         assertThat(onEdt(f::clockText)).isEqualTo("1:00.0 / 1:00.0");
         assertThat(onEdt(f::stateText)).isEqualTo("end of match");
-        assertThat(onEdt(() -> f.field().shown().scoreWest())).isEqualTo(2);
+        assertThat(onEdt(() -> f.field().shown().score().west())).isEqualTo(2);
         shot(f, "4-end");
 
         // Play at the end starts over
@@ -260,7 +260,7 @@ class ReplayViewerTest {
             f.slider().setValue((int) during);
             return null;
         });
-        await().atMost(Duration.ofSeconds(5)).until(() -> onEdt(() -> f.field().shown().tick()) == during);
+        await().atMost(Duration.ofSeconds(5)).until(() -> onEdt(() -> f.field().shown().time().tick()) == during);
         var plan = onEdt(() -> f.field().shown().plan());
         assertThat(plan.pass()).isNotNull();
         assertThat(plan.pass().passer()).isEqualTo(9);

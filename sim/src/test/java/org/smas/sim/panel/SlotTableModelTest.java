@@ -1,5 +1,6 @@
 package org.smas.sim.panel;
 
+import org.smas.report.Score;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.net.InetSocketAddress;
@@ -69,8 +70,8 @@ class SlotTableModelTest {
         for (int id = 6; id <= 15; id++) {
             robots.add(new RobotView(id, ObjectIds.sideOf(id), 0, 0, 0, id <= 10, id == 7 || id == 8, 0, 0, false));
         }
-        WorldSnapshot s = new WorldSnapshot(0, 100, 25, GameState.WAITING, ClockMode.REALTIME, 0, 0, 0, 0, 0, 0, robots,
-                List.of(), 0, 0, 0);
+        WorldSnapshot s = new WorldSnapshot(new WorldSnapshot.Time(0, 100, 25, GameState.WAITING, ClockMode.REALTIME),
+                new Score(0, 0), List.of(), new WorldSnapshot.Ball(0, 0, 0, 0, 0), robots, WorldSnapshot.Traffic.NONE, null);
         SlotTableModel model = new SlotTableModel(Side.WEST);
         model.update(List.of(), s, intake);
         assertThat(model.connected()).isZero();

@@ -60,8 +60,8 @@ class InstructionRecordTest {
         assertThat(recorded.snapshot(150).plan()).isEqualTo(plan);
 
         // the live model: the snapshot after tick 100 is played carries the plan, the one after 200 none
-        assertThat(live.stream().filter(s -> s.tick() == ORDER + 1).findFirst().orElseThrow().plan()).isEqualTo(plan);
-        assertThat(live.stream().filter(s -> s.tick() == END + 1).findFirst().orElseThrow().plan().isEmpty()).isTrue();
+        assertThat(live.stream().filter(s -> s.time().tick() == ORDER + 1).findFirst().orElseThrow().plan()).isEqualTo(plan);
+        assertThat(live.stream().filter(s -> s.time().tick() == END + 1).findFirst().orElseThrow().plan().isEmpty()).isTrue();
     }
 
     @Test

@@ -191,13 +191,13 @@ class RecordedMatchTest {
     }
 
     private static void assertSame(WorldSnapshot replayed, WorldSnapshot live) {
-        assertThat(replayed.tick()).isEqualTo(live.tick());
-        assertThat(replayed.ballX()).isEqualTo(live.ballX());
-        assertThat(replayed.ballY()).isEqualTo(live.ballY());
-        assertThat(replayed.scoreWest()).isEqualTo(live.scoreWest());
-        assertThat(replayed.scoreEast()).isEqualTo(live.scoreEast());
+        assertThat(replayed.time().tick()).isEqualTo(live.time().tick());
+        assertThat(replayed.ball().x()).isEqualTo(live.ball().x());
+        assertThat(replayed.ball().y()).isEqualTo(live.ball().y());
+        assertThat(replayed.score().west()).isEqualTo(live.score().west());
+        assertThat(replayed.score().east()).isEqualTo(live.score().east());
         assertThat(replayed.goals()).isEqualTo(live.goals());
-        assertThat(replayed.totalTicks()).isEqualTo(live.totalTicks());
+        assertThat(replayed.time().totalTicks()).isEqualTo(live.time().totalTicks());
         assertThat(replayed.robots()).hasSize(10);
         for (int i = 0; i < 10; i++) {
             RobotView a = replayed.robots().get(i);

@@ -35,9 +35,9 @@ class SituationSeriesTest {
         engine.addListener(new MatchListener() {
             @Override
             public void afterTick(WorldSnapshot s) {
-                if (s.state() == GameState.WAITING) {
+                if (s.time().state() == GameState.WAITING) {
                     setUps.add(s);
-                } else if (s.state() == GameState.RUNNING) {
+                } else if (s.time().state() == GameState.RUNNING) {
                     frozen13.add(s);
                 }
             }
@@ -52,8 +52,8 @@ class SituationSeriesTest {
         assertThat(results).extracting(SituationResult::end).containsOnly("not_kicked");
         // the second situation is shown in its waiting frames as arranged: ball at rest where it was put
         assertThat(setUps).isNotEmpty().allSatisfy(s -> {
-            assertThat(s.ballX()).isEqualTo(0.4);
-            assertThat(s.ballY()).isEqualTo(0.3);
+            assertThat(s.ball().x()).isEqualTo(0.4);
+            assertThat(s.ball().y()).isEqualTo(0.3);
         });
         // a frozen robot stays where it was put, in both situations
         assertThat(frozen13).allSatisfy(s -> {

@@ -34,7 +34,7 @@ public final class LogFixtures {
         /** The engine's snapshot of a tick (the state after {@code tick} ticks). */
         public WorldSnapshot at(long tick) {
             for (WorldSnapshot s : snapshots) {
-                if (s.tick() == tick) {
+                if (s.time().tick() == tick) {
                     return s;
                 }
             }
@@ -55,10 +55,10 @@ public final class LogFixtures {
         engine.addListener(new MatchListener() {
             @Override
             public void afterTick(WorldSnapshot s) {
-                if (s.state() != GameState.WAITING && (seen.isEmpty() || seen.get(seen.size() - 1).tick() != s.tick())) {
+                if (s.time().state() != GameState.WAITING && (seen.isEmpty() || seen.get(seen.size() - 1).time().tick() != s.time().tick())) {
                     seen.add(s);
                 }
-                if (s.tick() >= endAfter) {
+                if (s.time().tick() >= endAfter) {
                     engine.end();
                 }
             }
