@@ -37,7 +37,9 @@ import java.util.stream.Stream;
         description = {"Plays one local match: starts the simulator (its control panel when a display is present, "
                 + "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops "
                 + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary. "
-                + "The summary's JSON goes to --summary FILE, or to standard output with --json.",
+                + "Headless, a status line shows the clock, the score and the passes as the match goes (on a "
+                + "terminal one line that updates, elsewhere a line every 10 s). The summary's JSON goes to "
+                + "--summary FILE, or to standard output with --json.",
                 "In lockstep the match does not depend on timing: the waits for answers default to 20 s and the "
                 + "simulator's failsafe to 60 s, so only a hung process ends one early.",
                 "Under --faults in lockstep a tick whose frame, instruction or action was lost waits for the "
