@@ -10,6 +10,7 @@ import org.smas.coach.roles.GoalieSwap;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
+import org.smas.report.ReportJson;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -128,6 +129,10 @@ public final class CoachMain implements Callable<Integer> {
             description = "seed of the injected faults (default ${DEFAULT-VALUE})")
     long faultsSeed = 1;
 
+    @Option(names = "--report", paramLabel = "FILE",
+            description = "write the coach's report (counts and decision times) here as JSON when it stops")
+    java.nio.file.Path report;
+
     @Option(names = "--idle-ms", paramLabel = "MS",
             description = "close a connection silent this long: no permit request, no heartbeat (default "
                     + "${DEFAULT-VALUE}; 0 = never)")
@@ -196,7 +201,9 @@ public final class CoachMain implements Callable<Integer> {
         CountDownLatch stopped = new CountDownLatch(1);
         Runtime.getRuntime().addShutdownHook(new Thread(() -> {
             coach.close();
-            System.out.println(coach.stats().summary());
+            CoachStats stats = coach.stats();
+            System.out.println(stats.summary());
+            writeReport(stats);
             System.out.println(coach.inputSummary());
             System.out.flush();
             stopped.countDown();
@@ -212,6 +219,17 @@ public final class CoachMain implements Callable<Integer> {
             Thread.currentThread().interrupt();
         }
         return 0;
+    }
+
+    private void writeReport(CoachStats stats) {
+        if (report == null) {
+            return;
+        }
+        try {
+            ReportJson.write(report, stats.report());
+        } catch (java.io.IOException e) {
+            System.err.println("smas coach: cannot write the report " + report + ": " + e.getMessage());
+        }
     }
 
     /** A converter that parses with a domain type's own {@code parse}: its message becomes picocli's. */

@@ -1,12 +1,17 @@
 package org.smas.match;
 
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.smas.match.cli.CoachOptions;
+import org.smas.match.cli.StatusLine;
+import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchLauncher;
 import org.smas.match.launch.MatchResult;
+import org.smas.match.launch.SideSetup;
+import org.smas.protocol.CoordinationMode;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.TeamKind;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.SummaryPrinter;
 import org.smas.transport.fault.FaultSpec;
@@ -16,6 +21,7 @@ import picocli.CommandLine.Option;
 
 import java.awt.GraphicsEnvironment;
 import java.io.IOException;
+import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
@@ -30,7 +36,10 @@ import java.util.stream.Stream;
         sortOptions = false,
         description = {"Plays one local match: starts the simulator (its control panel when a display is present, "
                 + "headless otherwise), the coach and five RCS processes on 127.0.0.1, waits for the end, stops "
-                + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary.",
+                + "every process it started (also on Ctrl-C or when one of them fails) and prints a summary. "
+                + "Headless, a status line shows the clock, the score and the passes as the match goes (on a "
+                + "terminal one line that updates, elsewhere a line every 10 s). The summary's JSON goes to "
+                + "--summary FILE, or to standard output with --json.",
                 "In lockstep the match does not depend on timing: the waits for answers default to 20 s and the "
                 + "simulator's failsafe to 60 s, so only a hung process ends one early.",
                 "Under --faults in lockstep a tick whose frame, instruction or action was lost waits for the "
@@ -69,6 +78,10 @@ public final class MatchMain implements Callable<Integer> {
 
     @Option(names = "--summary", paramLabel = "FILE", description = "write the match summary JSON here")
     Path summary;
+
+    @Option(names = "--json", description = "print the match summary JSON on standard output (for scripts); "
+            + "everything else goes to standard error")
+    boolean json;
 
     @Option(names = "--base-port", paramLabel = "PORT", description = "coach port; vision and action ports are "
             + "PORT+1 and PORT+2. 0 picks free ports, so matches can run side by side (default ${DEFAULT-VALUE})")
@@ -135,18 +148,19 @@ public final class MatchMain implements Callable<Integer> {
     public Integer call() throws IOException, InterruptedException {
         boolean noDisplay = headless || GraphicsEnvironment.isHeadless() || System.getenv("DISPLAY") == null;
         Path logDir = keepLogs != null ? keepLogs : Files.createTempDirectory("smas-match-");
-        Duration timeout = timeoutSeconds != null ? Duration.ofSeconds(timeoutSeconds)
-                : noDisplay ? MatchConfig.defaultTimeout(clock, minutes) : null;
         MatchConfig config;
         try {
-            boolean lockstep = clock.equals("lockstep");
+            ClockMode clockMode = ClockMode.parse(clock);
+            boolean lockstep = clockMode == ClockMode.LOCKSTEP;
+            Duration timeout = timeoutSeconds != null ? Duration.ofSeconds(timeoutSeconds)
+                    : noDisplay ? MatchConfig.defaultTimeout(clockMode, minutes) : null;
+            SideSetup westSide = SideSetup.of(TeamKind.parse(west)).withMode(CoordinationMode.parse(mode));
             config = new MatchConfig.Builder().build().with(b -> {
                 b.seed = seed;
                 b.minutes = minutes;
-                b.clock = clock;
-                b.mode = mode;
-                b.west = west;
-                b.opponent = opponent;
+                b.clock = clockMode;
+                b.west = westSide.coached() ? westSide.withCoachArgs(coachOptions.args()) : westSide;
+                b.east = SideSetup.of(TeamKind.parse(opponent));
                 b.record = record;
                 b.summary = summary;
                 b.basePort = basePort;
@@ -162,7 +176,6 @@ public final class MatchMain implements Callable<Integer> {
                 b.answerTimeoutMs = orDeterministic(answerTimeoutMs, lockstep,
                         MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS);
                 b.fclDir = fclDir;
-                b.coachArgs = coachOptions.args();
                 if (faults != null) {
                     FaultSpec.parse(faults); // a bad spec fails here, before anything starts
                     b.faults = faults;
@@ -181,48 +194,78 @@ public final class MatchMain implements Callable<Integer> {
             dropTemporaryLogs(logDir);
             return rc;
         }
-        MatchLauncher launcher = new MatchLauncher(Installation.locate(), System.out::println);
-        System.out.println("smas match: logs in " + logDir.toAbsolutePath());
+        StatusLine status = statusLine(config);
+        MatchLauncher launcher = new MatchLauncher(Installation.locate(), console()::println,
+                status == null ? s -> { } : status);
+        console().println("smas match: logs in " + logDir.toAbsolutePath());
         MatchResult result;
         try {
             result = launcher.play(config);
         } catch (MatchFailure e) {
+            finish(status);
             System.err.println("smas match: FAILED: " + e.getMessage());
             System.err.println("smas match: every process's log is in " + logDir.toAbsolutePath());
             return 1;
         } catch (IllegalStateException e) {
+            finish(status);
             System.err.println("smas match: " + e.getMessage());
             return 1;
         }
+        finish(status);
         for (MatchResult.ProcessRecord p : result.processes()) {
             if (p.killed()) {
-                System.out.println("smas match: " + p.name() + " did not stop when asked and was killed");
+                console().println("smas match: " + p.name() + " did not stop when asked and was killed");
             }
         }
-        printSummary(result.summary());
+        printSummary(result);
         dropTemporaryLogs(logDir);
         return 0;
     }
 
     private int playInProcess(MatchConfig config) throws IOException, InterruptedException {
+        StatusLine status = statusLine(config);
         MatchResult result;
         try {
-            result = MatchEngineKind.INPROC.runner().play(config);
+            result = InProcessMatch.play(config, status);
         } catch (MatchFailure e) {
+            finish(status);
             System.err.println("smas match: FAILED: " + e.getMessage());
             return 1;
         }
-        printSummary(result.summary());
+        finish(status);
+        printSummary(result);
         return 0;
     }
 
-    private void printSummary(ObjectNode s) {
-        System.out.print(SummaryPrinter.human(s));
+    /** The human summary for a person; the JSON only in the --summary file, or on standard output with --json. */
+    private void printSummary(MatchResult result) {
+        PrintStream human = console();
+        human.print(SummaryPrinter.human(result.report()));
         if (summary != null) {
-            System.out.println("summary: " + summary.toAbsolutePath());
-        } else {
-            System.out.println(JsonFiles.pretty(s));
+            human.println("summary: " + summary.toAbsolutePath());
         }
+        if (json) {
+            System.out.println(JsonFiles.pretty(result.summary()));
+        }
+    }
+
+    /**
+     * The live status line of a headless match (the control panel shows the match itself; with --echo the
+     * processes' lines would break it): one updating line on a terminal, a plain line now and then elsewhere.
+     */
+    private StatusLine statusLine(MatchConfig config) {
+        return config.processes().headless() && !echo ? StatusLine.on(console(), System.console() != null) : null;
+    }
+
+    private static void finish(StatusLine status) {
+        if (status != null) {
+            status.finish();
+        }
+    }
+
+    /** Where lines for a person go: standard output, or standard error when it carries the JSON. */
+    private PrintStream console() {
+        return json ? System.err : System.out;
     }
 
     /** A value given on the command line; else, in lockstep, the one that keeps the match deterministic. */

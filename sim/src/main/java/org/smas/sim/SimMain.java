@@ -6,8 +6,8 @@ import java.util.concurrent.Callable;
 import java.util.function.Supplier;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.Endpoint;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.series.SituationFile;
 import org.smas.sim.series.SituationSeries;
 import org.smas.transport.fault.FaultSpec;
@@ -15,6 +15,10 @@ import org.smas.vision.VisionOptions;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
+import org.smas.report.MatchStatus;
+import org.smas.report.ReportJson;
+import org.smas.sim.stats.StatusFeed;
+import java.time.Duration;
 
 /**
  * {@code smas sim}: the simulator, its built-in teams and the vision system, headless (the {@code ui} module
@@ -79,6 +83,10 @@ public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--summary", paramLabel = "FILE", description = "write the JSON summary here at the end")
     Path summary;
+
+    @Option(names = "--status", paramLabel = "FILE", description = "keep the match's status (clock, score, "
+            + "passes) here as JSON, rewritten every second of wall time (smas match shows it)")
+    Path status;
 
     @Option(names = "--scenarios", paramLabel = "FILE",
             description = "play the arranged situations of FILE one after another instead of a match, each until "
@@ -181,18 +189,29 @@ public final class SimMain implements Callable<Integer> {
         if (series != null) {
             sim.engine().playSeries(series);
         }
+        if (status != null) {
+            StatusFeed.attach(sim.engine(), Duration.ofSeconds(1), this::writeStatus);
+        }
         Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));
         if (window != null) {
             window.open(sim, config);
         }
         sim.runToEnd();
         var s = sim.engine().snapshot();
-        System.out.println("final score " + s.scoreWest() + "-" + s.scoreEast() + " after " + s.tick() + " ticks");
+        System.out.println("final score " + s.score().west() + "-" + s.score().east() + " after " + s.time().tick() + " ticks");
         sim.close();
         if (window != null) {
             window.awaitClosed(); // the window shows the match summary until the user closes it
         }
         return 0;
+    }
+
+    private void writeStatus(MatchStatus s) {
+        try {
+            ReportJson.write(status, s);
+        } catch (java.io.IOException e) {
+            System.err.println("smas sim: cannot write the status " + status + ": " + e.getMessage());
+        }
     }
 
     /**
@@ -233,16 +252,15 @@ public final class SimMain implements Callable<Integer> {
     }
 
     SimConfig config() {
-        return new SimConfig(headless, seed, minutes, tickMs, ClockMode.parse(clock), TeamKind.parse(west),
-                TeamKind.parse(east), bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
-                endpoint("--multicast", multicast), interfaceName, record, summary, failsafeMs, lockstepTimeoutMs,
-                fclDir, startWhen);
+        return new SimConfig(headless, new SimConfig.Game(seed, minutes, tickMs, ClockMode.parse(clock),
+                TeamKind.parse(west), TeamKind.parse(east), fclDir),
+                new SimConfig.Sockets(bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
+                        endpoint("--multicast", multicast), interfaceName),
+                new SimConfig.Outputs(record, summary), new SimConfig.Waits(failsafeMs, lockstepTimeoutMs, startWhen));
     }
 
     private static SimConfig withHeadless(SimConfig c) {
-        return new SimConfig(true, c.seed(), c.minutes(), c.tickMs(), c.clock(), c.west(), c.east(), c.bind(),
-                c.visionPort(), c.actionPort(), c.broadcast(), c.multicast(), c.interfaceName(), c.record(),
-                c.summary(), c.failsafeMs(), c.lockstepTimeoutMs(), c.fclDir(), c.startWhen());
+        return c.toBuilder().headless(true).build();
     }
 
     private static Endpoint endpoint(String option, String value) {

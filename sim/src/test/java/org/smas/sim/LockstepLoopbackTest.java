@@ -24,7 +24,7 @@ import org.smas.protocol.RobotAction;
 import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.replay.ReplayReport;
 import org.smas.sim.replay.ReplayVerifier;
@@ -38,8 +38,9 @@ class LockstepLoopbackTest {
     void lockstepWaitsForEveryRemoteRobotAndTheLogReplays(@TempDir Path dir) throws Exception {
         Path log = dir.resolve("match.log");
         Path summary = dir.resolve("summary.json");
-        SimConfig config = new SimConfig(true, 11, 0.05, 25, ClockMode.LOCKSTEP, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, log, summary, 5_000, 5_000, null, -1);
+        SimConfig config = SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(11, 0.05, 25, ClockMode.LOCKSTEP, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(log, summary).waits(5_000, 5_000, -1).build();
         List<UdpTransport> robots = new ArrayList<>();
         AtomicLong sentMicros = new AtomicLong(-1);
         AtomicLong lastTick = new AtomicLong(-1);
@@ -72,8 +73,8 @@ class LockstepLoopbackTest {
             match.join(5_000);
             MatchEngine e = sim.engine();
             assertThat(e.match().tick()).isEqualTo(120);
-            assertThat(e.lockstepTimeouts()).isZero();
-            assertThat(e.lateOrMissing()).isZero();
+            assertThat(e.counters().lockstepTimeouts()).isZero();
+            assertThat(e.counters().lateOrMissing()).isZero();
             assertThat(e.intake().applied()).isGreaterThanOrEqualTo(5 * 120);
             assertThat(e.intake().droppedTotal()).isZero();
             assertThat(e.latency().count()).isGreaterThanOrEqualTo(5 * 120);

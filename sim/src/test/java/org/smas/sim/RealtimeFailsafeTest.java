@@ -13,7 +13,7 @@ import org.smas.protocol.GameState;
 import org.smas.protocol.RobotAction;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.UdpTransport;
 
 /** Real time: a remote robot that goes quiet is stopped by the failsafe and moves again when it resumes. */
@@ -21,8 +21,9 @@ class RealtimeFailsafeTest {
 
     @Test
     void aRobotWhoseActionsStopIsStoppedAndMovesAgainWhenTheyResume() throws Exception {
-        SimConfig config = new SimConfig(true, 3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, null, null, 250, 100, null, 1);
+        SimConfig config = SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(null, null).waits(250, 100, 1).build();
         AtomicInteger answering = new AtomicInteger(1);
         UdpTransport robot = null;
         try (Simulator sim = Simulator.open(config)) {
@@ -39,15 +40,15 @@ class RealtimeFailsafeTest {
                     new InetSocketAddress("127.0.0.1", sim.visionPort()));
             sim.engine().launch();
             MatchEngine engine = sim.engine();
-            await().atMost(Duration.ofSeconds(10)).until(() -> engine.snapshot().tick() > 10
+            await().atMost(Duration.ofSeconds(10)).until(() -> engine.snapshot().time().tick() > 10
                     && engine.intake().applied() > 5 && !engine.snapshot().robot(6).failsafe());
             long stopsBefore = engine.intake().failsafeStops();
 
             answering.set(0);
             await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().robot(6).failsafe());
             RobotView stopped = engine.snapshot().robot(6);
-            long at = engine.snapshot().tick();
-            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().tick() > at + 8);
+            long at = engine.snapshot().time().tick();
+            await().atMost(Duration.ofSeconds(5)).until(() -> engine.snapshot().time().tick() > at + 8);
             RobotView later = engine.snapshot().robot(6);
             assertThat(later.x()).isEqualTo(stopped.x());
             assertThat(later.y()).isEqualTo(stopped.y());
@@ -56,7 +57,7 @@ class RealtimeFailsafeTest {
             answering.set(1);
             await().atMost(Duration.ofSeconds(5)).until(() -> !engine.snapshot().robot(6).failsafe()
                     && engine.snapshot().robot(6).x() != stopped.x());
-            assertThat(engine.lateOrMissing()).isPositive();
+            assertThat(engine.counters().lateOrMissing()).isPositive();
         } finally {
             if (robot != null) {
                 robot.close();

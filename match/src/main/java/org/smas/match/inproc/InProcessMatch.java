@@ -1,7 +1,5 @@
 package org.smas.match.inproc;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
@@ -10,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.IntPredicate;
+import java.util.function.Consumer;
 import java.util.function.UnaryOperator;
 import org.HdrHistogram.Histogram;
 import org.smas.coach.CoachConfig;
@@ -22,22 +21,28 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchPorts;
 import org.smas.match.launch.MatchResult;
-import org.smas.match.summary.CoachReport;
 import org.smas.match.summary.JsonFiles;
-import org.smas.match.summary.MatchSummary;
+import org.smas.match.summary.MatchReport;
+import org.smas.report.CoachReport;
+import org.smas.report.FaultReport;
+import org.smas.report.MatchStatus;
+import org.smas.report.SimReport;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.rcs.DecisionStats;
 import org.smas.rcs.RobotDecider;
 import org.smas.rcs.behaviour.FuzzyRules;
+import org.smas.sim.ClockMode;
 import org.smas.sim.EngineSettings;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
 import org.smas.sim.SimMain;
 import org.smas.sim.Simulator;
-import org.smas.sim.match.Roster;
+import org.smas.sim.play.Roster;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.stats.SimReports;
+import org.smas.sim.stats.StatusFeed;
 import org.smas.sim.team.TeamRoster;
 import org.smas.protocol.ProtocolCodec;
 
@@ -57,7 +62,6 @@ import org.smas.protocol.ProtocolCodec;
  * <p>Thread-safe: every call builds its own parts, so matches can run side by side on a pool.
  */
 public final class InProcessMatch {
-    private static final ObjectMapper JSON = new ObjectMapper();
     /** A dummy endpoint: nothing is sent to it, the intake only counts by it. */
     private static final MatchPorts NO_PORTS = new MatchPorts(1, 2, 3);
 
@@ -66,7 +70,7 @@ public final class InProcessMatch {
 
     /** Refuses, with a one-line reason, what this engine cannot play. */
     public static void check(MatchConfig config) {
-        if (!config.clock().equals("lockstep")) {
+        if (config.game().clock() != ClockMode.LOCKSTEP) {
             throw new IllegalArgumentException("the inproc engine plays lockstep matches only (--clock lockstep); "
                     + "use --engine processes for real time");
         }
@@ -76,7 +80,7 @@ public final class InProcessMatch {
     /** Refuses simulator and coach options their processes would refuse (any engine); returns the simulator's. */
     public static SimMain.Parsed checkOptions(MatchConfig config) {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-        SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+        SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
         if (config.remoteWest()) {
             CoachMain.configOf(commands.coachArgs());
         }
@@ -85,7 +89,16 @@ public final class InProcessMatch {
 
     /** Plays the match to its end; writes the log and summary the configuration names. */
     public static MatchResult play(MatchConfig requested) throws MatchFailure, IOException {
+        return play(requested, null);
+    }
+
+    /** Likewise, handing the match's status to {@code status} every second of wall time (null: nobody). */
+    public static MatchResult play(MatchConfig requested, Consumer<MatchStatus> status)
+            throws MatchFailure, IOException {
         Session session = Session.open(requested, UnaryOperator.identity());
+        if (status != null) {
+            StatusFeed.attach(session.engine(), Duration.ofSeconds(1), status);
+        }
         session.run();
         return session.result();
     }
@@ -123,15 +136,15 @@ public final class InProcessMatch {
             } catch (IllegalArgumentException e) {
                 throw new MatchFailure("inproc", e.getMessage());
             }
-            Files.createDirectories(config.logDir());
+            Files.createDirectories(config.outputs().logDir());
             MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
-            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.logDir().resolve("sim-summary.json")));
+            SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
             SimConfig simConfig = sim.config();
             // every answer is in when a frame's publish returns, or was lost: waiting would only cost wall time
             EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
             LinkFaults faults = LinkFaults.of(sim.network().faults(), sim.network().faultsSeed());
             MatchEngine engine = new MatchEngine(settings,
-                    roster.apply(TeamRoster.of(settings.setup(), simConfig.fclDir())));
+                    roster.apply(TeamRoster.of(settings.setup(), simConfig.game().fclDir())));
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
@@ -142,11 +155,11 @@ public final class InProcessMatch {
                 team.links.copyInstructionsTo(engine.instructions());
                 engine.publishTo(team.links);
             }
-            if (simConfig.record() != null) {
+            if (simConfig.outputs().record() != null) {
                 LogHeader header = new LogHeader(settings.setup(),
-                        simConfig.fclDir() == null ? null : simConfig.fclDir().toAbsolutePath().toString(),
+                        simConfig.game().fclDir() == null ? null : simConfig.game().fclDir().toAbsolutePath().toString(),
                         Simulator.version());
-                engine.recordTo(MatchRecorder.open(simConfig.record(), new ProtocolCodec(), header));
+                engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
             return new Session(config, engine, team, faults);
         }
@@ -171,30 +184,20 @@ public final class InProcessMatch {
 
         /** The summary ({@code smas match --summary} format), written where the configuration says. */
         public MatchResult result() throws IOException {
-            ObjectNode sim = JSON.valueToTree(org.smas.sim.stats.MatchSummary.of(engine));
-            sim.set("faults", faultsSummary());
-            ObjectNode coach = team == null ? null : CoachReport.of(team.stats());
-            ObjectNode summary = MatchSummary.merge(config, sim, coach, wall);
-            summary.put("engine", "inproc");
+            SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
+            CoachReport coach = team == null ? null : team.stats().report();
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing
-            summary.put("match_cpu_s", Math.round(cpuSeconds * 1000) / 1000.0);
-            summary.put("speed_x_cpu", cpuSeconds > 0
-                    ? Math.round(engine.match().tick() * MatchSummary.TICK_SECONDS / cpuSeconds * 10) / 10.0 : 0);
-            if (config.summary() != null) {
-                JsonFiles.write(config.summary(), summary);
+            MatchReport report = MatchReport.of(config, sim, coach, wall).playedInProcess(cpuSeconds);
+            if (config.outputs().summary() != null) {
+                JsonFiles.write(config.outputs().summary(), report.toJson());
             }
-            return new MatchResult(summary, List.of(), config.logDir(), wall);
+            return new MatchResult(report, List.of(), config.outputs().logDir(), wall);
         }
 
         /** As the simulator's summary has it, with the coach's instructions, which the processes only log. */
-        private ObjectNode faultsSummary() {
-            ObjectNode f = JSON.createObjectNode();
-            f.put("spec", faults.spec().toString());
-            f.put("seed", faults.seed());
-            f.set("vision_frames", JSON.valueToTree(faults.frames()));
-            f.set("actions", JSON.valueToTree(faults.actions()));
-            f.set("instructions", JSON.valueToTree(faults.instructions()));
-            return f;
+        private FaultReport faultsSummary() {
+            return new FaultReport(faults.spec().toString(), faults.seed(), faults.frames(), faults.actions(),
+                    faults.instructions());
         }
     }
 
@@ -223,9 +226,9 @@ public final class InProcessMatch {
         static Team coached(MatchConfig config, MatchCommands commands) {
             CoachConfig coachConfig = CoachMain.configOf(commands.coachArgs());
             Team t = new Team(coachConfig);
-            FuzzyRules rules = config.fclDir() == null ? FuzzyRules.bundled() : FuzzyRules.fromDirectory(config.fclDir());
-            long answerTimeout = Duration.ofMillis(config.answerTimeoutMs() == null
-                    ? MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS : config.answerTimeoutMs()).toNanos();
+            FuzzyRules rules = config.game().fclDir() == null ? FuzzyRules.bundled() : FuzzyRules.fromDirectory(config.game().fclDir());
+            long answerTimeout = Duration.ofMillis(config.waits().answerTimeoutMs() == null
+                    ? MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS : config.waits().answerTimeoutMs()).toNanos();
             int first = coachConfig.side() == Side.WEST ? ObjectIds.WEST_FIRST : ObjectIds.EAST_FIRST;
             for (int i = 0; i < MatchConfig.ROBOTS; i++) {
                 int robotId = first + i; // the permit desk hands out the free ids in order

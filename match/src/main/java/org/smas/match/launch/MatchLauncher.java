@@ -1,16 +1,20 @@
 package org.smas.match.launch;
 
-import com.fasterxml.jackson.databind.node.ObjectNode;
-import org.smas.match.summary.CoachReport;
 import org.smas.match.summary.JsonFiles;
-import org.smas.match.summary.MatchSummary;
+import org.smas.match.summary.MatchReport;
+import org.smas.report.CoachReport;
+import org.smas.report.MatchStatus;
+import org.smas.report.ReportJson;
+import org.smas.report.SimReport;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
@@ -18,8 +22,8 @@ import java.util.function.Consumer;
 /**
  * Plays one local match: the simulator, then the coach once the simulator's ports are bound, then five
  * RCS processes once the coach listens. The headless simulator starts the game when all five robots have
- * subscribed and exits at the end; the RCSs exit by themselves; the coach is then asked to stop and prints
- * its statistics. Any process that ends before its time stops the whole match.
+ * subscribed and exits at the end; the RCSs exit by themselves; the coach is then asked to stop and writes
+ * its report. Any process that ends before its time stops the whole match.
  */
 public final class MatchLauncher {
     private static final Duration READY_TIMEOUT = Duration.ofSeconds(45);
@@ -29,37 +33,49 @@ public final class MatchLauncher {
 
     private final Installation install;
     private final Consumer<String> console;
+    private final Consumer<MatchStatus> status;
 
     /** {@code console} receives progress lines (and, with {@code echo}, every process's output). */
     public MatchLauncher(Installation install, Consumer<String> console) {
+        this(install, console, s -> { });
+    }
+
+    /** Also hands the simulator's live status to {@code status} about every second while the match runs. */
+    public MatchLauncher(Installation install, Consumer<String> console, Consumer<MatchStatus> status) {
         this.install = install;
         this.console = console;
+        this.status = status;
     }
 
     public MatchResult play(MatchConfig config) throws MatchFailure, IOException, InterruptedException {
-        Path logDir = config.logDir().toAbsolutePath();
+        Path logDir = config.outputs().logDir().toAbsolutePath();
         Files.createDirectories(logDir);
-        MatchPorts ports = MatchPorts.from(config.basePort());
+        MatchPorts ports = MatchPorts.from(config.network().basePort());
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path simSummary = logDir.resolve("sim-summary.json");
+        Path coachFile = logDir.resolve("coach-report.json");
         Files.deleteIfExists(simSummary);
+        Files.deleteIfExists(coachFile);
+        Path statusFile = logDir.resolve("sim-status.json");
+        Files.deleteIfExists(statusFile);
         Files.deleteIfExists(logDir.resolve("commands.txt"));
 
         long t0 = System.nanoTime();
-        long deadline = config.matchTimeout() == null ? Long.MAX_VALUE : t0 + config.matchTimeout().toNanos();
-        try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.echo() ? console : null, GRACE)) {
-            ChildProcess sim = sup.start("sim", commands.sim(simSummary), logDir.resolve("sim.log"));
+        long deadline = config.waits().matchTimeout() == null ? Long.MAX_VALUE : t0 + config.waits().matchTimeout().toNanos();
+        try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.outputs().echo() ? console : null, GRACE)) {
+            ChildProcess sim = sup.start("sim", commands.sim(simSummary, statusFile), logDir.resolve("sim.log"));
             List<ChildProcess> rcs = new ArrayList<>();
             ChildProcess coach = null;
             if (config.remoteWest()) {
                 awaitReady(sup, "sim", () -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()));
-                coach = sup.start("coach", commands.coach(), logDir.resolve("coach.log"));
+                coach = sup.start("coach", commands.coach(coachFile), logDir.resolve("coach.log"));
                 awaitReady(sup, "coach", () -> Ports.tcpListening(ports.coach()));
                 for (int i = 1; i <= MatchConfig.ROBOTS; i++) {
                     rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
                 }
             }
-            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.headless() ? null : simSummary);
+            awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.processes().headless() ? null : simSummary, statusFile);
+            showStatus(statusFile);
             double wall = (System.nanoTime() - t0) / 1e9;
             awaitRobotsExit(sup, rcs);
             if (coach != null) {
@@ -70,30 +86,32 @@ public final class MatchLauncher {
                 records.add(new MatchResult.ProcessRecord(c.name(), c.log(), c.isAlive() ? -1 : c.exitCode(),
                         c.forced()));
             }
-            ObjectNode simJson = readJson("sim", simSummary);
-            ObjectNode coachJson = coach == null ? null : CoachReport.fromLog(coach.log()).orElse(null);
-            ObjectNode summary = MatchSummary.merge(config, simJson, coachJson, wall);
-            ObjectNode exits = summary.putObject("exit_codes");
+            SimReport simReport = read("sim", simSummary, SimReport.class);
+            // a coach that was killed, or crashed, wrote no report
+            CoachReport coachReport = coach == null || !Files.isRegularFile(coachFile) ? null
+                    : read("coach", coachFile, CoachReport.class);
+            Map<String, Integer> exits = new LinkedHashMap<>();
             for (MatchResult.ProcessRecord p : records) {
                 exits.put(p.name(), p.exitCode());
             }
-            if (config.summary() != null) {
-                JsonFiles.write(config.summary(), summary);
+            MatchReport report = MatchReport.of(config, simReport, coachReport, wall).withExitCodes(exits);
+            if (config.outputs().summary() != null) {
+                JsonFiles.write(config.outputs().summary(), report.toJson());
             }
-            if (!config.headless() && sim.isAlive()) {
+            if (!config.processes().headless() && sim.isAlive()) {
                 // the panel shows the match summary until its window is closed
                 console.accept("smas match: the match is over; close the control panel to finish");
                 sim.awaitExit(Duration.ofDays(1));
             }
-            return new MatchResult(summary, records, logDir, wall);
+            return new MatchResult(report, records, logDir, wall);
         }
     }
 
-    private static ObjectNode readJson(String process, Path file) throws MatchFailure {
+    private static <T> T read(String process, Path file, Class<T> type) throws MatchFailure {
         try {
-            return JsonFiles.readObject(file);
+            return ReportJson.read(file, type);
         } catch (IOException e) {
-            throw new MatchFailure(process, process + " left no readable summary " + file + ": " + e.getMessage());
+            throw new MatchFailure(process, process + " left no readable report " + file + ": " + e.getMessage());
         }
     }
 
@@ -118,11 +136,12 @@ public final class MatchLauncher {
      * {@link #AFTER_MATCH}. Any other exit fails the match. With the control panel the simulator stays up after
      * the match (its window shows the summary): then the summary file it writes at the end marks the end.
      */
-    private static void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline,
-                                      Path endMark) throws MatchFailure, InterruptedException {
+    private void awaitMatchEnd(ProcessSupervisor sup, ChildProcess sim, Set<ChildProcess> robots, long deadline,
+                               Path endMark, Path statusFile) throws MatchFailure, InterruptedException {
         ChildProcess firstDone = null;
         long simDue = Long.MAX_VALUE;
         while (true) {
+            showStatus(statusFile);
             long now = System.nanoTime();
             if (now - deadline >= 0) {
                 throw new MatchFailure("sim", "the match did not end within its time-out");
@@ -154,6 +173,18 @@ public final class MatchLauncher {
                 continue;
             }
             throw died(ended, "before the match ended");
+        }
+    }
+
+    /** Hands on the simulator's latest status, when it has written one. */
+    private void showStatus(Path statusFile) {
+        if (!Files.isRegularFile(statusFile)) {
+            return;
+        }
+        try {
+            status.accept(ReportJson.read(statusFile, MatchStatus.class));
+        } catch (IOException e) {
+            // the simulator writes the file anew every second; the next read will do
         }
     }
 

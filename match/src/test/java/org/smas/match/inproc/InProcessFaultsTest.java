@@ -26,8 +26,8 @@ import org.smas.match.tournament.TournamentMain;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.sim.MatchEngine;
-import org.smas.sim.match.RobotCommand;
-import org.smas.sim.match.Roster;
+import org.smas.sim.play.RobotCommand;
+import org.smas.sim.play.Roster;
 import picocli.CommandLine;
 
 /** Injected loss and duplication on the in-process engine: the same streams, seeds and meaning as the processes. */
@@ -122,7 +122,7 @@ class InProcessFaultsTest {
         List<RobotCommand> applied = new ArrayList<>();
         List<Long> accepted = new ArrayList<>();
         engine.addListener(snapshot -> {
-            if (snapshot.state() == GameState.RUNNING && snapshot.tick() > 0) {
+            if (snapshot.time().state() == GameState.RUNNING && snapshot.time().tick() > 0) {
                 applied.add(roster.get().relayed(robot).current());
                 accepted.add(engine.intake().acceptedFrom(robot));
             }

@@ -23,16 +23,18 @@ import org.smas.sim.MatchEngine;
 import org.smas.sim.NetworkSettings;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.UdpTransport;
 import org.smas.transport.fault.FaultSpec;
+import org.smas.transport.fault.FaultStats;
 
 /** A real simulator on loopback: strangers' actions and garbage are refused and counted; play goes on. */
 class GuardedActionPortTest {
 
     private static SimConfig realtime() {
-        return new SimConfig(true, 3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, "127.0.0.1", 0, 0,
-                null, null, null, null, null, 250, 100, null, 1);
+        return SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(null, null).waits(250, 100, 1).build();
     }
 
     /** A robot 6 controller answering every running frame from its own socket. */
@@ -68,7 +70,7 @@ class GuardedActionPortTest {
 
             // well-formed actions for the live robot from another socket on the same host
             for (int i = 0; i < 50; i++) {
-                stranger.send(new RobotAction(engine.snapshot().tick(), 6, 0, 1, ActionOp.MOVE_AND_KICK, -1), actions);
+                stranger.send(new RobotAction(engine.snapshot().time().tick(), 6, 0, 1, ActionOp.MOVE_AND_KICK, -1), actions);
             }
             byte[][] garbage = {"CH 7;TAG x;ID 6 0 1 10;".getBytes(StandardCharsets.US_ASCII), {(byte) 0xff, 0, 1},
                     "CH 9;TAG 1;".getBytes(StandardCharsets.US_ASCII), "x".repeat(5000).getBytes(StandardCharsets.US_ASCII)};
@@ -81,9 +83,9 @@ class GuardedActionPortTest {
             await().atMost(Duration.ofSeconds(10)).until(() -> engine.intake().dropped(DropReason.NOT_PERMITTED) >= 50
                     && sim.actionTraffic().inboundDropped() >= 160);
             long applied = engine.intake().appliedBy(6);
-            long tick = engine.snapshot().tick();
+            long tick = engine.snapshot().time().tick();
             await().atMost(Duration.ofSeconds(10)).until(() -> engine.intake().appliedBy(6) > applied + 10
-                    && engine.snapshot().tick() > tick + 10);
+                    && engine.snapshot().time().tick() > tick + 10);
 
             assertThat(engine.intake().guard().refusedHeldByOther()).isGreaterThanOrEqualTo(50);
             Map<String, Object> rejected = sim.rejectedInput();
@@ -109,16 +111,14 @@ class GuardedActionPortTest {
             MatchEngine engine = sim.engine();
             engine.launch();
             await().atMost(Duration.ofSeconds(15)).until(() -> engine.intake().appliedBy(6) > 40);
-            @SuppressWarnings("unchecked")
-            Map<String, Object> visionFaults = (Map<String, Object>) sim.faults().get("vision_frames");
-            @SuppressWarnings("unchecked")
-            Map<String, Object> actionFaults = (Map<String, Object>) sim.faults().get("actions");
-            long offered = (Long) visionFaults.get("offered");
-            long lost = (Long) visionFaults.get("lost");
+            FaultStats visionFaults = sim.faults().visionFrames();
+            FaultStats actionFaults = sim.faults().actions();
+            long offered = visionFaults.offered();
+            long lost = visionFaults.lost();
             assertThat(lost).isBetween(offered / 4, offered * 3 / 4);
-            assertThat((Long) actionFaults.get("lost")).isPositive();
+            assertThat(actionFaults.lost()).isPositive();
             assertThat(frames.get()).isLessThan(offered - lost / 2);
-            assertThat(engine.intake().appliedBy(6)).isLessThan((Long) actionFaults.get("offered"));
+            assertThat(engine.intake().appliedBy(6)).isLessThan(actionFaults.offered());
         }
     }
 }

@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.smas.protocol.Side;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.teambots.host.TeamBotsMatch;
 import org.smas.teambots.host.TeamBotsTeam;
 import org.smas.teambots.load.TeamPath;

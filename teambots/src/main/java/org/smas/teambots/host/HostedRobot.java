@@ -12,7 +12,7 @@ import java.awt.Color;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.RobotCommand;
 
 /**
  * One simulator robot as a TeamBots team sees it ({@code SocSmall}): sensors read the side's {@link FieldView}

@@ -8,11 +8,11 @@ import java.util.Map;
 import java.util.function.Consumer;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RelayedPilot;
-import org.smas.sim.match.Roster;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RelayedPilot;
+import org.smas.sim.play.Roster;
+import org.smas.sim.play.TeamKind;
 import org.smas.teambots.load.TeamRefused;
 
 /**

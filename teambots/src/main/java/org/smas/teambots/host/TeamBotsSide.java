@@ -6,8 +6,8 @@ import java.util.function.Consumer;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.protocol.VisionFrame;
-import org.smas.sim.match.Pilot;
-import org.smas.sim.match.RobotCommand;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RobotCommand;
 
 /**
  * A TeamBots team driving one side's five robots in a match: one control-system instance per robot, all from

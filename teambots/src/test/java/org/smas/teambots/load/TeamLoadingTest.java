@@ -16,7 +16,7 @@ import org.objectweb.asm.ClassVisitor;
 import org.objectweb.asm.MethodVisitor;
 import org.objectweb.asm.Opcodes;
 import org.smas.protocol.Side;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 import org.smas.teambots.OldTeamClasses;
 import org.smas.teambots.Teams;
 import org.smas.teambots.host.TeamBotsMatch;

@@ -151,7 +151,7 @@ class LanSystemTest {
         }
 
         ChildProcess coach(String simEndpoint) throws IOException {
-            List<String> cmd = with(with(commands.coach(), "--bind", "0.0.0.0"), "--advertise-host", a());
+            List<String> cmd = with(with(commands.coach(dir.resolve("coach-report.json")), "--bind", "0.0.0.0"), "--advertise-host", a());
             cmd = with(cmd, "--sim", simEndpoint);
             cmd.addAll(secretArgs);
             ChildProcess p = start("a", "coach", cmd);
@@ -456,7 +456,7 @@ class LanSystemTest {
         return new MatchConfig.Builder().noTimeout().build().with(b -> {
             b.seed = seed;
             b.minutes = minutes;
-            b.clock = "realtime";
+            b.clock = org.smas.sim.ClockMode.REALTIME;
             b.logDir = dir;
             b.record = record;
             b.javaOpts = javaOpts;

@@ -32,7 +32,7 @@ import org.smas.sim.ClockMode;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
 import org.smas.sim.WorldSnapshot;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.play.TeamKind;
 
 /**
  * The control panel used as a person uses it (DESIGN.md §1 set-up order), with real processes: open the panel, press
@@ -61,8 +61,9 @@ class ControlPanelTest {
         assertThat(rcsJar).as("the RCS jar (built by the rcs module before ui: mvn package)").exists();
         Files.createDirectories(SHOTS);
         Path log = SHOTS.resolve("match.log");
-        SimConfig config = new SimConfig(false, 7, 5, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD,
-                "127.0.0.1", 0, 0, null, null, null, log, null, 250, 100, null, -1);
+        SimConfig config = SimConfig.builder().headless(false)
+                .game(new SimConfig.Game(7, 5, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null)).anyLoopbackPorts()
+                .outputs(log, null).waits(250, 100, -1).build();
         sim = Simulator.open(config);
         assertThat(sim.engine().settings().autoStart()).as("with a panel the match waits for Start").isFalse();
         panel = new ControlPanel(0);
@@ -127,7 +128,7 @@ class ControlPanelTest {
         await().atMost(Duration.ofSeconds(5)).until(() -> playedSeconds(onEdt(f::clockText)) >= 1.0);
         await().atMost(Duration.ofSeconds(20)).until(() -> {
             WorldSnapshot shown = onEdt(() -> f.field().shown());
-            return Math.hypot(shown.ballX() - before.ballX(), shown.ballY() - before.ballY()) > 0.02;
+            return Math.hypot(shown.ball().x() - before.ball().x(), shown.ball().y() - before.ball().y()) > 0.02;
         });
         await().atMost(Duration.ofSeconds(5)).until(() -> {
             for (int row = 0; row < 5; row++) {
@@ -200,7 +201,7 @@ class ControlPanelTest {
         String summary = onEdt(f::summaryText);
         assertThat(summary).contains("Score", "Passes", "Response time", "p99", log.toAbsolutePath().toString());
         WorldSnapshot last = sim.engine().snapshot();
-        assertThat(summary).contains("west " + last.scoreWest() + " : " + last.scoreEast() + " east");
+        assertThat(summary).contains("west " + last.score().west() + " : " + last.score().east() + " east");
         assertThat(onEdt(() -> f.endButton().isEnabled())).isFalse();
         assertThat(onEdt(() -> f.pauseButton().isEnabled())).isFalse();
         shot(f, "6-ended");

@@ -1,4 +1,4 @@
-package org.smas.sim.match;
+package org.smas.sim.play;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -145,10 +145,6 @@ public final class Match {
     /** Every goal so far (immutable). */
     public List<Goal> goals() {
         return goalsView;
-    }
-
-    public int goalCount() {
-        return goals.size();
     }
 
     public int scoreWest() {

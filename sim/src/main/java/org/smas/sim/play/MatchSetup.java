@@ -1,4 +1,4 @@
-package org.smas.sim.match;
+package org.smas.sim.play;
 
 import org.smas.protocol.Side;
 
@@ -51,9 +51,5 @@ public record MatchSetup(long seed, double minutes, int tickMs, TeamKind west, T
 
     public boolean isRemote(int robotId) {
         return team(org.smas.protocol.ObjectIds.sideOf(robotId)) == TeamKind.REMOTE;
-    }
-
-    public boolean anyRemote() {
-        return west == TeamKind.REMOTE || east == TeamKind.REMOTE;
     }
 }
