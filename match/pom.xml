@@ -35,6 +35,11 @@
       <artifactId>rcs</artifactId>
     </dependency>
     <dependency>
+      <!-- TeamBots teams in leagues (teambots depends on sim only) -->
+      <groupId>org.smas</groupId>
+      <artifactId>teambots</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

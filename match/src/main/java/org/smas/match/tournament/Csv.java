@@ -4,11 +4,11 @@ import java.math.BigDecimal;
 import java.math.RoundingMode;
 
 /** CSV fields (RFC 4180 quoting) and locale-free numbers, the same on every machine. */
-final class Csv {
+public final class Csv {
     private Csv() {
     }
 
-    static String field(String s) {
+    public static String field(String s) {
         if (s.indexOf(',') < 0 && s.indexOf('"') < 0 && s.indexOf('\n') < 0) {
             return s;
         }
@@ -16,7 +16,7 @@ final class Csv {
     }
 
     /** At most four decimals, no trailing zeros, no exponent. */
-    static String number(double v) {
+    public static String number(double v) {
         return BigDecimal.valueOf(round(v)).setScale(4, RoundingMode.HALF_EVEN).stripTrailingZeros().toPlainString();
     }
 

@@ -1,0 +1,79 @@
+package org.smas.match.league;
+
+import java.io.Closeable;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.function.UnaryOperator;
+import org.smas.match.MatchEngineKind;
+import org.smas.match.MatchRunner;
+import org.smas.match.launch.MatchConfig;
+import org.smas.teambots.host.TeamBotsMatch;
+import org.smas.teambots.host.TeamBotsTeam;
+import org.smas.teambots.load.TeamPath;
+import org.smas.teambots.load.TeamRefused;
+
+/**
+ * The league's matches on the real engines: built-in and coached teams through the engine's {@link MatchRunner},
+ * TeamBots teams through {@link TeamBotsMatch} in this JVM. TeamBots teams are loaded (and their linkage
+ * checked) once, when this is made; each match gives every TeamBots side a fresh class loader.
+ */
+final class EngineMatches implements LeagueMatches, Closeable {
+    private final MatchEngineKind engine;
+    private final MatchRunner runner;
+    private final UnaryOperator<MatchConfig> tuning;
+    private final TeamPath teamPath;
+    private final Map<String, TeamBotsTeam> teamBots = new TreeMap<>();
+
+    /**
+     * @param teamPath where the TeamBots teams are; null when the league has none
+     * @param tuning   run-time settings that never change a result (time-out, JVM options)
+     */
+    EngineMatches(MatchEngineKind engine, MatchRunner runner, Iterable<LeagueTeam> teams, TeamPath teamPath,
+                  UnaryOperator<MatchConfig> tuning) throws TeamRefused {
+        this.engine = engine;
+        this.runner = runner;
+        this.tuning = tuning;
+        this.teamPath = teamPath;
+        for (LeagueTeam t : teams) {
+            if (t.teamBots()) {
+                if (teamPath == null) {
+                    throw new IllegalArgumentException(t.label() + " needs --team-path");
+                }
+                teamBots.put(t.teamBotsClass(), TeamBotsTeam.load(teamPath, t.teamBotsClass()));
+            }
+        }
+    }
+
+    @Override
+    public void check(Fixture f) {
+        String refusal = FixtureSetup.refusal(f, engine);
+        if (refusal != null) {
+            throw new IllegalArgumentException(refusal);
+        }
+        if (!f.west().teamBots() && !f.east().teamBots()) {
+            engine.check(FixtureSetup.config(f, Path.of("target", "league-check")));
+        }
+    }
+
+    @Override
+    public MatchOutcome play(Fixture f, Path logDir) throws Exception {
+        if (f.west().teamBots() || f.east().teamBots()) {
+            TeamBotsTeam team = teamBots.get((f.west().teamBots() ? f.west() : f.east()).teamBotsClass());
+            TeamBotsMatch.Result r = new TeamBotsMatch(team, FixtureSetup.teamBotsSide(f),
+                    FixtureSetup.builtInOpponent(f), f.seed(), f.minutes()).play(null);
+            return new MatchOutcome(r.scoreWest(), r.scoreEast(), r.ticks(), MatchOutcome.Passes.NONE,
+                    MatchOutcome.Passes.NONE);
+        }
+        MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir));
+        return SummaryOutcome.of(runner.play(config).summary(), config.remoteWest());
+    }
+
+    @Override
+    public void close() throws IOException {
+        if (teamPath != null) {
+            teamPath.close();
+        }
+    }
+}

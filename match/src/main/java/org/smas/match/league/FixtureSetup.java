@@ -1,0 +1,68 @@
+package org.smas.match.league;
+
+import java.nio.file.Path;
+import org.smas.match.MatchEngineKind;
+import org.smas.match.launch.MatchConfig;
+import org.smas.protocol.Side;
+import org.smas.sim.match.TeamKind;
+import org.smas.transport.fault.FaultSpec;
+
+/**
+ * How a fixture becomes a match the engines can play today, in one place: a {@link MatchConfig} when the west
+ * side is coached, baseline or dmod and the east side baseline or dmod; a TeamBots match when one side is a
+ * TeamBots team and the other baseline or dmod (in this JVM only). Everything else is refused by
+ * {@link #refusal} until the match configuration takes any team on either side; this class is what changes
+ * then.
+ */
+final class FixtureSetup {
+    private FixtureSetup() {
+    }
+
+    /** Why the engine cannot play the fixture yet, or null when it can. */
+    static String refusal(Fixture f, MatchEngineKind engine) {
+        LeagueTeam w = f.west();
+        LeagueTeam e = f.east();
+        String pair = f.pair() + ": ";
+        if (w.teamBots() || e.teamBots()) {
+            if (w.teamBots() && e.teamBots()) {
+                return pair + "two TeamBots teams cannot meet yet";
+            }
+            LeagueTeam other = w.teamBots() ? e : w;
+            if (other.kind().equals("coached")) {
+                return pair + "a TeamBots team cannot meet the coached team yet";
+            }
+            if (other.hasOwnOptions()) {
+                return pair + "a TeamBots team's opponent takes no options of its own yet";
+            }
+            return engine == MatchEngineKind.INPROC ? null
+                    : pair + "TeamBots teams play on --engine inproc only yet";
+        }
+        if (e.kind().equals("coached")) {
+            return pair + "the coached team cannot play east yet";
+        }
+        if (e.hasOwnOptions()) {
+            return pair + "the east team takes no options of its own yet";
+        }
+        return null;
+    }
+
+    /** The match configuration of a fixture without a TeamBots team (see {@link #refusal}). */
+    static MatchConfig config(Fixture f, Path logDir) {
+        return MatchConfig.lockstep(f.seed(), f.minutes(), logDir).with(b -> {
+            f.west().spec().apply(b);
+            // each match draws its faults from its own seed, as a tournament's do
+            b.faultsSeed = FaultSpec.streamSeed(b.faultsSeed, "match-" + f.seed());
+            b.opponent = f.east().kind();
+        });
+    }
+
+    /** The side a fixture's TeamBots team plays. */
+    static Side teamBotsSide(Fixture f) {
+        return f.west().teamBots() ? Side.WEST : Side.EAST;
+    }
+
+    /** The built-in team a TeamBots team meets. */
+    static TeamKind builtInOpponent(Fixture f) {
+        return TeamKind.parse((f.west().teamBots() ? f.east() : f.west()).kind());
+    }
+}
