@@ -9,14 +9,15 @@ import java.util.function.UnaryOperator;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.MatchRunner;
 import org.smas.match.launch.MatchConfig;
-import org.smas.teambots.host.TeamBotsMatch;
+import java.util.EnumMap;
+import org.smas.protocol.Side;
 import org.smas.teambots.host.TeamBotsTeam;
 import org.smas.teambots.load.TeamPath;
 import org.smas.teambots.load.TeamRefused;
 
 /**
  * The league's matches on the real engines: built-in and coached teams through the engine's {@link MatchRunner},
- * TeamBots teams through {@link TeamBotsMatch} in this JVM. TeamBots teams are loaded (and their linkage
+ * TeamBots teams through {@link TeamBotsFixture} in this JVM. TeamBots teams are loaded (and their linkage
  * checked) once, when this is made; each match gives every TeamBots side a fresh class loader.
  */
 final class EngineMatches implements LeagueMatches, Closeable {
@@ -60,11 +61,14 @@ final class EngineMatches implements LeagueMatches, Closeable {
     @Override
     public MatchOutcome play(Fixture f, Path logDir) throws Exception {
         if (f.west().teamBots() || f.east().teamBots()) {
-            TeamBotsTeam team = teamBots.get((f.west().teamBots() ? f.west() : f.east()).teamBotsClass());
-            TeamBotsMatch.Result r = new TeamBotsMatch(team, FixtureSetup.teamBotsSide(f),
-                    FixtureSetup.builtInOpponent(f), f.seed(), f.minutes()).play(null);
-            return new MatchOutcome(r.scoreWest(), r.scoreEast(), r.ticks(), MatchOutcome.Passes.NONE,
-                    MatchOutcome.Passes.NONE);
+            Map<Side, TeamBotsTeam> sides = new EnumMap<>(Side.class);
+            if (f.west().teamBots()) {
+                sides.put(Side.WEST, teamBots.get(f.west().teamBotsClass()));
+            }
+            if (f.east().teamBots()) {
+                sides.put(Side.EAST, teamBots.get(f.east().teamBotsClass()));
+            }
+            return TeamBotsFixture.play(f, sides, logDir);
         }
         MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir));
         return SummaryOutcome.of(runner.play(config).summary(), config.remoteWest());

@@ -3,14 +3,15 @@ package org.smas.match.league;
 import java.nio.file.Path;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
-import org.smas.protocol.Side;
+import org.smas.sim.match.MatchSetup;
 import org.smas.sim.match.TeamKind;
 import org.smas.transport.fault.FaultSpec;
 
 /**
  * How a fixture becomes a match the engines can play today, in one place: a {@link MatchConfig} when the west
- * side is coached, baseline or dmod and the east side baseline or dmod; a TeamBots match when one side is a
- * TeamBots team and the other baseline or dmod (in this JVM only). Everything else is refused by
+ * side is coached, baseline or dmod and the east side baseline or dmod; a {@link MatchSetup} for
+ * {@link TeamBotsFixture} when a side is a TeamBots team and the other baseline, dmod or a TeamBots team (in this
+ * JVM only). Everything else is refused by
  * {@link #refusal} until the match configuration takes any team on either side; this class is what changes
  * then.
  */
@@ -24,9 +25,6 @@ final class FixtureSetup {
         LeagueTeam e = f.east();
         String pair = f.pair() + ": ";
         if (w.teamBots() || e.teamBots()) {
-            if (w.teamBots() && e.teamBots()) {
-                return pair + "two TeamBots teams cannot meet yet";
-            }
             LeagueTeam other = w.teamBots() ? e : w;
             if (other.kind().equals("coached")) {
                 return pair + "a TeamBots team cannot meet the coached team yet";
@@ -56,13 +54,12 @@ final class FixtureSetup {
         });
     }
 
-    /** The side a fixture's TeamBots team plays. */
-    static Side teamBotsSide(Fixture f) {
-        return f.west().teamBots() ? Side.WEST : Side.EAST;
+    /** The setup of a fixture with a TeamBots team: its TeamBots sides {@code remote}, as TeamBotsRoster wants. */
+    static MatchSetup teamBotsSetup(Fixture f) {
+        return new MatchSetup(f.seed(), f.minutes(), MatchSetup.DEFAULT_TICK_MS, kind(f.west()), kind(f.east()), true);
     }
 
-    /** The built-in team a TeamBots team meets. */
-    static TeamKind builtInOpponent(Fixture f) {
-        return TeamKind.parse((f.west().teamBots() ? f.east() : f.west()).kind());
+    private static TeamKind kind(LeagueTeam t) {
+        return t.teamBots() ? TeamKind.REMOTE : TeamKind.parse(t.kind());
     }
 }

@@ -113,7 +113,8 @@ public final class LeagueMain implements Callable<Integer> {
 
     public static void main(String[] args) {
         System.setProperty("java.awt.headless", "true");
-        System.exit(commandLine(LeagueMain::engineMatches, System.out, System.err, Progress.forConsole(System.out))
+        System.exit(commandLine(LeagueMain::engineMatches, System.out, System.err, new Progress(System.out,
+                System.console() != null, System::nanoTime, "league"))
                 .execute(args));
     }
 

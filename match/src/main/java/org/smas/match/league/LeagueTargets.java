@@ -54,6 +54,7 @@ final class LeagueTargets {
     private static Verdict winsEachSide(LeaguePlan plan, LeagueTeam c, List<Played> played) {
         double lowest = Double.NaN;
         String where = "-";
+        int unplayed = 0;
         for (LeagueTeam o : plan.teams()) {
             if (o.equals(c)) {
                 continue;
@@ -62,13 +63,18 @@ final class LeagueTargets {
             for (Map.Entry<String, Standings.Record> side : Map.of("west", cell.west(), "east", cell.east()).entrySet()
                     .stream().sorted(Map.Entry.comparingByKey()).toList()) {
                 double pct = side.getValue().winPct();
+                unplayed += Double.isNaN(pct) ? 1 : 0;
                 if (!Double.isNaN(pct) && (Double.isNaN(lowest) || pct < lowest)) {
                     lowest = pct;
                     where = String.format(Locale.ROOT, "%.1f %% against %s, %s", pct, o.label(), side.getKey());
                 }
             }
         }
-        return new Verdict(WINS_EACH_SIDE.what() + " " + WINS_EACH_SIDE.text(), where, WINS_EACH_SIDE.verdict(lowest));
+        // an opponent and side never played cannot meet the target
+        double figure = unplayed > 0 ? Double.NaN : lowest;
+        return new Verdict(WINS_EACH_SIDE.what() + " " + WINS_EACH_SIDE.text(),
+                unplayed > 0 ? where + "; " + unplayed + " opponent-sides not played" : where,
+                WINS_EACH_SIDE.verdict(figure));
     }
 
     /** Coached minus baseline goal difference against each third team, paired by seed and side. */

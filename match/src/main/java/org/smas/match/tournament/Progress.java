@@ -13,15 +13,22 @@ public final class Progress {
     private final PrintStream out;
     private final boolean terminal;
     private final LongSupplier nanos;
+    private final String name;
     private int total;
     private int done;
     private int failed;
     private long start;
 
     public Progress(PrintStream out, boolean terminal, LongSupplier nanos) {
+        this(out, terminal, nanos, "tournament");
+    }
+
+    /** @param name what the plain lines start with ({@code tournament}, {@code league}) */
+    public Progress(PrintStream out, boolean terminal, LongSupplier nanos, String name) {
         this.out = out;
         this.terminal = terminal;
         this.nanos = nanos;
+        this.name = name;
     }
 
     /** A bar on the terminal when there is one ({@code System.console() != null}), else plain lines. */
@@ -48,14 +55,14 @@ public final class Progress {
         if (terminal) {
             if (!ok) {
                 out.print("\r\033[K");
-                out.println("tournament: " + what);
+                out.println(name + ": " + what);
             }
             draw();
             if (done == total) {
                 out.println();
             }
         } else {
-            out.println("tournament: " + done + "/" + total + " " + what + left());
+            out.println(name + ": " + done + "/" + total + " " + what + left());
         }
         out.flush();
     }

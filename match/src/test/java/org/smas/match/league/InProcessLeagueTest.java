@@ -1,0 +1,94 @@
+package org.smas.match.league;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.smas.match.summary.JsonFiles;
+import org.smas.match.tournament.Progress;
+
+/** Real leagues on the in-process engine, with one of the teambots module's own TeamBots teams. */
+class InProcessLeagueTest {
+    /** The teambots module's own teams, compiled by its build. */
+    private static final Path TEAMS = Path.of(System.getProperty("smas.root", ".."), "teambots", "target", "teams");
+
+    @TempDir
+    Path tmp;
+
+    private final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+    private int run(List<String> args) {
+        PrintStream quiet = new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8);
+        return LeagueMain.commandLine(LeagueMain::engineMatches, quiet,
+                new PrintStream(err, true, StandardCharsets.UTF_8), new Progress(quiet, false, System::nanoTime))
+                .execute(args.toArray(String[]::new));
+    }
+
+    private List<String> league(Path out, String... more) {
+        List<String> a = new ArrayList<>(List.of("--teams", "baseline", "dmod", "teambots:smasteams.FastBreak",
+                "teambots:smasteams.ManMarking", "--team-path", TEAMS.toString(), "--seeds", "1-2", "--minutes", "0.5", "--both-sides",
+                "--out", out.toString()));
+        a.addAll(List.of(more));
+        return a;
+    }
+
+    @Test
+    void builtInAndTeamBotsTeamsMeetOnBothSidesWithTheSameFilesWhateverTheJobs() throws Exception {
+        assertThat(run(league(tmp.resolve("one"), "--jobs", "1"))).as(err.toString()).isZero();
+        assertThat(run(league(tmp.resolve("two"), "--jobs", "2"))).as(err.toString()).isZero();
+        for (String f : LeagueMainTest.FILES) {
+            assertThat(Files.readAllBytes(tmp.resolve("two").resolve(f))).as(f)
+                    .isEqualTo(Files.readAllBytes(tmp.resolve("one").resolve(f)));
+        }
+        JsonNode j = JsonFiles.readObject(tmp.resolve("one/league.json"));
+        assertThat(j.get("matches").asInt()).isEqualTo(24);
+        for (JsonNode row : j.get("standings")) {
+            assertThat(row.get("played").asInt()).isEqualTo(12);
+        }
+        List<String> csv = Files.readAllLines(tmp.resolve("one/league.csv"));
+        assertThat(csv).hasSize(25).allSatisfy(line -> assertThat(line).doesNotContain(",failed,"));
+        assertThat(csv).anyMatch(l -> l.startsWith("1,teambots:smasteams.FastBreak,baseline,ok,"))
+                .anyMatch(l -> l.startsWith("2,dmod,teambots:smasteams.FastBreak,ok,"))
+                .anyMatch(l -> l.startsWith("2,teambots:smasteams.ManMarking,teambots:smasteams.FastBreak,ok,"));
+        assertThat(csv.subList(1, 25)).allSatisfy(l -> assertThat(l.split(",")[8]).isEqualTo("1200"));
+    }
+
+    @Test
+    void theCoachedTeamPlaysWestAndItsPassesAreCounted() throws Exception {
+        assertThat(run(List.of("--teams", "coached", "dmod", "--seeds", "1", "--minutes", "0.5", "--out",
+                tmp.resolve("c").toString()))).as(err.toString()).isZero();
+        List<String> csv = Files.readAllLines(tmp.resolve("c/league.csv"));
+        assertThat(csv).hasSize(2);
+        String[] row = csv.get(1).split(",");
+        assertThat(row[1]).isEqualTo("coached");
+        assertThat(Long.parseLong(row[9])).isGreaterThanOrEqualTo(Long.parseLong(row[10]));
+    }
+
+    @Test
+    void aPairingTheEnginesCannotPlayYetIsRefusedNamingThePair() {
+        assertThat(run(List.of("--teams", "coached", "dmod", "--both-sides", "--out", tmp.resolve("r").toString())))
+                .isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8).trim())
+                .isEqualTo("smas league: dmod (west) v coached (east): the coached team cannot play east yet");
+        assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
+                "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): TeamBots "
+                + "teams play on --engine inproc only yet");
+        assertThat(run(List.of("--teams", "dmod", "teambots:NoSuchTeam", "--team-path", TEAMS.toString(), "--out",
+                tmp.resolve("n").toString()))).isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("NoSuchTeam");
+        assertThat(run(List.of("--teams", "dmod", "teambots:smasteams.FastBreak", "--out",
+                tmp.resolve("t").toString()))).isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("needs --team-path");
+        assertThat(tmp.resolve("r")).doesNotExist();
+        assertThat(tmp.resolve("p")).doesNotExist();
+    }
+}
