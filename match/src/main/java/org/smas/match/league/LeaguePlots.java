@@ -32,9 +32,9 @@ final class LeaguePlots {
     static void standings(List<Standings.Row> table, Path png) throws IOException {
         DefaultCategoryDataset data = new DefaultCategoryDataset();
         for (Standings.Row r : table) {
-            data.addValue(r.won(), "won", r.team());
-            data.addValue(r.drawn(), "drawn", r.team());
-            data.addValue(r.lost(), "lost", r.team());
+            data.addValue(r.won(), "won", shortName(r.team()));
+            data.addValue(r.drawn(), "drawn", shortName(r.team()));
+            data.addValue(r.lost(), "lost", shortName(r.team()));
         }
         JFreeChart chart = ChartFactory.createStackedBarChart("Standings (table order)", "team", "matches", data,
                 PlotOrientation.VERTICAL, true, false, false);
@@ -42,6 +42,10 @@ final class LeaguePlots {
         p.setBackgroundPaint(Color.WHITE);
         p.setRangeGridlinePaint(Color.GRAY);
         ((NumberAxis) p.getRangeAxis()).setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        p.getDomainAxis().setMaximumCategoryLabelLines(3);
+        p.getRenderer().setSeriesPaint(0, new Color(0x4C, 0xAF, 0x50));
+        p.getRenderer().setSeriesPaint(1, new Color(0xB0, 0xB0, 0xB0));
+        p.getRenderer().setSeriesPaint(2, new Color(0xE5, 0x39, 0x35));
         ChartUtils.saveChartAsPNG(png.toFile(), chart, WIDTH, HEIGHT);
     }
 
@@ -70,18 +74,29 @@ final class LeaguePlots {
         renderer.setPaintScale(new Diverging(max));
         plot.setDataset(data);
         plot.setRenderer(renderer);
-        SymbolAxis x = new SymbolAxis("opponent", names);
+        String[] shown = new String[n];
         String[] reversed = new String[n];
         for (int i = 0; i < n; i++) {
-            reversed[i] = names[n - 1 - i];
+            shown[i] = shortName(names[i]);
+            reversed[i] = shortName(names[n - 1 - i]);
         }
+        SymbolAxis x = new SymbolAxis("opponent", shown);
+        SymbolAxis y = new SymbolAxis("team", reversed);
+        x.setRange(-0.5, n - 0.5);
+        y.setRange(-0.5, n - 0.5);
         plot.setDomainAxis(x);
-        plot.setRangeAxis(new SymbolAxis("team", reversed));
+        plot.setRangeAxis(y);
         plot.setBackgroundPaint(Color.LIGHT_GRAY);
         JFreeChart chart = new JFreeChart("Head to head: mean goal difference (row team − column team)",
                 JFreeChart.DEFAULT_TITLE_FONT, plot, false);
         chart.setBackgroundPaint(Color.WHITE);
         ChartUtils.saveChartAsPNG(png.toFile(), chart, WIDTH, HEIGHT);
+    }
+
+    /** A TeamBots team by its class's simple name, so the axes stay readable; the others as labelled. */
+    static String shortName(String label) {
+        return label.startsWith("teambots:") ? label.substring(label.lastIndexOf('.') + 1).replace("teambots:", "")
+                : label;
     }
 
     private static int indexOf(String[] names, String name) {
