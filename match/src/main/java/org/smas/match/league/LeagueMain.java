@@ -126,17 +126,21 @@ public final class LeagueMain implements Callable<Integer> {
 
     public static CommandLine commandLine(Matches matches, PrintStream stdout, PrintStream stderr, Progress progress) {
         CommandLine cl = new CommandLine(new LeagueMain(matches, stdout, stderr, progress));
-        cl.addSubcommand("merge", new Merge(stdout, stderr));
+        LeagueMain league = cl.getCommand();
+        cl.addSubcommand("merge", new Merge(league));
         cl.setOut(new PrintWriter(stdout, true));
         cl.setErr(new PrintWriter(stderr, true));
-        cl.setParameterExceptionHandler((e, args) -> {
-            String name = e.getCommandLine().getCommandName();
-            String cmd = name.startsWith("smas") ? name : "smas league " + name;
-            e.getCommandLine().getErr().println(cmd + ": " + e.getMessage().lines().findFirst().orElse("")
-                    + " (" + cmd + " --help lists the options)");
-            return CommandLine.ExitCode.USAGE;
-        });
+        cl.setParameterExceptionHandler(LeagueMain::usage);
         return cl;
+    }
+
+    /** A bad command line: its first line, and where the options are listed. */
+    private static int usage(CommandLine.ParameterException e, String[] args) {
+        CommandLine c = e.getCommandLine();
+        String cmd = c.getCommand() instanceof Merge ? "smas league merge" : "smas league";
+        c.getErr().println(cmd + ": " + e.getMessage().lines().findFirst().orElse("") + " (" + cmd
+                + " --help lists the options)");
+        return CommandLine.ExitCode.USAGE;
     }
 
     /** The plan the options describe; a bad value is refused here, before any match starts. */
@@ -239,12 +243,11 @@ public final class LeagueMain implements Callable<Integer> {
         @Parameters(paramLabel = "SHARD_DIR", arity = "1..*", description = "the shards' --out folders")
         List<Path> dirs;
 
-        private final PrintStream stdout;
-        private final PrintStream stderr;
+        /** Prints through the league command's streams. */
+        private final LeagueMain league;
 
-        Merge(PrintStream stdout, PrintStream stderr) {
-            this.stdout = stdout;
-            this.stderr = stderr;
+        Merge(LeagueMain league) {
+            this.league = league;
         }
 
         @Override
@@ -256,7 +259,7 @@ public final class LeagueMain implements Callable<Integer> {
                 }
                 merged = merge(dirs);
             } catch (IllegalArgumentException e) {
-                stderr.println("smas league merge: " + e.getMessage());
+                league.stderr.println("smas league merge: " + e.getMessage());
                 return CommandLine.ExitCode.USAGE;
             }
             Files.createDirectories(out.resolve(LeagueResults.MATCHES));
@@ -266,9 +269,9 @@ public final class LeagueMain implements Callable<Integer> {
             }
             LeagueResults.writeFailures(out, merged.failures());
             LeagueReport.write(out, merged);
-            stdout.println("smas league merge: " + dirs.size() + " shards, " + merged.plan().fixtures().size()
+            league.stdout.println("smas league merge: " + dirs.size() + " shards, " + merged.plan().fixtures().size()
                     + " matches");
-            return finish(stdout, stderr, "smas league merge", out, merged);
+            return finish(league.stdout, league.stderr, "smas league merge", out, merged);
         }
 
         /** The shards' results as one league's; refuses shards that do not make one league. */
