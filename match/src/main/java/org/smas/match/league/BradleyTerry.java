@@ -181,8 +181,11 @@ public final class BradleyTerry {
 
     /** The 2.5th and 97.5th percentiles, by the convention of the tournaments' bootstrap. */
     private static Interval percentiles(double[] values) {
-        double[] v = values.clone();
-        Arrays.sort(v);
+        // a resample without any match of the team (possible only when matches failed) says nothing of it
+        double[] v = Arrays.stream(values).filter(x -> !Double.isNaN(x)).sorted().toArray();
+        if (v.length == 0) {
+            return null;
+        }
         int lo = (int) Math.floor(0.025 * v.length);
         int hi = Math.min(v.length - 1, (int) Math.ceil(0.975 * v.length) - 1);
         return new Interval(v[lo], v[hi]);

@@ -1,7 +1,5 @@
 package org.smas.match.league;
 
-import java.io.Closeable;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Map;
 import java.util.TreeMap;
@@ -20,15 +18,14 @@ import org.smas.teambots.load.TeamRefused;
  * TeamBots teams through {@link TeamBotsFixture} in this JVM. TeamBots teams are loaded (and their linkage
  * checked) once, when this is made; each match gives every TeamBots side a fresh class loader.
  */
-final class EngineMatches implements LeagueMatches, Closeable {
+final class EngineMatches implements LeagueMatches {
     private final MatchEngineKind engine;
     private final MatchRunner runner;
     private final UnaryOperator<MatchConfig> tuning;
-    private final TeamPath teamPath;
     private final Map<String, TeamBotsTeam> teamBots = new TreeMap<>();
 
     /**
-     * @param teamPath where the TeamBots teams are; null when the league has none
+     * @param teamPath where the TeamBots teams are (the caller closes it); null when the league has none
      * @param tuning   run-time settings that never change a result (time-out, JVM options)
      */
     EngineMatches(MatchEngineKind engine, MatchRunner runner, Iterable<LeagueTeam> teams, TeamPath teamPath,
@@ -36,7 +33,6 @@ final class EngineMatches implements LeagueMatches, Closeable {
         this.engine = engine;
         this.runner = runner;
         this.tuning = tuning;
-        this.teamPath = teamPath;
         for (LeagueTeam t : teams) {
             if (t.teamBots()) {
                 if (teamPath == null) {
@@ -72,12 +68,5 @@ final class EngineMatches implements LeagueMatches, Closeable {
         }
         MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir));
         return SummaryOutcome.of(runner.play(config).summary(), config.remoteWest());
-    }
-
-    @Override
-    public void close() throws IOException {
-        if (teamPath != null) {
-            teamPath.close();
-        }
     }
 }
