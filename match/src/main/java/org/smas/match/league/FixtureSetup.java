@@ -59,6 +59,12 @@ final class FixtureSetup {
         return new MatchSetup(f.seed(), f.minutes(), MatchSetup.DEFAULT_TICK_MS, kind(f.west()), kind(f.east()), true);
     }
 
+    /** The rule files of a TeamBots fixture's built-in side ({@code --fcl-dir}); null for the bundled ones. */
+    static Path fclDir(Fixture f) {
+        LeagueTeam builtIn = f.west().teamBots() ? f.east() : f.west();
+        return builtIn.teamBots() ? null : builtIn.spec().fclDir();
+    }
+
     private static TeamKind kind(LeagueTeam t) {
         return t.teamBots() ? TeamKind.REMOTE : TeamKind.parse(t.kind());
     }

@@ -29,7 +29,7 @@ final class TeamBotsFixture {
     static MatchOutcome play(Fixture f, Map<Side, TeamBotsTeam> teams, Path logDir) throws TeamRefused, IOException {
         MatchSetup setup = FixtureSetup.teamBotsSetup(f);
         List<String> console = new ArrayList<>();
-        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, null), new EnumMap<>(teams),
+        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, FixtureSetup.fclDir(f)), new EnumMap<>(teams),
                 console::add);
         Match match = new Match(setup, roster);
         while (!match.finished()) {
