@@ -36,7 +36,8 @@ final class FixtureSetup {
                     : pair + "TeamBots teams play on --engine inproc only yet";
         }
         if (e.kind().equals("coached")) {
-            return pair + "the coached team cannot play east yet";
+            return pair + "the coached team cannot play east yet (without --both-sides, name it before its "
+                    + "opponents)";
         }
         if (e.hasOwnOptions()) {
             return pair + "the east team takes no options of its own yet";

@@ -17,9 +17,9 @@ import org.smas.teambots.load.TeamRefused;
 
 /**
  * A headless lockstep match in this JVM with a TeamBots team on one side or both, the other side built in
- * (baseline or dmod), set up by {@link FixtureSetup#teamBotsSetup}: each TeamBots side gets a fresh class loader and the match seed, as
- * {@link TeamBotsRoster#of} sets them up. The teams' console lines go to {@code console.txt} in the match's log
- * folder.
+ * (baseline or dmod), set up by {@link FixtureSetup#teamBotsSetup}: each TeamBots side gets a fresh class loader
+ * and the match seed, as {@link TeamBotsRoster#of} sets them up. The teams' console lines go to
+ * {@code console.txt} in the match's log folder.
  */
 final class TeamBotsFixture {
     private TeamBotsFixture() {
@@ -29,8 +29,8 @@ final class TeamBotsFixture {
     static MatchOutcome play(Fixture f, Map<Side, TeamBotsTeam> teams, Path logDir) throws TeamRefused, IOException {
         MatchSetup setup = FixtureSetup.teamBotsSetup(f);
         List<String> console = new ArrayList<>();
-        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, FixtureSetup.fclDir(f)), new EnumMap<>(teams),
-                console::add);
+        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, FixtureSetup.fclDir(f)),
+                new EnumMap<>(teams), console::add);
         Match match = new Match(setup, roster);
         while (!match.finished()) {
             match.decide();

@@ -34,8 +34,8 @@ class InProcessLeagueTest {
 
     private List<String> league(Path out, String... more) {
         List<String> a = new ArrayList<>(List.of("--teams", "baseline", "dmod", "teambots:smasteams.FastBreak",
-                "teambots:smasteams.ManMarking", "--team-path", TEAMS.toString(), "--seeds", "1-2", "--minutes", "0.5", "--both-sides",
-                "--out", out.toString()));
+                "teambots:smasteams.ManMarking", "--team-path", TEAMS.toString(), "--seeds", "1-2", "--minutes", "0.5",
+                "--both-sides", "--out", out.toString()));
         a.addAll(List.of(more));
         return a;
     }
@@ -77,7 +77,8 @@ class InProcessLeagueTest {
         assertThat(run(List.of("--teams", "coached", "dmod", "--both-sides", "--out", tmp.resolve("r").toString())))
                 .isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8).trim())
-                .isEqualTo("smas league: dmod (west) v coached (east): the coached team cannot play east yet");
+                .isEqualTo("smas league: dmod (west) v coached (east): the coached team cannot play east yet"
+                        + " (without --both-sides, name it before its opponents)");
         assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
                 "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): TeamBots "
