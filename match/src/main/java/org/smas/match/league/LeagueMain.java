@@ -183,8 +183,7 @@ public final class LeagueMain implements Callable<Integer> {
             close(path);
             return CommandLine.ExitCode.USAGE;
         } catch (TeamRefused e) {
-            stderr.println("smas league: " + e.getMessage() + "; refused before kick-off, missing:");
-            e.missing().forEach(m -> stderr.println("  " + m));
+            stderr.println("smas league: before kick-off: " + e.getMessage());
             close(path);
             return CommandLine.ExitCode.USAGE;
         }
@@ -198,9 +197,9 @@ public final class LeagueMain implements Callable<Integer> {
                     + "; output in " + out.toAbsolutePath());
             long start = System.nanoTime();
             LeagueResults results = new LeagueRunner(played, jobs, progress).run(plan, out);
-            LeagueReport.write(out, results);
+            LeagueReport.Tables tables = LeagueReport.write(out, results);
             stdout.printf(Locale.ROOT, "smas league: wall time %.1f s%n", (System.nanoTime() - start) / 1e9);
-            return finish(stdout, stderr, "smas league", out, results);
+            return finish(stdout, stderr, "smas league", out, results, tables);
         } finally {
             close(path);
         }
@@ -213,8 +212,9 @@ public final class LeagueMain implements Callable<Integer> {
     }
 
     /** Prints the table and any failures; the exit code. */
-    static int finish(PrintStream stdout, PrintStream stderr, String cmd, Path out, LeagueResults r) {
-        for (Standings.Row s : LeagueReport.Tables.of(r).standings()) {
+    static int finish(PrintStream stdout, PrintStream stderr, String cmd, Path out, LeagueResults r,
+                      LeagueReport.Tables tables) {
+        for (Standings.Row s : tables.standings()) {
             stdout.printf(Locale.ROOT, "%s: %-24s %3d played %3d-%d-%d (W-D-L) goals %d-%d, %d points, rating %s%n",
                     cmd, s.team(), s.played(), s.won(), s.drawn(), s.lost(), s.goalsFor(), s.goalsAgainst(),
                     s.points(), LeagueReport.fmt(s.rating(), "%.0f"));
@@ -269,10 +269,10 @@ public final class LeagueMain implements Callable<Integer> {
                 LeagueResults.write(out, p);
             }
             LeagueResults.writeFailures(out, merged.failures());
-            LeagueReport.write(out, merged);
+            LeagueReport.Tables tables = LeagueReport.write(out, merged);
             league.stdout.println("smas league merge: " + dirs.size() + " shards, " + merged.plan().fixtures().size()
                     + " matches");
-            return finish(league.stdout, league.stderr, "smas league merge", out, merged);
+            return finish(league.stdout, league.stderr, "smas league merge", out, merged, tables);
         }
 
         /** The shards' results as one league's; refuses shards that do not make one league. */

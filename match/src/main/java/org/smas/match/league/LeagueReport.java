@@ -34,7 +34,7 @@ public final class LeagueReport {
     }
 
     /** The table, head-to-head and verdicts of some results. */
-    record Tables(List<Standings.Row> standings, List<HeadToHead.Cell> headToHead, List<LeagueTargets.Verdict> targets) {
+    public record Tables(List<Standings.Row> standings, List<HeadToHead.Cell> headToHead, List<LeagueTargets.Verdict> targets) {
         static Tables of(LeagueResults r) {
             List<LeagueTeam> teams = r.plan().teams();
             List<Standings.Row> table = Standings.of(teams, r.played(), BradleyTerry.rate(teams, r.played()));
@@ -42,7 +42,8 @@ public final class LeagueReport {
         }
     }
 
-    public static void write(Path out, LeagueResults results) throws IOException {
+    /** Writes the files; returns the tables they show. */
+    public static Tables write(Path out, LeagueResults results) throws IOException {
         Files.createDirectories(out);
         Tables t = Tables.of(results);
         JsonFiles.write(out.resolve(JSON), json(results, t));
@@ -50,6 +51,7 @@ public final class LeagueReport {
         Files.writeString(out.resolve(MARKDOWN), LeagueMarkdown.of(results, t));
         LeaguePlots.standings(t.standings(), out.resolve(STANDINGS_PNG));
         LeaguePlots.headToHead(results.plan().teams(), t.headToHead(), out.resolve(HEAD_TO_HEAD_PNG));
+        return t;
     }
 
     static ObjectNode json(LeagueResults r, Tables t) {
