@@ -10,7 +10,7 @@
   </parent>
   <artifactId>match</artifactId>
   <name>SMAS match</name>
-  <description>Whole matches: the match launcher (processes or one JVM), summaries, tournaments and the design's experiments.</description>
+  <description>Whole matches: the match launcher (processes or one JVM), summaries, tournaments, leagues and the design's experiments.</description>
   <properties>
     <app.mainClass>org.smas.match.MatchMain</app.mainClass>
     <!-- where the system tests take the other modules' jars from (ROOT/<module>/target/smas-<module>.jar) -->
