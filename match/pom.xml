@@ -10,7 +10,7 @@
   </parent>
   <artifactId>match</artifactId>
   <name>SMAS match</name>
-  <description>Whole matches: the match launcher (processes or one JVM), summaries, tournaments and the design's experiments.</description>
+  <description>Whole matches: the match launcher (processes or one JVM), summaries, tournaments, leagues and the design's experiments.</description>
   <properties>
     <app.mainClass>org.smas.match.MatchMain</app.mainClass>
     <!-- where the system tests take the other modules' jars from (ROOT/<module>/target/smas-<module>.jar) -->
@@ -33,6 +33,11 @@
     <dependency>
       <groupId>org.smas</groupId>
       <artifactId>rcs</artifactId>
+    </dependency>
+    <dependency>
+      <!-- TeamBots teams in leagues (teambots depends on sim only) -->
+      <groupId>org.smas</groupId>
+      <artifactId>teambots</artifactId>
     </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
