@@ -3,8 +3,9 @@ package org.smas.match.league;
 import java.nio.file.Path;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.match.launch.SideSetup;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 import org.smas.transport.fault.FaultSpec;
 
 /**
@@ -51,7 +52,7 @@ final class FixtureSetup {
             f.west().spec().apply(b);
             // each match draws its faults from its own seed, as a tournament's do
             b.faultsSeed = FaultSpec.streamSeed(b.faultsSeed, "match-" + f.seed());
-            b.opponent = f.east().kind();
+            b.east = SideSetup.builtIn(TeamKind.parse(f.east().kind()));
         });
     }
 

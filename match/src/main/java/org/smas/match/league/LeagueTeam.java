@@ -6,6 +6,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.Locale;
 import org.smas.match.tournament.TeamOptions;
 import org.smas.match.tournament.TeamSpec;
+import org.smas.sim.play.TeamKind;
 
 /**
  * One team of a league, as the user names it: {@code coached[:options]}, {@code baseline}, {@code dmod} (each
@@ -47,7 +48,7 @@ public record LeagueTeam(String label, TeamSpec spec, String teamBotsClass) {
         if (teamBots()) {
             return "teambots";
         }
-        return spec.west().equals("remote") ? "coached" : spec.west();
+        return spec.west() == TeamKind.REMOTE ? "coached" : spec.west().label();
     }
 
     /** Whether the team plays with options of its own beyond the league's common ones. */

@@ -7,8 +7,9 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
-import org.smas.sim.match.MatchSetup;
-import org.smas.sim.match.TeamKind;
+import org.smas.sim.ClockMode;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.TeamKind;
 
 class FixtureSetupTest {
     private final List<LeagueTeam> t = LeaguePlanTest.teams("coached:--pass-policy=design", "baseline", "dmod",
@@ -21,16 +22,16 @@ class FixtureSetupTest {
     @Test
     void builtInFixturesBecomeTheMatchConfigurationOfTheirTeams() {
         MatchConfig c = FixtureSetup.config(f(0, 2), Path.of("logs"));
-        assertThat(c.west()).isEqualTo("remote");
-        assertThat(c.opponent()).isEqualTo("dmod");
-        assertThat(c.coachArgs()).containsExactly("--pass-policy", "design");
-        assertThat(c.seed()).isEqualTo(7);
-        assertThat(c.minutes()).isEqualTo(2);
-        assertThat(c.clock()).isEqualTo("lockstep");
+        assertThat(c.west().kind()).isEqualTo(TeamKind.REMOTE);
+        assertThat(c.east().kind()).isEqualTo(TeamKind.DMOD);
+        assertThat(c.west().coachArgs()).containsExactly("--pass-policy", "design");
+        assertThat(c.game().seed()).isEqualTo(7);
+        assertThat(c.game().minutes()).isEqualTo(2);
+        assertThat(c.game().clock()).isEqualTo(ClockMode.LOCKSTEP);
         MatchConfig d = FixtureSetup.config(f(2, 1), Path.of("logs"));
-        assertThat(d.west()).isEqualTo("dmod");
-        assertThat(d.opponent()).isEqualTo("baseline");
-        assertThat(d.coachArgs()).isEmpty();
+        assertThat(d.west().kind()).isEqualTo(TeamKind.DMOD);
+        assertThat(d.east().kind()).isEqualTo(TeamKind.BASELINE);
+        assertThat(d.west().coachArgs()).isEmpty();
     }
 
     @Test
