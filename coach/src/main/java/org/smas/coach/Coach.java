@@ -95,9 +95,9 @@ public final class Coach implements AutoCloseable {
         });
         TcpServerTransport tcp = null;
         InstructionCopies copyOut = null;
+        TeamSecret secret = config.secret() == null ? null : TeamSecret.of(config.secret());
         try {
-            copyOut = InstructionCopies.open(config.sim(),
-                    config.secret() == null ? null : TeamSecret.of(config.secret()), System.currentTimeMillis());
+            copyOut = InstructionCopies.open(config.sim(), secret, System.currentTimeMillis());
             this.copies = copyOut;
             try {
                 tcp = TcpServerTransport.start(config.bindHost(), config.port(), desk,
@@ -114,8 +114,13 @@ public final class Coach implements AutoCloseable {
             }
             // with the process's one shared loop (CoachMain) a frame is decided on the thread that read it, and
             // the instructions are written on that same thread; else the decision thread takes frames in turn
-            this.vision = VisionClient.start(VisionClientOptions.of(visionAddress, Channel.COACH, 0),
-                    inline ? this::decideSafely : this::enqueue);
+            VisionClientOptions visionOptions = VisionClientOptions.of(visionAddress, Channel.COACH, 0);
+            if (secret != null) {
+                visionOptions = visionOptions.withSecret(secret);
+            }
+            // a restarted simulator (new session) gets copies signed for it from its first frame on
+            this.vision = VisionClient.start(visionOptions, inline ? this::decideSafely : this::enqueue,
+                    copyOut::useSession);
         } catch (IOException | RuntimeException e) {
             if (tcp != null) {
                 tcp.close();
@@ -267,9 +272,10 @@ public final class Coach implements AutoCloseable {
         return String.format(java.util.Locale.ROOT,
                 "coach: refused input %d malformed, %d oversized, %d non-ASCII, %d unknown-channel lines; %d idle "
                         + "connections closed; permits declined %d; faults %s: %d lost, %d duplicated, %d delayed, "
-                        + "%d reordered; frames refused (not from the vision endpoint) %d",
+                        + "%d reordered; frames refused (not from the vision endpoint) %d; under the secret %s",
                 t.malformed(), t.oversized(), t.nonAscii(), t.unknownChannel(), t.idleClosed(), registry.declined(),
-                config.faults(), f.lost(), f.duplicated(), f.delayed(), f.reordered(), vision.droppedNotFromVision());
+                config.faults(), f.lost(), f.duplicated(), f.delayed(), f.reordered(), vision.droppedNotFromVision(),
+                vision.framesRefused());
     }
 
     /** Stops everything; safe to call more than once. */

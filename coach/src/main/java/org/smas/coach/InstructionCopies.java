@@ -6,6 +6,7 @@ import java.util.concurrent.atomic.LongAdder;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.CopySigner;
+import org.smas.auth.Session;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.Endpoint;
@@ -56,6 +57,13 @@ final class InstructionCopies implements AutoCloseable {
         InstructionCopy copy = new InstructionCopy(instruction);
         if (socket.send(signer == null ? copy : signer.sign(copy), simulator)) {
             sent.increment();
+        }
+    }
+
+    /** Signs for a new simulator session from now on (team secret; nothing without one). */
+    void useSession(Session s) {
+        if (signer != null) {
+            signer.useSession(s);
         }
     }
 

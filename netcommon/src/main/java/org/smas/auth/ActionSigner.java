@@ -19,14 +19,39 @@ public final class ActionSigner {
 
     private final int robotId;
     private final long epoch;
-    private final Mac mac;
+    private final TeamSecret secret;
+    private Session session;
+    private Mac mac;
     private long counter;
 
-    /** A signer for the permit {@code (robotId, epoch)}. */
+    /** A signer for the permit {@code (robotId, epoch)}, before any session is known. */
     public ActionSigner(TeamSecret secret, int robotId, long epoch) {
+        this(secret, robotId, epoch, null);
+    }
+
+    /** A signer for the permit {@code (robotId, epoch)} in the simulator's {@code session}. */
+    public ActionSigner(TeamSecret secret, int robotId, long epoch, Session session) {
         this.robotId = robotId;
         this.epoch = epoch;
-        this.mac = Hmac.keyed(PermitAuth.actionKey(secret, robotId, epoch));
+        this.secret = secret;
+        this.session = session;
+        this.mac = Hmac.keyed(PermitAuth.actionKey(secret, robotId, epoch, session));
+    }
+
+    /**
+     * Signs from now on for {@code s} (a restarted simulator): the key of this permit in that session, at once,
+     * without asking the coach; the counter goes on.
+     */
+    public synchronized void useSession(Session s) {
+        if (s != null && !s.equals(session)) {
+            session = s;
+            mac = Hmac.keyed(PermitAuth.actionKey(secret, robotId, epoch, s));
+        }
+    }
+
+    /** The session signed for, or {@code null}. */
+    public synchronized Session session() {
+        return session;
     }
 
     public int robotId() {

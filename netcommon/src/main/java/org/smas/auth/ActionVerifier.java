@@ -39,12 +39,20 @@ public final class ActionVerifier {
     }
 
     private final TeamSecret secret;
+    private final Session session;
     private final long[] epoch = new long[SLOTS];
     private final long[] counter = new long[SLOTS];
     private final Mac[] mac = new Mac[SLOTS];
 
+    /** A verifier for a simulator without a session (keys of {@link PermitAuth#actionKey} with none). */
     public ActionVerifier(TeamSecret secret) {
+        this(secret, null);
+    }
+
+    /** A verifier for the simulator's {@code session}: actions signed for any other session do not verify. */
+    public ActionVerifier(TeamSecret secret, Session session) {
         this.secret = secret;
+        this.session = session;
     }
 
     /** Checks a {@link RobotAction} or {@link CodedAction}; any other message is {@link Verdict#UNSIGNED}. */
@@ -70,7 +78,7 @@ public final class ActionVerifier {
         boolean newer = auth.epoch() > current;
         // the MAC first, under the key of the epoch the action names: a forgery is a forgery whatever its epoch
         Mac keyed = auth.epoch() == current ? mac[robot]
-                : Hmac.keyed(PermitAuth.actionKey(secret, robot, auth.epoch()));
+                : Hmac.keyed(PermitAuth.actionKey(secret, robot, auth.epoch(), session));
         String expected = ActionSigner.compute(keyed, plain, auth.epoch(), auth.counter());
         if (!Hmac.sameHex(expected, auth.mac())) {
             return Verdict.BAD_MAC;

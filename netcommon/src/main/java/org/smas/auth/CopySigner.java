@@ -12,17 +12,36 @@ import org.smas.protocol.InstructionCopy;
  */
 public final class CopySigner {
     private final long epoch;
-    private final Mac mac;
+    private final TeamSecret secret;
+    private Session session;
+    private Mac mac;
     private long counter;
 
     public CopySigner(TeamSecret secret, long epoch) {
         this.epoch = epoch;
-        this.mac = Hmac.keyed(coachKey(secret, epoch));
+        this.secret = secret;
+        this.mac = Hmac.keyed(coachKey(secret, epoch, null));
     }
 
-    /** The key of the coach that started at {@code epoch}: derived, never sent. */
-    static byte[] coachKey(TeamSecret secret, long epoch) {
-        return Hmac.of(secret.bytes(), "smas-coach-key-v1", Long.toString(epoch));
+    /**
+     * The key of the coach that started at {@code epoch} in the simulator's {@code session}: derived, never sent;
+     * {@code HMAC(secret, "smas-coach-key-v2", epoch, sessionStart, sessionNonce)}, or without a session
+     * {@code HMAC(secret, "smas-coach-key-v1", epoch)}.
+     */
+    static byte[] coachKey(TeamSecret secret, long epoch, Session session) {
+        if (session == null) {
+            return Hmac.of(secret.bytes(), "smas-coach-key-v1", Long.toString(epoch));
+        }
+        return Hmac.of(secret.bytes(), "smas-coach-key-v2", Long.toString(epoch), Long.toString(session.start()),
+                session.nonce());
+    }
+
+    /** Signs from now on for {@code s} (a restarted simulator), at once; the counter goes on. */
+    public synchronized void useSession(Session s) {
+        if (s != null && !s.equals(session)) {
+            session = s;
+            mac = Hmac.keyed(coachKey(secret, epoch, s));
+        }
     }
 
     public long epoch() {

@@ -14,12 +14,19 @@ import org.smas.protocol.InstructionCopy;
  */
 public final class CopyVerifier {
     private final TeamSecret secret;
+    private final Session session;
     private long epoch;
     private long counter;
     private Mac mac;
 
     public CopyVerifier(TeamSecret secret) {
+        this(secret, null);
+    }
+
+    /** A verifier for the simulator's {@code session}: copies signed for any other session do not verify. */
+    public CopyVerifier(TeamSecret secret, Session session) {
         this.secret = secret;
+        this.session = session;
     }
 
     public Verdict verify(InstructionCopy copy) {
@@ -27,7 +34,7 @@ public final class CopyVerifier {
         if (auth == null) {
             return Verdict.UNSIGNED;
         }
-        Mac keyed = auth.epoch() == epoch && mac != null ? mac : Hmac.keyed(CopySigner.coachKey(secret, auth.epoch()));
+        Mac keyed = auth.epoch() == epoch && mac != null ? mac : Hmac.keyed(CopySigner.coachKey(secret, auth.epoch(), session));
         String expected = ActionSigner.compute(keyed, copy.withAuth(null), auth.epoch(), auth.counter());
         if (!Hmac.sameHex(expected, auth.mac())) {
             return Verdict.BAD_MAC;

@@ -11,8 +11,8 @@ package org.smas.auth;
  *   <li>coach → RCS {@code PG …;AK epoch proof;} with
  *       {@code proof = HMAC(secret, "smas-grant-v1", coachNonce, rcsNonce, robot, epoch)}: the RCS checks it.</li>
  * </ol>
- * Both ends (and the simulator) then derive the permit's action key
- * {@code HMAC(secret, "smas-action-key-v1", robot, epoch)}; it is never sent.
+ * Both ends (and the simulator) then derive the permit's action key for the simulator's current session
+ * {@code HMAC(secret, "smas-action-key-v2", robot, epoch, sessionStart, sessionNonce)}; it is never sent.
  */
 public final class PermitAuth {
     /** Hex digits of a permit answer and a grant proof (128 bits). */
@@ -45,8 +45,16 @@ public final class PermitAuth {
         return Hmac.sameHex(grantProof(secret, coachNonce, rcsNonce, robotId, epoch), given);
     }
 
-    /** The action key of the permit {@code (robotId, epoch)}. */
-    public static byte[] actionKey(TeamSecret secret, int robotId, long epoch) {
-        return Hmac.of(secret.bytes(), "smas-action-key-v1", Integer.toString(robotId), Long.toString(epoch));
+    /**
+     * The action key of the permit {@code (robotId, epoch)} in the simulator's {@code session}; without a session
+     * (before the first genuine frame, or a simulator of before sessions) {@code HMAC(secret, "smas-action-key-v1",
+     * robot, epoch)}, which a simulator with a session never takes.
+     */
+    public static byte[] actionKey(TeamSecret secret, int robotId, long epoch, Session session) {
+        if (session == null) {
+            return Hmac.of(secret.bytes(), "smas-action-key-v1", Integer.toString(robotId), Long.toString(epoch));
+        }
+        return Hmac.of(secret.bytes(), "smas-action-key-v2", Integer.toString(robotId), Long.toString(epoch),
+                Long.toString(session.start()), session.nonce());
     }
 }

@@ -105,6 +105,7 @@ final class MessageReader {
         long sent = -1;
         boolean lockstep = false;
         boolean clock = false;
+        FrameAuth auth = null;
         SeenObject[] objects = new SeenObject[ObjectIds.EAST_LAST - ObjectIds.BALL + 1];
         int count = 0;
         int seen = 0;
@@ -135,14 +136,20 @@ final class MessageReader {
                 sent = in.readLong("sent micros", -1, Long.MAX_VALUE);
                 lockstep = in.remainingFields() > 0 && in.readInt("clock", 0, 1) == 1;
                 in.endPiece();
-            } else if (p == Piece.GM || p == Piece.TK) {
+            } else if (p == Piece.FA && auth == null) {
+                long session = in.readLong("session", 1, Long.MAX_VALUE);
+                String nonce = hex("nonce", 32, 32);
+                String mac = hex("mac", 8, 64);
+                in.endPiece();
+                auth = new FrameAuth(session, nonce, mac);
+            } else if (p == Piece.GM || p == Piece.TK || p == Piece.FA) {
                 throw in.error("piece " + p.word() + " appears twice");
             } else {
                 skip();
             }
         }
         List<SeenObject> list = count == objects.length ? List.of(objects) : List.of(copy(objects, count));
-        return new VisionFrame(tag, west, east, list, tick, sent, state, lockstep);
+        return new VisionFrame(tag, west, east, list, tick, sent, state, lockstep, auth);
     }
 
     private static SeenObject[] copy(SeenObject[] a, int n) {
@@ -414,8 +421,15 @@ final class MessageReader {
             }
         }
         in.endPiece();
-        skipRest();
-        return new VisionSubscription(channel, tag, port, robotId, subscribe);
+        ActionAuth auth = null;
+        while (in.nextPiece()) {
+            if (in.prefix() == Piece.AU) {
+                auth = actionAuth(auth);
+            } else {
+                skip();
+            }
+        }
+        return new VisionSubscription(channel, tag, port, robotId, subscribe, auth);
     }
 
     private Heartbeat heartbeat(int channel, long tag) throws ProtocolException {

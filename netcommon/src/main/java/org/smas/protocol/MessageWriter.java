@@ -81,6 +81,11 @@ final class MessageWriter {
             number(o.heading(), out);
             out.append(';');
         }
+        FrameAuth a = f.auth();
+        if (a != null) {
+            out.append("FA ").append(a.session()).append(' ').append(a.nonce()).append(' ').append(a.mac())
+                    .append(';');
+        }
     }
 
     private static void instruction(CoachInstruction c, TextBuffer out) {
@@ -206,6 +211,7 @@ final class MessageWriter {
             out.append(' ').append(s.robotId());
         }
         out.append(';');
+        auth(s.auth(), out);
     }
 
     private static void number(double v, TextBuffer out) {

@@ -11,12 +11,26 @@ import java.util.List;
  * @param state      game state, or {@code null} when the sender did not say (extension piece {@code GM})
  * @param lockstep   true when the simulator runs the lockstep clock (third field of {@code TK}: 1 lockstep,
  *                   0 real time): the coach then answers every frame and robots wait for that answer
+ * @param auth       the frame's MAC under the simulator session's key (extension piece {@code FA}, only with a
+ *                   team secret), or {@code null}
  */
 public record VisionFrame(long tag, int scoreWest, int scoreEast, List<SeenObject> objects,
-                          long tick, long sentMicros, GameState state, boolean lockstep) implements Message {
+                          long tick, long sentMicros, GameState state, boolean lockstep, FrameAuth auth)
+        implements Message {
 
     public VisionFrame {
         objects = List.copyOf(objects);
+    }
+
+    /** An unauthenticated frame (no {@code FA} piece). */
+    public VisionFrame(long tag, int scoreWest, int scoreEast, List<SeenObject> objects,
+                       long tick, long sentMicros, GameState state, boolean lockstep) {
+        this(tag, scoreWest, scoreEast, objects, tick, sentMicros, state, lockstep, null);
+    }
+
+    /** This frame with {@code a} as its {@code FA} piece ({@code null}: without). */
+    public VisionFrame withAuth(FrameAuth a) {
+        return new VisionFrame(tag, scoreWest, scoreEast, objects, tick, sentMicros, state, lockstep, a);
     }
 
     @Override

@@ -137,8 +137,8 @@ class AuthenticationTest {
         assertThat(PermitAuth.grantIsGenuine(SECRET, c, r, 8, 5, proof)).isTrue();
         assertThat(PermitAuth.grantIsGenuine(SECRET, c, r, 9, 5, proof)).isFalse();
         assertThat(PermitAuth.grantIsGenuine(SECRET, c, r, 8, 6, proof)).isFalse();
-        assertThat(PermitAuth.actionKey(SECRET, 8, 5)).isNotEqualTo(PermitAuth.actionKey(SECRET, 8, 6))
-                .isNotEqualTo(PermitAuth.actionKey(SECRET, 9, 5));
+        assertThat(PermitAuth.actionKey(SECRET, 8, 5, null)).isNotEqualTo(PermitAuth.actionKey(SECRET, 8, 6, null))
+                .isNotEqualTo(PermitAuth.actionKey(SECRET, 9, 5, null));
     }
 
     @Test

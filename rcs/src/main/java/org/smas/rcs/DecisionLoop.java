@@ -3,6 +3,7 @@ package org.smas.rcs;
 import java.time.Duration;
 import java.util.Objects;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
 import io.netty.util.concurrent.DefaultEventExecutor;
 import io.netty.util.concurrent.DefaultThreadFactory;
 import io.netty.util.concurrent.EventExecutor;
@@ -31,8 +32,12 @@ final class DecisionLoop {
     private final RobotDecider decider;
     private final EventExecutor executor;
     private final boolean ownExecutor;
-    /** Tag of the newest frame handed in (real time skips a frame when a newer one is already on its way). */
-    private volatile long newestFrame = Long.MIN_VALUE;
+    /** A frame this far behind the newest is late; farther back means the simulator started again. */
+    static final long REORDER_WINDOW = 40;
+    /** Frames handed in so far: real time skips a frame when a later one is already on its way. */
+    private final AtomicLong arrivals = new AtomicLong();
+    // executor state: tag of the newest frame decided on, to skip frames that UDP reordered behind it
+    private long newestFrame = Long.MIN_VALUE;
     private volatile boolean running = true;
     // executor state
     private ScheduledFuture<?> deadlineCheck;
@@ -67,15 +72,21 @@ final class DecisionLoop {
     // ---- called from any thread (inline when already on the executor)
 
     void onFrame(VisionFrame frame) {
-        if (frame.tag() > newestFrame) {
-            newestFrame = frame.tag();
-        }
+        long seq = arrivals.incrementAndGet();
         // the per-frame path allocates nothing when it runs on the loop that read the frame
         if (running && executor.inEventLoop()) {
-            frameNow(frame);
+            frameNow(frame, seq);
         } else {
-            run(() -> frameNow(frame));
+            run(() -> frameNow(frame, seq));
         }
+    }
+
+    /** A restarted simulator (a new session): its frame numbers start again, and no old answer holds. */
+    void onNewSession() {
+        run(() -> {
+            newestFrame = Long.MIN_VALUE;
+            decider.onNewSession();
+        });
     }
 
     void onInstruction(CoachInstruction instruction) {
@@ -86,13 +97,26 @@ final class DecisionLoop {
         }
     }
 
-    private void frameNow(VisionFrame frame) {
+    private void frameNow(VisionFrame frame, long seq) {
         try {
-            decider.onFrame(frame, newestFrame > frame.tag());
+            decider.onFrame(frame, arrivals.get() > seq || reordered(frame.tag()));
         } catch (RuntimeException e) {
             skipped(e);
         }
         armDeadline();
+    }
+
+    /**
+     * Whether a frame is a few behind the newest one decided on (UDP reordered it). Only the arrival order and this
+     * small window count: a frame number far ahead (forged, or of an earlier run of the simulator) is followed by
+     * the next real frame, which is far behind it and starts the window again, so it cannot stall the robot.
+     */
+    private boolean reordered(long tag) {
+        if (tag < newestFrame && newestFrame - tag < REORDER_WINDOW) {
+            return true;
+        }
+        newestFrame = tag;
+        return false;
     }
 
     private void instructionNow(CoachInstruction instruction) {

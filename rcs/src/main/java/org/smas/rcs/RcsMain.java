@@ -129,7 +129,8 @@ public final class RcsMain implements Callable<Integer> {
     private static void summary(RobotControl rcs, AtomicBoolean printed, PrintStream out) {
         if (printed.compareAndSet(false, true)) {
             rcs.stats().print(out, rcs.label());
-            out.printf("%s: frames refused (not from the vision endpoint) %d%n", rcs.label(), rcs.framesRefused());
+            out.printf("%s: frames refused (not from the vision endpoint) %d; under the secret %s%n", rcs.label(),
+                    rcs.framesRefused(), rcs.framesRefusedByCause());
             out.flush();
         }
     }

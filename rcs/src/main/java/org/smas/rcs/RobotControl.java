@@ -3,6 +3,8 @@ package org.smas.rcs;
 import java.io.IOException;
 import java.net.InetSocketAddress;
 import java.time.Duration;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -10,6 +12,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.ActionSigner;
+import org.smas.auth.Session;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.Channel;
 import org.smas.protocol.CoachInstruction;
@@ -60,6 +63,9 @@ public final class RobotControl implements AutoCloseable {
     private volatile InetSocketAddress simAddress;
     /** Signs the actions under the current permit's key (team secret), or {@code null}. */
     private volatile ActionSigner signer;
+    private final Map<String, Long> authRefusedBefore = new java.util.concurrent.ConcurrentHashMap<>();
+    /** The simulator session the frames come from (team secret), or {@code null}. */
+    private volatile Session session;
     private final TeamSecret secret;
     private final java.util.concurrent.atomic.LongAdder framesRefusedBefore = new java.util.concurrent.atomic.LongAdder();
     /** Receive vision frames from this multicast group instead of subscribing, or {@code null}. */
@@ -135,6 +141,23 @@ public final class RobotControl implements AutoCloseable {
         return framesRefusedBefore.sum() + (v == null ? 0 : v.droppedNotFromVision());
     }
 
+    /**
+     * Frames from the vision endpoint refused under the team secret, by cause ({@code unsigned}, {@code bad_mac},
+     * {@code old_session}, {@code replayed}); all zero without a secret.
+     */
+    public Map<String, Long> framesRefusedByCause() {
+        Map<String, Long> out = new LinkedHashMap<>(authRefusedBefore);
+        VisionClient v = vision;
+        if (v != null) {
+            v.framesRefused().forEach((cause, n) -> out.merge(cause, n, Long::sum));
+        }
+        return out;
+    }
+
+    private void keepRefusals(VisionClient v) {
+        v.framesRefused().forEach((cause, n) -> authRefusedBefore.merge(cause, n, Long::sum));
+    }
+
     /** A short name for logs and the summary. */
     public String label() {
         return (config.name() != null ? config.name() : "rcs") + (robotId != 0 ? "#" + robotId : "");
@@ -148,6 +171,19 @@ public final class RobotControl implements AutoCloseable {
         }
     }
 
+    /**
+     * A new simulator session (team secret): from its first frame on, actions are signed with this permit's key for
+     * that session — at once, with no new exchange with the coach — and the old run's frame numbers are forgotten.
+     */
+    private void onSession(Session s) {
+        session = s;
+        ActionSigner a = signer;
+        if (a != null) {
+            a.useSession(s);
+        }
+        loop.onNewSession();
+    }
+
     /** (Re)subscribes to vision from a fresh local port; the client keeps the subscription alive. */
     private synchronized void subscribe(InetSocketAddress to, int id) {
         VisionClient old = vision;
@@ -155,6 +191,7 @@ public final class RobotControl implements AutoCloseable {
         if (old != null) {
             old.close();
             framesRefusedBefore.add(old.droppedNotFromVision());
+            keepRefusals(old);
         }
         try {
             VisionClientOptions options = VisionClientOptions.of(to, Channel.RCS, id)
@@ -165,7 +202,10 @@ public final class RobotControl implements AutoCloseable {
                 options = options.withBind(null, 0).withMulticast(multicast.group(), multicast.port(),
                         multicast.networkInterface());
             }
-            vision = VisionClient.start(options, loop::onFrame);
+            if (secret != null) {
+                options = options.withSecret(secret);
+            }
+            vision = VisionClient.start(options, loop::onFrame, this::onSession);
         } catch (IOException e) {
             LOG.error("{}: cannot open the vision port on {}: {}", label(), config.bindHost(), e.getMessage());
             finish(1);
@@ -192,6 +232,7 @@ public final class RobotControl implements AutoCloseable {
             if (v != null) {
                 v.close();
                 framesRefusedBefore.add(v.droppedNotFromVision());
+                keepRefusals(v);
             }
             vision = null;
         }
@@ -216,7 +257,7 @@ public final class RobotControl implements AutoCloseable {
             robotId = grant.robotId();
             idHeldDeclines.set(0);
             if (secret != null && grant.auth() != null) {
-                signer = new ActionSigner(secret, grant.robotId(), grant.auth().epoch());
+                signer = new ActionSigner(secret, grant.robotId(), grant.auth().epoch(), session);
             }
             InetSocketAddress vision = resolve(grant.vision());
             simAddress = resolve(grant.sim());

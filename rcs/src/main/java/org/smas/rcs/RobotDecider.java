@@ -79,6 +79,18 @@ public final class RobotDecider {
         }
     }
 
+    /**
+     * The simulator restarted (a new session under a team secret): frame numbers start again, so the coach's
+     * answers to the old run's frames answer nothing now, and a frame held for an answer is dropped.
+     */
+    public void onNewSession() {
+        answeredUpTo = -1;
+        if (pending != null) {
+            stats.frameSkipped();
+            pending = null;
+        }
+    }
+
     public void onCoachConnected(boolean connected) {
         coachUp = connected;
         if (!coachUp && pending != null) {

@@ -37,6 +37,9 @@ import org.smas.protocol.VisionSubscription;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.transport.ConnectionHandler;
 import org.smas.transport.TcpConnection;
+import org.smas.auth.Hmac;
+import org.smas.auth.Session;
+import org.smas.auth.SessionSigner;
 import org.smas.transport.TcpServerTransport;
 import org.smas.transport.UdpTransport;
 
@@ -281,10 +284,18 @@ class RobotControlTest {
             }
             await().atMost(2, TimeUnit.SECONDS).until(() -> rcs.framesRefused() == 20);
         }
-        org.smas.auth.ActionVerifier sim = new org.smas.auth.ActionVerifier(secret);
+        // nor frames from the vision endpoint that are not signed for a session
+        for (int i = 0; i < 5; i++) {
+            sendFrame(frame(200 + i, false, GameState.RUNNING));
+        }
+        await().atMost(2, TimeUnit.SECONDS).until(() -> rcs.framesRefusedByCause().get("unsigned") == 5);
+        assertThat(actions).isEmpty();
+        Session first = new Session(1_765_540_000_000L, Hmac.nonce());
+        SessionSigner simulator = new SessionSigner(secret, first);
+        org.smas.auth.ActionVerifier sim = new org.smas.auth.ActionVerifier(secret, first);
         for (long t = 1; t <= 3; t++) {
             long tag = t;
-            sendFrame(frame(tag, false, GameState.RUNNING));
+            sendFrame(simulator.sign(frame(tag, false, GameState.RUNNING)));
             await().atMost(2, TimeUnit.SECONDS).until(() -> actions.stream().anyMatch(a -> a.tag() == tag));
         }
         assertThat(actions).extracting(RobotAction::tag).containsExactly(1L, 2L, 3L);
@@ -292,5 +303,40 @@ class RobotControlTest {
                 org.smas.auth.ActionVerifier.Verdict.NEW_PERMIT, org.smas.auth.ActionVerifier.Verdict.ACCEPTED,
                 org.smas.auth.ActionVerifier.Verdict.ACCEPTED);
         assertThat(actions).extracting(a -> a.auth().counter()).containsExactly(1L, 2L, 3L);
+        // the first genuine frame made it subscribe again, signed for the session
+        await().atMost(2, TimeUnit.SECONDS).until(() -> subscriptions.stream().anyMatch(x -> x.auth() != null));
+
+        // a restarted simulator: frame numbers start again; the answer to its first frame is signed for it
+        Session second = new Session(first.start() + 60_000, Hmac.nonce());
+        SessionSigner restarted = new SessionSigner(secret, second);
+        org.smas.auth.ActionVerifier newSim = new org.smas.auth.ActionVerifier(secret, second);
+        sendFrame(restarted.sign(frame(1, false, GameState.RUNNING)));
+        await().atMost(2, TimeUnit.SECONDS).until(() -> actions.size() == 4);
+        assertThat(newSim.verify(actions.get(3))).isEqualTo(org.smas.auth.ActionVerifier.Verdict.NEW_PERMIT);
+        assertThat(sim.verify(actions.get(3))).as("not valid in the old session")
+                .isEqualTo(org.smas.auth.ActionVerifier.Verdict.BAD_MAC);
+        // the old run's frames (a replay with the simulator's address) are refused from then on
+        sendFrame(simulator.sign(frame(4, false, GameState.RUNNING)));
+        await().atMost(2, TimeUnit.SECONDS).until(() -> rcs.framesRefusedByCause().get("old_session") == 1);
+        sendFrame(restarted.sign(frame(1, false, GameState.RUNNING)));
+        await().atMost(2, TimeUnit.SECONDS).until(() -> rcs.framesRefusedByCause().get("replayed") == 1);
+        assertThat(actions).hasSize(4);
+    }
+
+    @Test
+    void aFrameNumberFarAheadDoesNotStallTheRobot() throws IOException {
+        startRcs(Duration.ofMillis(200));
+        await().atMost(5, TimeUnit.SECONDS).until(() -> rcs.robotId() == 8);
+        sendFrame(frame(1, false, GameState.RUNNING));
+        await().atMost(2, TimeUnit.SECONDS).until(() -> actions.size() == 1);
+        // without a secret a forged frame from the vision address gets in; its huge number must not stall the robot
+        sendFrame(frame(Long.MAX_VALUE / 2, false, GameState.RUNNING));
+        await().atMost(2, TimeUnit.SECONDS).until(() -> actions.size() == 2);
+        for (long t = 2; t <= 4; t++) {
+            long tag = t;
+            sendFrame(frame(tag, false, GameState.RUNNING));
+            await().atMost(2, TimeUnit.SECONDS).until(() -> actions.stream().anyMatch(a -> a.tag() == tag));
+        }
+        assertThat(actions).extracting(RobotAction::tag).containsExactly(1L, Long.MAX_VALUE / 2, 2L, 3L, 4L);
     }
 }

@@ -8,6 +8,8 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.auth.Session;
+import org.smas.auth.SessionSigner;
 import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.sim.net.AuthenticatedIntake;
@@ -78,6 +80,11 @@ public final class Simulator implements AutoCloseable {
         if (config.extraTarget() != null) {
             vo = vo.withExtraTarget(config.extraTarget(), config.networkInterface());
         }
+        // under a team secret every run is a session of its own: nothing signed for an earlier run verifies
+        Session session = network.secret() == null ? null : Session.fresh();
+        if (session != null) {
+            vo = vo.withSessions(new SessionSigner(network.secret(), session));
+        }
         VisionSystem vision = VisionSystem.start(vo);
         UdpTransport actions;
         FaultyVisionPublisher faultyPublisher = null;
@@ -85,11 +92,11 @@ public final class Simulator implements AutoCloseable {
         FaultSpec faults = network.faults();
         // the action port hands over to the fault layer, once it exists, without re-binding
         AuthenticatedIntake authGate = network.secret() == null ? null
-                : new AuthenticatedIntake(engine.intake(), network.secret());
+                : new AuthenticatedIntake(engine.intake(), network.secret(), session);
         MessageHandler intake = authGate != null ? authGate : engine.intake();
         AtomicReference<MessageHandler> actionTarget = new AtomicReference<>(intake);
         // the coach's instruction copies share the action port; only the coach's are taken (CopyGate)
-        engine.instructions().guardWith(new CopyGate(network.secret(), COACH_HOLD_MS, System::nanoTime));
+        engine.instructions().guardWith(new CopyGate(network.secret(), session, COACH_HOLD_MS, System::nanoTime));
         try {
             actions = UdpTransport.bind(config.bind(), config.actionPort(), (m, sender) -> {
                 if (m instanceof InstructionCopy) {
@@ -118,7 +125,8 @@ public final class Simulator implements AutoCloseable {
             LOG.info("robot actions are unauthenticated (no team secret): the permit holder is told by its "
                     + "address and port only; use --secret or --secret-file on a shared network");
         } else {
-            LOG.info("robot actions must be signed under the team secret (per-permit keys, MAC and counter)");
+            LOG.info("robot actions must be signed under the team secret (per-permit keys of session {}, MAC and "
+                    + "counter)", session);
         }
         engine.publishTo(faultyPublisher != null ? faultyPublisher : new VisionPublisher(vision));
         if (config.record() != null) {

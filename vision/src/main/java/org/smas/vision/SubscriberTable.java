@@ -8,6 +8,7 @@ import java.util.Comparator;
 import java.util.List;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.atomic.LongAdder;
+import org.smas.auth.SessionSigner;
 import org.smas.protocol.VisionSubscription;
 
 /**
@@ -23,6 +24,9 @@ final class SubscriberTable {
         volatile int channel;
         volatile long lastSeenNanos;
         volatile Instant lastSeen;
+        /** Under a team secret: whether a subscription signed for the session made this entry, and its counter. */
+        volatile boolean authenticated;
+        volatile long counter;
 
         Entry(InetSocketAddress target, Instant since) {
             this.target = target;
@@ -31,7 +35,7 @@ final class SubscriberTable {
     }
 
     /** What a subscription message changed. */
-    enum Change { ADDED, RENEWED, REMOVED, NOT_SUBSCRIBED, REFUSED }
+    enum Change { ADDED, RENEWED, REMOVED, NOT_SUBSCRIBED, REFUSED, UNAUTHENTICATED, BAD_AUTH }
 
     private final ConcurrentHashMap<InetSocketAddress, Entry> entries = new ConcurrentHashMap<>();
     private final long timeoutNanos;
@@ -41,15 +45,46 @@ final class SubscriberTable {
     final LongAdder unsubscriptions = new LongAdder();
     final LongAdder expired = new LongAdder();
     final LongAdder refused = new LongAdder();
+    final LongAdder unauthenticated = new LongAdder();
+    final LongAdder badAuth = new LongAdder();
+    private final SessionSigner sessions;
 
-    SubscriberTable(Duration timeout, int max) {
+    /** @param sessions checks the subscriptions' {@code AU} under a team secret, or {@code null} */
+    SubscriberTable(Duration timeout, int max, SessionSigner sessions) {
         this.timeoutNanos = timeout.toNanos();
         this.max = max;
+        this.sessions = sessions;
     }
 
-    /** Applies a subscription (or unsubscription) from {@code sender}. */
+    /**
+     * Applies a subscription (or unsubscription) from {@code sender}. Under a team secret one that is not signed
+     * for the session counts for nothing: it gets frames as a viewer (robot 0), and it can neither renew, change
+     * nor end a signed one ({@link Change#UNAUTHENTICATED}); one whose {@code AU} does not verify or repeats a
+     * counter is ignored ({@link Change#BAD_AUTH}).
+     */
     Change apply(VisionSubscription s, InetSocketAddress sender) {
         InetSocketAddress target = new InetSocketAddress(sender.getAddress(), s.port());
+        boolean signed = false;
+        if (sessions != null) {
+            Entry known = entries.get(target);
+            signed = sessions.verifies(s, known == null ? 0 : known.counter);
+            if (!signed && s.auth() != null) {
+                badAuth.increment();
+                return Change.BAD_AUTH;
+            }
+            if (!signed) {
+                unauthenticated.increment();
+                if (known != null && known.authenticated) {
+                    return Change.UNAUTHENTICATED;
+                }
+                Change viewer = applyAs(s, target, 0, false);
+                return s.robotId() != 0 ? Change.UNAUTHENTICATED : viewer;
+            }
+        }
+        return applyAs(s, target, s.robotId(), signed);
+    }
+
+    private Change applyAs(VisionSubscription s, InetSocketAddress target, int robotId, boolean signed) {
         if (!s.subscribe()) {
             unsubscriptions.increment();
             if (entries.remove(target) != null) {
@@ -73,8 +108,12 @@ final class SubscriberTable {
                 added = true;
             }
         }
-        e.robotId = s.robotId();
+        e.robotId = robotId;
         e.channel = s.channel();
+        if (signed) {
+            e.authenticated = true;
+            e.counter = s.auth().counter();
+        }
         e.lastSeenNanos = System.nanoTime();
         e.lastSeen = Instant.now();
         if (added) {

@@ -2,6 +2,9 @@ package org.smas.vision;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
+import java.util.EnumMap;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
@@ -9,6 +12,8 @@ import java.util.concurrent.atomic.LongAdder;
 import java.util.function.Consumer;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.auth.Session;
+import org.smas.auth.SessionFollower;
 import org.smas.protocol.Message;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
@@ -43,10 +48,21 @@ public final class VisionClient implements AutoCloseable {
     private volatile long lastFrameNanos;
     private volatile long lastSubscribeNanos;
     private final ScheduledFuture<?> renewal;
+    /** Under a team secret: checks the frames, follows the simulator's session, signs the subscriptions. */
+    private final SessionFollower follower;
+    private final Consumer<Session> onSession;
+    private final Map<SessionFollower.Verdict, LongAdder> refused = new EnumMap<>(SessionFollower.Verdict.class);
+    private final DropLog authLog = new DropLog(LOG, 10_000_000_000L);
 
-    private VisionClient(VisionClientOptions options, Consumer<VisionFrame> frames) throws IOException {
+    private VisionClient(VisionClientOptions options, Consumer<VisionFrame> frames, Consumer<Session> onSession)
+            throws IOException {
         this.options = options;
         this.frames = frames;
+        this.onSession = onSession;
+        this.follower = options.secret() == null ? null : new SessionFollower(options.secret());
+        for (SessionFollower.Verdict v : SessionFollower.Verdict.values()) {
+            refused.put(v, new LongAdder());
+        }
         UdpOptions udpOptions = UdpOptions.defaults();
         if (options.multicastGroup() != null) {
             udpOptions = udpOptions.withMulticast(options.multicastGroup(), options.networkInterface());
@@ -54,8 +70,8 @@ public final class VisionClient implements AutoCloseable {
         this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage, udpOptions);
         if (options.multicastGroup() == null) {
             subscribe(true);
-            long retryMs = options.retry().toMillis();
-            this.renewal = udp.executor().scheduleAtFixedRate(this::renew, retryMs, retryMs, TimeUnit.MILLISECONDS);
+            long checkMs = Math.max(1, options.retry().toMillis() / RENEW_CHECKS_PER_RETRY);
+            this.renewal = udp.executor().scheduleAtFixedRate(this::renew, checkMs, checkMs, TimeUnit.MILLISECONDS);
         } else {
             this.renewal = null;
         }
@@ -63,22 +79,40 @@ public final class VisionClient implements AutoCloseable {
 
     /** Binds, subscribes and keeps the subscription alive until {@link #close()}. */
     public static VisionClient start(VisionClientOptions options, Consumer<VisionFrame> frames) throws IOException {
-        return new VisionClient(options, frames);
+        return new VisionClient(options, frames, s -> { });
     }
 
+    /**
+     * As {@link #start(VisionClientOptions, Consumer)}; under a team secret {@code onSession} hears, on the socket
+     * thread and before that frame is handed on, of each new simulator session (the first, and a restarted
+     * simulator's) from its first genuine frame.
+     */
+    public static VisionClient start(VisionClientOptions options, Consumer<VisionFrame> frames,
+                                     Consumer<Session> onSession) throws IOException {
+        return new VisionClient(options, frames, onSession);
+    }
+
+    /**
+     * Runs {@value #RENEW_CHECKS_PER_RETRY} times per retry interval: while no frame came for half a retry interval
+     * (before the first, or the simulator stopped) it subscribes at every check, so that a restarted simulator is
+     * subscribed to within a quarter of the retry interval; while frames flow it renews every keep-alive interval.
+     */
     private void renew() {
         long now = System.nanoTime();
-        boolean flowing = lastFrameNanos != 0 && now - lastFrameNanos < options.keepAlive().toNanos();
+        boolean flowing = lastFrameNanos != 0 && now - lastFrameNanos < options.retry().toNanos() / 2;
         if (!flowing || now - lastSubscribeNanos >= options.keepAlive().toNanos() - options.retry().toNanos() / 2) {
             subscribe(true);
         }
     }
 
+    private static final int RENEW_CHECKS_PER_RETRY = 4;
+
     private void subscribe(boolean on) {
         lastSubscribeNanos = System.nanoTime();
         subscriptionsSent.increment();
-        udp.send(new VisionSubscription(options.channel(), nextTag.getAndIncrement(), udp.localPort(),
-                options.robotId(), on), options.vision());
+        VisionSubscription s = new VisionSubscription(options.channel(), nextTag.getAndIncrement(), udp.localPort(),
+                options.robotId(), on);
+        udp.send(follower == null ? s : follower.sign(s), options.vision());
     }
 
     private void onMessage(Message m, InetSocketAddress sender) {
@@ -87,6 +121,9 @@ public final class VisionClient implements AutoCloseable {
             notFromVision.increment();
             dropLog.warn(sender, "dropped " + (m instanceof VisionFrame ? "frame" : "datagram"),
                     () -> "not from the vision endpoint " + source + " this client subscribed to");
+            return;
+        }
+        if (follower != null && !authentic(m, sender)) {
             return;
         }
         if (m instanceof VisionFrame f) {
@@ -103,6 +140,52 @@ public final class VisionClient implements AutoCloseable {
         if (other != null) {
             other.onMessage(m, sender);
         }
+    }
+
+    /**
+     * Under a team secret: whether a datagram is a frame signed for the simulator's latest session; anything else is
+     * dropped, frames counted by cause and logged at most once per sender every 10 s (other messages — game state
+     * changes, which frames repeat — are not signed and are ignored). A new session is subscribed to at once, signed.
+     */
+    private boolean authentic(Message m, InetSocketAddress sender) {
+        if (!(m instanceof VisionFrame f)) {
+            return false;
+        }
+        SessionFollower.Verdict v = follower.verify(f);
+        if (v == SessionFollower.Verdict.NEW_SESSION) {
+            Session s = follower.session();
+            LOG.info("simulator session {} from {}: subscribing for it", s, sender);
+            subscribe(true);
+            onSession.accept(s);
+        } else if (!v.accepted()) {
+            refused.get(v).increment();
+            authLog.warn(sender, "dropped frame " + f.tag(), () -> switch (v) {
+                case UNSIGNED -> "not signed (no FA piece; this client has the team secret)";
+                case BAD_MAC -> "bad MAC (forged, altered or under another secret)";
+                case OLD_SESSION -> "from an earlier simulator session than " + follower.session();
+                default -> "frame number not above the last one taken (a replay or a duplicate)";
+            });
+        }
+        return v.accepted();
+    }
+
+    /**
+     * Frames dropped under a team secret, by cause ({@code unsigned}, {@code bad_mac}, {@code old_session},
+     * {@code replayed}); all zero without a secret.
+     */
+    public Map<String, Long> framesRefused() {
+        Map<String, Long> out = new LinkedHashMap<>();
+        for (SessionFollower.Verdict v : SessionFollower.Verdict.values()) {
+            if (!v.accepted()) {
+                out.put(v.name().toLowerCase(java.util.Locale.ROOT), refused.get(v).sum());
+            }
+        }
+        return out;
+    }
+
+    /** The simulator session followed (team secret), or {@code null}. */
+    public Session session() {
+        return follower == null ? null : follower.session();
     }
 
     /** Whether {@code sender} is the vision endpoint (same address and port). */

@@ -4,6 +4,7 @@ import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.NetworkInterface;
 import java.time.Duration;
+import org.smas.auth.TeamSecret;
 import org.smas.protocol.Channel;
 import org.smas.protocol.ObjectIds;
 import org.smas.transport.MessageHandler;
@@ -23,10 +24,12 @@ import org.smas.transport.MessageHandler;
  *                         its port), or {@code null}
  * @param networkInterface the interface to join the group on ({@code null} = the system's choice, often the
  *                         wrong one on a machine with several interfaces)
+ * @param secret           the team secret: only frames signed for the simulator's session are taken, and the
+ *                         subscriptions are signed; {@code null} = frames taken unsigned, as always
  */
 public record VisionClientOptions(InetSocketAddress vision, String bindHost, int bindPort, int channel, int robotId,
                                   Duration retry, Duration keepAlive, MessageHandler otherMessages,
-                                  InetAddress multicastGroup, NetworkInterface networkInterface) {
+                                  InetAddress multicastGroup, NetworkInterface networkInterface, TeamSecret secret) {
 
     public VisionClientOptions {
         if (vision == null && multicastGroup == null) {
@@ -49,7 +52,7 @@ public record VisionClientOptions(InetSocketAddress vision, String bindHost, int
     /** Subscribes for {@code channel}/{@code robotId}, retrying every second, renewing every 3 s. */
     public static VisionClientOptions of(InetSocketAddress vision, int channel, int robotId) {
         return new VisionClientOptions(vision, null, 0, channel, robotId, Duration.ofSeconds(1), Duration.ofSeconds(3),
-                null, null, null);
+                null, null, null, null);
     }
 
     /**
@@ -59,27 +62,33 @@ public record VisionClientOptions(InetSocketAddress vision, String bindHost, int
     public static VisionClientOptions multicast(InetAddress group, int port, NetworkInterface nic, int channel,
                                                 int robotId) {
         return new VisionClientOptions(null, null, port, channel, robotId, Duration.ofSeconds(1), Duration.ofSeconds(3),
-                null, group, nic);
+                null, group, nic, null);
     }
 
     public VisionClientOptions withBind(String host, int port) {
         return new VisionClientOptions(vision, host, port, channel, robotId, retry, keepAlive, otherMessages,
-                multicastGroup, networkInterface);
+                multicastGroup, networkInterface, secret);
     }
 
     public VisionClientOptions withIntervals(Duration retry, Duration keepAlive) {
         return new VisionClientOptions(vision, bindHost, bindPort, channel, robotId, retry, keepAlive, otherMessages,
-                multicastGroup, networkInterface);
+                multicastGroup, networkInterface, secret);
     }
 
     public VisionClientOptions withOtherMessages(MessageHandler handler) {
         return new VisionClientOptions(vision, bindHost, bindPort, channel, robotId, retry, keepAlive, handler,
-                multicastGroup, networkInterface);
+                multicastGroup, networkInterface, secret);
     }
 
     /** Receive the frames the vision system multicasts to {@code group} on {@code port}, without subscribing. */
     public VisionClientOptions withMulticast(InetAddress group, int port, NetworkInterface nic) {
         return new VisionClientOptions(vision, bindHost, port, channel, robotId, retry, keepAlive, otherMessages,
-                group, nic);
+                group, nic, secret);
+    }
+
+    /** Takes only frames signed for the simulator's session and signs the subscriptions (team secret). */
+    public VisionClientOptions withSecret(TeamSecret teamSecret) {
+        return new VisionClientOptions(vision, bindHost, bindPort, channel, robotId, retry, keepAlive, otherMessages,
+                multicastGroup, networkInterface, teamSecret);
     }
 }

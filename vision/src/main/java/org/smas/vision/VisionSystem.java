@@ -6,10 +6,12 @@ import java.util.List;
 import java.util.concurrent.atomic.LongAdder;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.auth.SessionSigner;
 import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
+import org.smas.transport.DropLog;
 import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
 import org.smas.transport.UdpOptions;
@@ -35,6 +37,7 @@ public final class VisionSystem implements AutoCloseable {
     private final LongAdder sendFailures = new LongAdder();
     private final LongAdder ignored = new LongAdder();
     private volatile long lastExpiryCheck = System.nanoTime();
+    private final DropLog subscriptionLog = new DropLog(LOG, 10_000_000_000L);
 
     private final long expiryCheckNanos;
 
@@ -42,7 +45,7 @@ public final class VisionSystem implements AutoCloseable {
         this.options = options;
         long timeout = options.subscriberTimeout().toNanos();
         this.expiryCheckNanos = timeout == 0 ? Long.MAX_VALUE : Math.min(EXPIRY_CHECK_NANOS, Math.max(1, timeout / 4));
-        this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers());
+        this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers(), options.sessions());
         UdpOptions udpOptions = UdpOptions.defaults();
         if (options.extraTarget() != null) {
             udpOptions = options.extraTarget().getAddress().isMulticastAddress()
@@ -55,8 +58,9 @@ public final class VisionSystem implements AutoCloseable {
     /** Starts listening for subscriptions. */
     public static VisionSystem start(VisionOptions options) throws IOException {
         VisionSystem v = new VisionSystem(options);
-        LOG.info("vision system listening on UDP {}{}", v.localAddress(),
-                options.extraTarget() != null ? ", also sending to " + options.extraTarget() : "");
+        LOG.info("vision system listening on UDP {}{}{}", v.localAddress(),
+                options.extraTarget() != null ? ", also sending to " + options.extraTarget() : "",
+                options.sessions() != null ? ", frames signed for session " + options.sessions().session() : "");
         return v;
     }
 
@@ -97,6 +101,10 @@ public final class VisionSystem implements AutoCloseable {
             return;
         }
         byte[] bytes = codec.encodeBytes(m);
+        SessionSigner sessions = options.sessions();
+        if (sessions != null && m instanceof VisionFrame) {
+            bytes = sessions.sign(bytes); // one MAC per frame, the same bytes for every subscriber
+        }
         for (InetSocketAddress t : targets) {
             send(bytes, t);
         }
@@ -126,6 +134,11 @@ public final class VisionSystem implements AutoCloseable {
                         s.port());
                 case REFUSED -> LOG.warn("refused vision subscriber {}:{}: already {} subscribers",
                         sender.getAddress().getHostAddress(), s.port(), options.maxSubscribers());
+                case UNAUTHENTICATED -> subscriptionLog.warn(sender, "unauthenticated vision subscription",
+                        () -> "port " + s.port() + (s.robotId() != 0 ? " naming robot " + s.robotId() : "")
+                                + ": not signed for this session, it counts for nothing (frames only)");
+                case BAD_AUTH -> subscriptionLog.warn(sender, "refused vision subscription",
+                        () -> "port " + s.port() + ": its AU does not verify for this session or repeats a counter");
                 default -> { }
             }
             return;
@@ -136,6 +149,16 @@ public final class VisionSystem implements AutoCloseable {
         } else {
             ignored.increment();
         }
+    }
+
+    /** Subscriptions not signed for the session (team secret only): they got frames, nothing else. */
+    public long unauthenticatedSubscriptions() {
+        return table.unauthenticated.sum();
+    }
+
+    /** Subscriptions whose {@code AU} did not verify or repeated a counter (team secret only): ignored. */
+    public long badSubscriptions() {
+        return table.badAuth.sum();
     }
 
     /** Who gets frames now, oldest first. */

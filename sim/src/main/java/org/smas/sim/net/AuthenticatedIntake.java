@@ -9,6 +9,7 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.ActionVerifier;
 import org.smas.auth.ActionVerifier.Verdict;
+import org.smas.auth.Session;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.CodedAction;
 import org.smas.protocol.Message;
@@ -33,8 +34,16 @@ public final class AuthenticatedIntake implements MessageHandler {
     private final DropLog dropLog = new DropLog(LOG, LOG_INTERVAL_NANOS);
 
     public AuthenticatedIntake(MessageHandler next, TeamSecret secret) {
+        this(next, secret, null);
+    }
+
+    /**
+     * A gate for the simulator's {@code session}: the action keys are those of this session, so an action signed
+     * for an earlier run of the simulator (a replay from before a restart) does not verify ({@code bad_mac}).
+     */
+    public AuthenticatedIntake(MessageHandler next, TeamSecret secret, Session session) {
         this.next = next;
-        this.verifier = new ActionVerifier(secret);
+        this.verifier = new ActionVerifier(secret, session);
         for (Verdict v : Verdict.values()) {
             counts.put(v, new LongAdder());
         }
@@ -67,7 +76,7 @@ public final class AuthenticatedIntake implements MessageHandler {
         return switch (v) {
             case UNSIGNED -> "not signed (no AU piece; this simulator requires the team secret)";
             case OLD_PERMIT -> "signed under an older permit than the robot's current one";
-            case BAD_MAC -> "bad MAC (forged, altered or signed with another robot's key)";
+            case BAD_MAC -> "bad MAC (forged, altered, signed with another robot's key or for another session)";
             case REPLAYED -> "counter not above the last one taken (a replay)";
             default -> v.name();
         };

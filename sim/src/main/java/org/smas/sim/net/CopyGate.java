@@ -9,6 +9,7 @@ import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.ActionVerifier.Verdict;
 import org.smas.auth.CopyVerifier;
+import org.smas.auth.Session;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.InstructionCopy;
 import org.smas.transport.DropLog;
@@ -39,7 +40,12 @@ public final class CopyGate {
      * @param nanoClock monotonic clock
      */
     public CopyGate(TeamSecret secret, long holdMs, LongSupplier nanoClock) {
-        this.verifier = secret == null ? null : new CopyVerifier(secret);
+        this(secret, null, holdMs, nanoClock);
+    }
+
+    /** As above, for the simulator's {@code session}: copies signed for another session are refused ({@code bad_mac}). */
+    public CopyGate(TeamSecret secret, Session session, long holdMs, LongSupplier nanoClock) {
+        this.verifier = secret == null ? null : new CopyVerifier(secret, session);
         this.holdNanos = holdMs * 1_000_000L;
         this.nanoClock = nanoClock;
         for (String cause : secret == null ? new String[] {"other_source"}
