@@ -56,7 +56,8 @@ class BadInputSystemTest {
     void garbageStrangersAndFloodsAreRefusedCountedAndPlayGoesOn(TestInfo info) throws Exception {
         Path dir = FaultTestSupport.fresh(info);
         List<String> coachExtra = List.of("--secret", SECRET, "--idle-ms", "1500");
-        try (LiveMatch m = new LiveMatch(INSTALL, dir, "remote", 5, List.of(), coachExtra, List.of("--secret", SECRET))) {
+        try (LiveMatch m = new LiveMatch(INSTALL, dir, "remote", 5, List.of("--secret", SECRET), coachExtra,
+                List.of("--secret", SECRET))) {
             m.startSim();
             ChildProcess coach = m.startCoach("coach");
             List<ChildProcess> rcs = new ArrayList<>();
@@ -177,15 +178,15 @@ class BadInputSystemTest {
             assertThat(visionPort.path("malformed").asLong() + visionPort.path("non_ascii").asLong()
                     + visionPort.path("unknown_channel").asLong() + visionPort.path("oversized").asLong())
                     .isGreaterThanOrEqualTo(750);
-            // every stranger's action the simulator reads must be refused and counted (a few may still be lost,
-            // or superseded within their tick by the next)
-            long refused = s.path("control").path("refused_held_by_other_source").asLong();
-            assertThat(refused).isGreaterThanOrEqualTo(50);
-            assertThat(s.path("actions_dropped").path("not_permitted").asLong()).isEqualTo(refused
-                    + s.path("control").path("refused_not_subscriber").asLong());
+            // every stranger's action the simulator reads must be refused and counted (a few may be lost): with the
+            // secret on every process (an RCS with one takes only frames signed for the simulator's session) an
+            // unsigned action is refused before it reaches the match
+            long refused = s.path("control").path("authenticated").path("unsigned").asLong();
+            assertThat(refused).isGreaterThanOrEqualTo(150);
             figure("sim refused input", s.path("input_rejected") + ", control " + s.path("control"));
             String simLog = Files.readString(m.sim.log());
-            assertThat(simLog).contains("dropped datagram from /127.0.0.1:").contains("refused action for robot " + target);
+            assertThat(simLog).contains("dropped datagram from /127.0.0.1:").contains("refused action from /127.0.0.1:")
+                    .contains("robot " + target + ": not signed");
 
             String coachLog = LiveMatch.log(coach);
             Matcher c = Pattern.compile("coach: refused input (\\d+) malformed, (\\d+) oversized, (\\d+) non-ASCII, "
