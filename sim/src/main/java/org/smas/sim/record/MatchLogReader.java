@@ -69,7 +69,12 @@ public final class MatchLogReader implements Closeable {
     public static MatchLogReader open(Path file) throws IOException {
         InputStream raw = Files.newInputStream(file);
         if (file.getFileName().toString().endsWith(".gz")) {
-            raw = new GZIPInputStream(raw, 1 << 16);
+            try {
+                raw = new GZIPInputStream(raw, 1 << 16);
+            } catch (java.util.zip.ZipException | java.io.EOFException e) {
+                raw.close();
+                throw new IOException("its name ends in .gz but it is not gzip data (" + e.getMessage() + ")", e);
+            }
         }
         return new MatchLogReader(new InputStreamReader(raw, StandardCharsets.UTF_8));
     }

@@ -83,6 +83,8 @@ public final class ReplayMain implements Callable<Integer> {
             report = new ReplayVerifier(new ProtocolCodec(), TeamRoster::of).verify(reader, fclDir);
         } catch (IllegalArgumentException e) {
             return fail(e.getMessage());
+        } catch (IOException e) {
+            return fail(unreadable(e));
         }
         System.out.println(report.describe());
         return report.matches() ? 0 : 1;
@@ -121,7 +123,7 @@ public final class ReplayMain implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             return fail(e.getMessage());
         } catch (IOException e) {
-            return fail("cannot read it: " + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage()));
+            return fail(unreadable(e));
         }
         if (match.note() != null) {
             System.err.println("smas replay: " + log + ": " + match.note());
@@ -133,6 +135,11 @@ public final class ReplayMain implements Callable<Integer> {
             return 2;
         }
         return 0;
+    }
+
+    /** A broken file (e.g. a .gz that is not gzip, or cut in the middle of its compressed data), for a human. */
+    private static String unreadable(IOException e) {
+        return "cannot read it: " + (e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage());
     }
 
     private int fail(String why) {

@@ -24,7 +24,7 @@ public record ReplayReport(long ticksVerified, boolean truncated, Divergence div
         }
         String score = "score " + scoreWest + "-" + scoreEast;
         if (truncated) {
-            return "log ends at tick " + ticksVerified + " (truncated); all " + ticksVerified
+            return "log ends at tick " + ticksVerified + " (truncated): no '# end' line; all " + ticksVerified
                     + " recorded ticks match, " + score;
         }
         return "replay OK: " + ticksVerified + " ticks match, " + score;

@@ -82,11 +82,38 @@ public final class ReplayVerifier {
             match.advance();
             verified = match.tick();
         }
-        if (!log.truncated() && log.endLine() != null && !log.endLine().contains("ticks=" + match.tick())) {
+        if (!log.truncated() && log.endLine() == null && log.next(World.ROBOTS) != null) {
             return diverged(match, verified, new Divergence(match.tick(), -1,
-                    "end line '" + log.endLine() + "' does not match the replay's " + match.tick() + " ticks"));
+                    "log goes on after the frame that follows the last tick"));
+        }
+        if (!log.truncated() && log.endLine() != null) {
+            Divergence end = checkEnd(log.endLine(), match);
+            if (end != null) {
+                return diverged(match, verified, end);
+            }
         }
         return new ReplayReport(verified, log.truncated(), null, match.scoreWest(), match.scoreEast());
+    }
+
+    private static final java.util.regex.Pattern END = java.util.regex.Pattern.compile(
+            java.util.regex.Pattern.quote(LogHeader.END_PREFIX) + " ticks=(\\d{1,18}) score=(\\d{1,9})-(\\d{1,9})");
+
+    /** The end line must be {@code # end ticks=N score=W-E} with the replay's own ticks and score. */
+    private static Divergence checkEnd(String line, Match match) {
+        java.util.regex.Matcher m = END.matcher(line.strip());
+        if (!m.matches()) {
+            return new Divergence(match.tick(), -1, "end line '" + line + "' is not '" + LogHeader.END_PREFIX
+                    + " ticks=N score=W-E'");
+        }
+        long ticks = Long.parseLong(m.group(1));
+        int west = Integer.parseInt(m.group(2));
+        int east = Integer.parseInt(m.group(3));
+        if (ticks != match.tick() || west != match.scoreWest() || east != match.scoreEast()) {
+            return new Divergence(match.tick(), -1, "end line '" + line + "' says " + ticks + " ticks, score " + west
+                    + "-" + east + "; the replay has " + match.tick() + " ticks, score " + match.scoreWest() + "-"
+                    + match.scoreEast());
+        }
+        return null;
     }
 
     private static ReplayReport diverged(Match match, long verified, Divergence d) {

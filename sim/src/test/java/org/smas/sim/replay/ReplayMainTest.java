@@ -110,6 +110,51 @@ class ReplayMainTest {
     }
 
     @Test
+    void headlessAGzNameOnDataThatIsNotGzipFailsWithExit2AndOneLine() throws IOException {
+        Path fakeGz = dir.resolve("plain.log.gz");
+        Files.copy(log, fakeGz, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        Run r = run(new FakeWindow(null), fakeGz.toString());
+        assertThat(r.code()).isEqualTo(2);
+        assertThat(r.err()).isEqualTo("smas replay: " + fakeGz + ": cannot read it: its name ends in .gz but it is "
+                + "not gzip data (Not in GZIP format)" + System.lineSeparator());
+        // gzip data cut in the middle (a killed writer): the recorded ticks up to the cut, no stack trace
+        Path cutGz = dir.resolve("cut.log.gz");
+        try (var out = new java.util.zip.GZIPOutputStream(Files.newOutputStream(cutGz))) {
+            out.write(Files.readAllBytes(log));
+        }
+        byte[] whole = Files.readAllBytes(cutGz);
+        Files.write(cutGz, java.util.Arrays.copyOf(whole, whole.length / 2));
+        Run cut = run(new FakeWindow(null), cutGz.toString());
+        assertThat(cut.code()).as(cut.err()).isZero();
+        assertThat(cut.out()).contains("(truncated): no '# end' line");
+        assertThat(cut.err()).doesNotContain("\tat ");
+    }
+
+    @Test
+    void headlessTheEndLineMustSayTheReplaysTicksAndScore() throws IOException {
+        List<String> lines = Files.readAllLines(log);
+        String end = lines.get(lines.size() - 1);
+        assertThat(end).matches("# end ticks=\\d+ score=\\d+-\\d+");
+        long ticks = Long.parseLong(end.replaceAll("# end ticks=(\\d+) .*", "$1"));
+        for (String bad : List.of(end.replace("ticks=" + ticks, "ticks=" + (ticks * 10)),
+                end.replace("ticks=" + ticks, "ticks=" + (ticks / 10)), end.replaceAll("score=\\d+-", "score=9-"),
+                "# end")) {
+            Path f = dir.resolve("bad-end.log");
+            List<String> changed = new ArrayList<>(lines);
+            changed.set(changed.size() - 1, bad);
+            Files.write(f, changed);
+            Run r = run(new FakeWindow(null), f.toString());
+            assertThat(r.code()).as(bad).isEqualTo(1);
+            assertThat(r.out()).as(bad).contains("replay DIVERGES").contains("end line '" + bad + "'");
+        }
+        // no end line at all: every recorded tick is still checked, and the report says the end line is missing
+        Path f = dir.resolve("no-end.log");
+        Files.write(f, lines.subList(0, lines.size() - 1));
+        Run r = run(new FakeWindow(null), f.toString());
+        assertThat(r.out()).contains("(truncated): no '# end' line");
+    }
+
+    @Test
     void aFileThatIsNotALogFailsInOneLineBeforeAnyWindow() throws IOException {
         Path notes = dir.resolve("notes.txt");
         Files.writeString(notes, "not a log\n");
