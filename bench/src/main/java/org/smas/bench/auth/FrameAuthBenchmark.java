@@ -38,6 +38,7 @@ public class FrameAuthBenchmark {
     private SessionFollower follower;
     private VisionFrame plain;
     private byte[] plainBytes;
+    private String plainText;
     private String signedText;
     private long tag;
 
@@ -48,6 +49,7 @@ public class FrameAuthBenchmark {
         follower = new SessionFollower(SECRET);
         plain = frame(1200);
         plainBytes = codec.encodeBytes(plain);
+        plainText = codec.encode(plain);
         signedText = new String(signer.sign(plainBytes), java.nio.charset.StandardCharsets.US_ASCII);
     }
 
@@ -77,7 +79,7 @@ public class FrameAuthBenchmark {
     @Benchmark
     public void codecUnsigned(Blackhole bh) throws ProtocolException {
         bh.consume(codec.encodeBytes(plain));
-        bh.consume(codec.decode(plainBytes));
+        bh.consume(codec.decode(plainText));
     }
 
     /**
@@ -113,7 +115,7 @@ public class FrameAuthBenchmark {
             long t3 = mx.getCurrentThreadCpuTime();
             for (int i = 0; i < n; i++) {
                 try {
-                    sink += b.codec.decode(b.codec.encodeBytes(frames[i])).tag();
+                    sink += b.codec.decode(b.codec.encode(frames[i])).tag();
                 } catch (ProtocolException e) {
                     throw new IllegalStateException(e);
                 }
