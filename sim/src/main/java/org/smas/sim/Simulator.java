@@ -229,6 +229,9 @@ public final class Simulator implements AutoCloseable {
         m.put("claims_refused", g == null ? 0 : g.claimsRefused());
         if (authGate != null) {
             m.put("authenticated", authGate.counters());
+            // subscriptions not signed for this session: frames only, no robot, no start
+            m.put("subscriptions_unauthenticated", vision.unauthenticatedSubscriptions());
+            m.put("subscriptions_bad_auth", vision.badSubscriptions());
         }
         m.put("instruction_copies_refused", engine.instructions().gate().refusedCounts());
         return m;

@@ -142,12 +142,24 @@ class LanSystemTest {
         }
 
         ChildProcess sim(List<String> extra) throws IOException {
-            List<String> cmd = with(commands.sim(dir.resolve("sim-summary.json")), "--bind", "0.0.0.0");
+            return sim("sim", dir.resolve("sim-summary.json"), extra);
+        }
+
+        ChildProcess sim(String name, Path summary, List<String> extra) throws IOException {
+            List<String> cmd = with(commands.sim(summary), "--bind", "0.0.0.0");
             cmd.addAll(secretArgs);
             cmd.addAll(extra);
-            ChildProcess p = start("a", "sim", cmd);
+            ChildProcess p = start("a", name, cmd);
             awaitLog(p, "match: ");
             return p;
+        }
+
+        /** A {@link LanTool} (or {@link RestartAttacks}) run on {@code host}. */
+        ChildProcess tool(String host, String name, String... args) throws IOException {
+            List<String> cmd = new ArrayList<>(List.of(INSTALL.java().toString(), "-cp",
+                    System.getProperty("java.class.path"), LanTool.class.getName()));
+            cmd.addAll(List.of(args));
+            return start(host, name, cmd);
         }
 
         ChildProcess coach(String simEndpoint) throws IOException {
@@ -442,6 +454,138 @@ class LanSystemTest {
             checked.add(coach);
             assertCleanLogs(checked, List.of(Pattern.compile("refused action from /10\\.203\\.0\\.(66|12):"),
                     Pattern.compile("dropped (frame|datagram) from /10\\.203\\.0\\.(66|12):")));
+        }
+    }
+
+    /** Runs a tool to its end and returns the line of its output that starts with {@code key}. */
+    private static Matcher toolLine(ChildProcess tool, String regex) throws InterruptedException {
+        assertThat(tool.awaitExit(Duration.ofSeconds(150))).as(tool.name() + " ends").isTrue();
+        String out = log(tool);
+        assertThat(tool.exitCode()).as(out).isZero();
+        Matcher m = Pattern.compile(regex).matcher(out);
+        assertThat(m.find()).as(out).isTrue();
+        return m;
+    }
+
+    /** The RCS's exit line's frames refused under the secret, by cause. */
+    private static Map<String, Long> framesRefusedUnderSecret(ChildProcess rcs) {
+        Matcher f = Pattern.compile("under the secret \\{unsigned=(\\d+), bad_mac=(\\d+), old_session=(\\d+), "
+                + "replayed=(\\d+)}").matcher(log(rcs));
+        assertThat(f.find()).as(rcs.name() + ": " + log(rcs)).isTrue();
+        Map<String, Long> m = new LinkedHashMap<>();
+        String[] causes = {"unsigned", "bad_mac", "old_session", "replayed"};
+        for (int i = 0; i < causes.length; i++) {
+            m.put(causes[i], Long.parseLong(f.group(i + 1)));
+        }
+        return m;
+    }
+
+    @Test
+    @Timeout(480)
+    void aRestartedSimulatorTakesNothingOfTheOldSessionAndItsRobotsAreBackAtOnce(TestInfo info) throws Exception {
+        Path dir = fresh(info);
+        MatchConfig config = realtime(1, 5.0, dir, null, STAMPED_LOGS);
+        try (NetNamespaces lan = NetNamespaces.create(hosts()); LanMatch m = new LanMatch(lan, dir, config, true)) {
+            String a = m.a();
+            String vision = a + ":" + PORTS.vision();
+            Path actionCapture = dir.resolve("actions.capture");
+            Path frameCapture = dir.resolve("frames.capture");
+            // headless: the match starts once the five robots have subscribed — signed for the session
+            ChildProcess sim = m.sim(List.of());
+            // 1. unauthenticated subscriptions naming every robot do not start the match
+            Matcher claims = toolLine(m.tool("x", "claims", "claims", vision, "3"),
+                    "CLAIMS sent=(\\d+) frames=(\\d+) started=(\\w+)");
+            assertThat(claims.group(3)).as("the match started by unauthenticated subscriptions").isEqualTo("false");
+            assertThat(Long.parseLong(claims.group(2))).as("frames are public: the claimant got them").isPositive();
+            figure("unauthenticated subscriptions naming robots 6-10 before any RCS (sent / match started by them)",
+                    claims.group(1) + " / no (" + claims.group(2) + " waiting frames received)");
+
+            // the first run, played through an eavesdropper on the action path
+            ChildProcess udpRelay = m.tool("a", "relay-udp", "relay-udp", "40102", "127.0.0.1:" + PORTS.action(),
+                    actionCapture.toString());
+            awaitLog(udpRelay, "relaying UDP");
+            ChildProcess coach = m.coach("127.0.0.1:40102");
+            List<ChildProcess> rcs = new ArrayList<>();
+            for (int i = 1; i <= 5; i++) {
+                rcs.add(m.rcs(i, "rcs-" + i, a + ":" + PORTS.coach(), List.of()));
+            }
+            await().atMost(WAIT).until(() -> Files.exists(actionCapture)
+                    && Files.readAllLines(actionCapture).size() > 2000);
+            toolLine(m.tool("x", "capture-frames", "capture-frames", vision, frameCapture.toString(), "200"),
+                    "CAPTURED frames=200");
+
+            // 2. kill -9 of the simulator, restarted at once with the same secret and ports
+            ProcessHandle.of(sim.pid()).ifPresent(ProcessHandle::destroyForcibly);
+            assertThat(sim.awaitExit(Duration.ofSeconds(10))).isTrue();
+            Instant restarted = Instant.now();
+            // the replayer is there from the restarted simulator's first frame on, claiming all five robots
+            ChildProcess replayer = m.tool("x", "replay-restart", "replay-restart", vision,
+                    a + ":" + PORTS.action(), actionCapture.toString(), "1000");
+            ChildProcess sim2 = m.sim("sim-2", dir.resolve("sim-2-summary.json"), List.of());
+            String taken = "is now commanded under permit epoch";
+            await().atMost(WAIT).until(() -> stamps(sim2, taken).size() >= 5);
+            Instant listening = stamps(sim2, "vision system listening").get(0);
+            List<Long> firstApplied = new ArrayList<>();
+            for (Instant t : stamps(sim2, taken).subList(0, 5)) {
+                firstApplied.add(Duration.between(listening, t).toMillis());
+            }
+            figure("kill -9 of the simulator, restart with the same secret and ports: first applied action of each "
+                    + "robot, ms after the new simulator's sockets opened", firstApplied + " (process started "
+                    + Duration.between(restarted, listening).toMillis() + " ms before its sockets opened)");
+            Matcher replayed = toolLine(replayer, "REPLAYED sent=(\\d+) claims=(\\d+) frames=(\\d+)");
+            long replays = Long.parseLong(replayed.group(1));
+            assertThat(replays).as("captured actions replayed under the same frame numbers").isEqualTo(1000);
+
+            // 3. frames with the simulator's address and port (a source NAT rule on the attacker's host): unsigned
+            //    with huge frame numbers, the first run's, and this run's sent again late
+            List<String> targets = new ArrayList<>();
+            for (int i = 1; i <= 5; i++) {
+                Matcher port = Pattern.compile("vision frames arriving from \\S+ on port (\\d+)")
+                        .matcher(log(rcs.get(i - 1)));
+                assertThat(port.find()).isTrue();
+                targets.add(lan.address("r" + i) + ":" + port.group(1));
+            }
+            lan.spoofSource("x", 45000, a, PORTS.vision());
+            Matcher spoofed = toolLine(m.tool("x", "spoof-frames", "spoof-frames", vision, frameCapture.toString(),
+                    String.join(",", targets), "45000", "100"),
+                    "SPOOFED unsigned=(\\d+) old_session=(\\d+) replayed=(\\d+)");
+            // still playing: every robot answers frames of the new session
+            long appliedBefore = stamps(sim2, taken).size();
+            m.supervisor.stop(List.of(sim2));
+            m.supervisor.stop(rcs);
+            m.supervisor.stop(List.of(coach, udpRelay));
+
+            JsonNode s = json(dir.resolve("sim-2-summary.json"));
+            JsonNode auth = s.path("control").path("authenticated");
+            figure("restarted simulator, authenticated actions", auth);
+            assertThat(auth.path("bad_mac").asLong()).as("every replay of the first run refused").isEqualTo(replays);
+            assertThat(auth.path("new_permit").asLong()).as("each robot's holder once, nobody else")
+                    .isEqualTo(appliedBefore).isEqualTo(5);
+            assertThat(auth.path("unsigned").asLong() + auth.path("replayed").asLong()
+                    + auth.path("old_permit").asLong()).isZero();
+            figure("claims of all five robots by the replayer's unauthenticated subscriptions (sent / counted as "
+                    + "unauthenticated by the restarted simulator, with the RCSs' first unsigned ones)",
+                    replayed.group(2) + " / " + s.path("control").path("subscriptions_unauthenticated").asLong());
+            figure("replays into the restarted simulator (sent / refused / applied)",
+                    replays + " / " + auth.path("bad_mac").asLong() + " / "
+                            + (replays - auth.path("bad_mac").asLong()));
+            Map<String, Long> refused = new LinkedHashMap<>();
+            for (ChildProcess r : rcs) {
+                framesRefusedUnderSecret(r).forEach((k, v) -> refused.merge(k, v, Long::sum));
+            }
+            long[] sent = {Long.parseLong(spoofed.group(1)), Long.parseLong(spoofed.group(2)),
+                    Long.parseLong(spoofed.group(3))};
+            assertThat(refused.get("unsigned")).as("unsigned forged frames refused").isEqualTo(sent[0]);
+            assertThat(refused.get("old_session")).as("the first run's frames refused").isEqualTo(sent[1]);
+            assertThat(refused.get("replayed")).as("late copies refused").isEqualTo(sent[2]);
+            assertThat(refused.get("bad_mac")).isZero();
+            long decidedOnForged = Files.readAllLines(actionCapture).stream()
+                    .filter(l -> l.matches("CH 7;TAG \\d{13,};.*")).count();
+            assertThat(decidedOnForged).as("actions answering a forged frame number").isZero();
+            figure("frames with the simulator's forged source address (sent / refused by the RCSs / decided on)",
+                    "unsigned huge numbers " + sent[0] + " / " + refused.get("unsigned") + " / " + decidedOnForged
+                            + "; first run's " + sent[1] + " / " + refused.get("old_session") + " / 0; late copies "
+                            + sent[2] + " / " + refused.get("replayed") + " / 0");
         }
     }
 

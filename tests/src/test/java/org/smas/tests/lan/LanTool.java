@@ -57,11 +57,18 @@ public final class LanTool {
             case "relay-tcp" -> relayTcp(Integer.parseInt(args[1]), endpoint(args[2]), Path.of(args[3]));
             case "attack" -> attack(endpoint(args[1]), endpoint(args[2]), Path.of(args[3]), Path.of(args[4]),
                     args.length > 5 ? args[5] : "");
+            case "claims" -> RestartAttacks.claims(endpoint(args[1]), Integer.parseInt(args[2]));
+            case "capture-frames" -> RestartAttacks.captureFrames(endpoint(args[1]), Path.of(args[2]),
+                    Integer.parseInt(args[3]));
+            case "replay-restart" -> RestartAttacks.replayIntoRestart(endpoint(args[1]), endpoint(args[2]),
+                    Path.of(args[3]), Integer.parseInt(args[4]));
+            case "spoof-frames" -> RestartAttacks.spoofFrames(endpoint(args[1]), Path.of(args[2]), args[3],
+                    Integer.parseInt(args[4]), Integer.parseInt(args[5]));
             default -> throw new IllegalArgumentException("unknown mode " + args[0]);
         }
     }
 
-    private static InetSocketAddress endpoint(String s) {
+    static InetSocketAddress endpoint(String s) {
         Endpoint e = Endpoint.parse(s);
         return new InetSocketAddress(e.host(), e.port());
     }
@@ -133,7 +140,7 @@ public final class LanTool {
         new CountDownLatch(1).await();
     }
 
-    private static void pace() {
+    static void pace() {
         LockSupport.parkNanos(300_000);
     }
 
@@ -199,7 +206,7 @@ public final class LanTool {
         udp.close();
     }
 
-    private static VisionFrame forgedFrame(long tag) {
+    static VisionFrame forgedFrame(long tag) {
         List<SeenObject> objects = new ArrayList<>();
         for (int id = ObjectIds.BALL; id <= ObjectIds.EAST_LAST; id++) {
             objects.add(new SeenObject(id, ObjectIds.flagOf(id), 0.5, 0.1, 0));

@@ -107,6 +107,21 @@ final class NetNamespaces implements AutoCloseable {
         return cmd;
     }
 
+    /**
+     * On {@code host}, rewrites the source of every UDP datagram sent from local port {@code port} to
+     * {@code address:toPort} (an nftables source NAT rule): what a raw socket forging that source would send.
+     * Needs nftables ({@code nft}).
+     */
+    void spoofSource(String host, int port, String address, int toPort) throws IOException {
+        String ns = prefix + host;
+        check(run(List.of("ip", "netns", "exec", ns, "nft", "add", "table", "ip", "smas_spoof")),
+                "nft add table (is nftables installed?)");
+        check(run(List.of("ip", "netns", "exec", ns, "nft", "add", "chain", "ip", "smas_spoof", "post",
+                "{ type nat hook postrouting priority 100 ; }")), "nft add chain");
+        check(run(List.of("ip", "netns", "exec", ns, "nft", "add", "rule", "ip", "smas_spoof", "post", "udp", "sport",
+                Integer.toString(port), "snat", "to", address + ":" + toPort)), "nft add rule");
+    }
+
     private void ns(String name) throws IOException {
         check(run(List.of("ip", "netns", "add", name)), "ip netns add " + name);
         made.add(name);
