@@ -58,30 +58,30 @@ final class SubscriberTable {
 
     /**
      * Applies a subscription (or unsubscription) from {@code sender}. Under a team secret one that is not signed
-     * for the session counts for nothing: it gets frames as a viewer (robot 0), and it can neither renew, change
-     * nor end a signed one ({@link Change#UNAUTHENTICATED}); one whose {@code AU} does not verify or repeats a
-     * counter is ignored ({@link Change#BAD_AUTH}).
+     * for the session (no {@code AU}, or one that does not verify or repeats a counter) counts for nothing: it gets
+     * frames as a viewer (robot 0), and it can neither renew, change nor end a signed one. Such a subscription is
+     * told apart ({@link Change#UNAUTHENTICATED} for an unsigned one naming a robot, {@link Change#BAD_AUTH}) only
+     * when it adds a subscriber, so that each is logged once per subscriber.
      */
     Change apply(VisionSubscription s, InetSocketAddress sender) {
         InetSocketAddress target = new InetSocketAddress(sender.getAddress(), s.port());
-        boolean signed = false;
-        if (sessions != null) {
-            Entry known = entries.get(target);
-            signed = sessions.verifies(s, known == null ? 0 : known.counter);
-            if (!signed && s.auth() != null) {
-                badAuth.increment();
-                return Change.BAD_AUTH;
-            }
-            if (!signed) {
-                unauthenticated.increment();
-                if (known != null && known.authenticated) {
-                    return Change.UNAUTHENTICATED;
-                }
-                Change viewer = applyAs(s, target, 0, false);
-                return s.robotId() != 0 ? Change.UNAUTHENTICATED : viewer;
-            }
+        if (sessions == null) {
+            return applyAs(s, target, s.robotId(), false);
         }
-        return applyAs(s, target, s.robotId(), signed);
+        Entry known = entries.get(target);
+        if (sessions.verifies(s, known == null ? 0 : known.counter)) {
+            return applyAs(s, target, s.robotId(), true);
+        }
+        boolean bad = s.auth() != null;
+        (bad ? badAuth : unauthenticated).increment();
+        if (known != null && known.authenticated) {
+            return Change.NOT_SUBSCRIBED;
+        }
+        Change viewer = applyAs(s, target, 0, false);
+        if (viewer != Change.ADDED) {
+            return viewer;
+        }
+        return bad ? Change.BAD_AUTH : s.robotId() != 0 ? Change.UNAUTHENTICATED : viewer;
     }
 
     private Change applyAs(VisionSubscription s, InetSocketAddress target, int robotId, boolean signed) {

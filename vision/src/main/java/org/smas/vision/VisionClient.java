@@ -69,7 +69,7 @@ public final class VisionClient implements AutoCloseable {
         }
         this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage, udpOptions);
         if (options.multicastGroup() == null) {
-            subscribe(true);
+            subscribe(true, false);
             long checkMs = Math.max(1, options.retry().toMillis() / RENEW_CHECKS_PER_RETRY);
             this.renewal = udp.executor().scheduleAtFixedRate(this::renew, checkMs, checkMs, TimeUnit.MILLISECONDS);
         } else {
@@ -101,18 +101,23 @@ public final class VisionClient implements AutoCloseable {
         long now = System.nanoTime();
         boolean flowing = lastFrameNanos != 0 && now - lastFrameNanos < options.retry().toNanos() / 2;
         if (!flowing || now - lastSubscribeNanos >= options.keepAlive().toNanos() - options.retry().toNanos() / 2) {
-            subscribe(true);
+            subscribe(true, flowing);
         }
     }
 
     private static final int RENEW_CHECKS_PER_RETRY = 4;
 
-    private void subscribe(boolean on) {
+    /**
+     * @param signed under a team secret, sign it for the session followed; unsigned while no frames come (before
+     *               the first, or the simulator restarted: its session may be gone), so that a new simulator still
+     *               sends frames, whose first one makes this client subscribe again, signed
+     */
+    private void subscribe(boolean on, boolean signed) {
         lastSubscribeNanos = System.nanoTime();
         subscriptionsSent.increment();
         VisionSubscription s = new VisionSubscription(options.channel(), nextTag.getAndIncrement(), udp.localPort(),
                 options.robotId(), on);
-        udp.send(follower == null ? s : follower.sign(s), options.vision());
+        udp.send(follower == null || !signed ? s : follower.sign(s), options.vision());
     }
 
     private void onMessage(Message m, InetSocketAddress sender) {
@@ -155,7 +160,7 @@ public final class VisionClient implements AutoCloseable {
         if (v == SessionFollower.Verdict.NEW_SESSION) {
             Session s = follower.session();
             LOG.info("simulator session {} from {}: subscribing for it", s, sender);
-            subscribe(true);
+            subscribe(true, true);
             onSession.accept(s);
         } else if (!v.accepted()) {
             refused.get(v).increment();
@@ -235,7 +240,7 @@ public final class VisionClient implements AutoCloseable {
         if (renewal != null) {
             renewal.cancel(false);
             if (udp.isOpen()) {
-                subscribe(false);
+                subscribe(false, true);
             }
         }
         udp.close();

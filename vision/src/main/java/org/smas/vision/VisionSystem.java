@@ -11,7 +11,6 @@ import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
-import org.smas.transport.DropLog;
 import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
 import org.smas.transport.UdpOptions;
@@ -37,7 +36,6 @@ public final class VisionSystem implements AutoCloseable {
     private final LongAdder sendFailures = new LongAdder();
     private final LongAdder ignored = new LongAdder();
     private volatile long lastExpiryCheck = System.nanoTime();
-    private final DropLog subscriptionLog = new DropLog(LOG, 10_000_000_000L);
 
     private final long expiryCheckNanos;
 
@@ -134,11 +132,11 @@ public final class VisionSystem implements AutoCloseable {
                         s.port());
                 case REFUSED -> LOG.warn("refused vision subscriber {}:{}: already {} subscribers",
                         sender.getAddress().getHostAddress(), s.port(), options.maxSubscribers());
-                case UNAUTHENTICATED -> subscriptionLog.warn(sender, "unauthenticated vision subscription",
-                        () -> "port " + s.port() + (s.robotId() != 0 ? " naming robot " + s.robotId() : "")
-                                + ": not signed for this session, it counts for nothing (frames only)");
-                case BAD_AUTH -> subscriptionLog.warn(sender, "refused vision subscription",
-                        () -> "port " + s.port() + ": its AU does not verify for this session or repeats a counter");
+                case UNAUTHENTICATED -> LOG.info("vision subscriber {}:{} naming robot {} is not signed for this "
+                        + "session: frames only, until it subscribes signed", sender.getAddress().getHostAddress(),
+                        s.port(), s.robotId());
+                case BAD_AUTH -> LOG.warn("vision subscriber {}:{}: its AU does not verify for this session or "
+                        + "repeats a counter: frames only", sender.getAddress().getHostAddress(), s.port());
                 default -> { }
             }
             return;

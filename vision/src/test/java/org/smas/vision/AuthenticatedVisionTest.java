@@ -85,6 +85,33 @@ class AuthenticatedVisionTest {
     }
 
     @Test
+    void aClientFollowsARestartedVisionSystemOnTheSamePortFromItsFirstFrame() throws Exception {
+        Session first = new Session(1_000, org.smas.auth.Hmac.nonce());
+        VisionSystem v1 = VisionSystem.start(VisionOptions.defaults().withBind("127.0.0.1", 0)
+                .withSessions(new SessionSigner(SECRET, first)));
+        int port = v1.localPort();
+        List<Session> sessions = new CopyOnWriteArrayList<>();
+        VisionClient c = keep(VisionClient.start(client(v1, 9), f -> { }, sessions::add));
+        java.util.concurrent.atomic.AtomicLong tag = new java.util.concurrent.atomic.AtomicLong();
+        await(() -> {
+            v1.publish(frame(tag.incrementAndGet()));
+            return !v1.subscribers().isEmpty() && v1.subscribers().get(0).robotId() == 9;
+        });
+        v1.close();
+        // the restarted one: same port, a later session; the client's renewals reach it while no frames come
+        Session second = new Session(2_000, org.smas.auth.Hmac.nonce());
+        VisionSystem v2 = keep(VisionSystem.start(VisionOptions.defaults().withBind("127.0.0.1", port)
+                .withSessions(new SessionSigner(SECRET, second))));
+        await(() -> {
+            v2.publish(frame(tag.incrementAndGet() % 3 + 1));
+            return !v2.subscribers().isEmpty() && v2.subscribers().get(0).robotId() == 9;
+        });
+        assertThat(sessions).containsExactly(first, second);
+        assertThat(c.session()).isEqualTo(second);
+        assertThat(v2.badSubscriptions()).as("no subscription signed for the old session reached it").isZero();
+    }
+
+    @Test
     void anUnsignedSubscriptionCountsForNothingAndCannotTouchASignedOne() throws Exception {
         VisionSystem v = signedVision(Session.fresh());
         try (UdpTransport stranger = UdpTransport.bind("127.0.0.1", 0, null)) {
@@ -95,11 +122,11 @@ class AuthenticatedVisionTest {
             await(() -> v.unauthenticatedSubscriptions() == 5);
             // they get frames like a viewer, but name no robot: they cannot start a match or claim one
             assertThat(v.subscribers()).hasSize(5).allMatch(s -> s.robotId() == 0);
-            // a subscription with a made-up AU is ignored altogether
+            // one with a made-up AU gets frames too (it may be a subscriber of a restarted simulator), nothing more
             stranger.send(new VisionSubscription(Channel.RCS, 9, 50_100, 9, true)
                     .withAuth(new org.smas.protocol.ActionAuth(1, 1, "0123456789abcdef01234567")), v.localAddress());
             await(() -> v.badSubscriptions() == 1);
-            assertThat(v.subscribers()).hasSize(5);
+            assertThat(v.subscribers()).hasSize(6).allMatch(s -> s.robotId() == 0);
         }
     }
 

@@ -1,0 +1,211 @@
+package org.smas.auth;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import javax.crypto.Mac;
+import javax.crypto.spec.SecretKeySpec;
+import org.junit.jupiter.api.Test;
+import org.smas.protocol.ActionAuth;
+import org.smas.protocol.InstructionCopy;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.RobotAction;
+import org.smas.protocol.VisionFrame;
+import org.smas.protocol.VisionSubscription;
+
+/**
+ * The worked example of docs/SECURITY.md ("Byte-exact MAC inputs"): every value the document states is
+ * recomputed from the document's own inputs twice — by the rule the document states (HMAC-SHA256 over
+ * length-prefixed parts, written out by hand here) and by the project's code — and must be the document's.
+ */
+class DocumentedMacExamplesTest {
+    private static final Path DOC = Path.of("..", "docs", "SECURITY.md");
+    private static final Pattern BLOCK = Pattern.compile(
+            "<!-- worked example: checked by DocumentedMacExamplesTest -->\\s*```text\\n(.*?)```", Pattern.DOTALL);
+    private static final Pattern LINE = Pattern.compile("^(\\S+)\\s{2,}(.*)$");
+    private final ProtocolCodec codec = new ProtocolCodec();
+
+    static Map<String, String> example() throws IOException {
+        Matcher m = BLOCK.matcher(Files.readString(DOC, StandardCharsets.UTF_8));
+        assertThat(m.find()).as("the worked example block in " + DOC).isTrue();
+        Map<String, String> values = new LinkedHashMap<>();
+        for (String line : m.group(1).split("\n")) {
+            Matcher l = LINE.matcher(line);
+            if (l.matches()) {
+                values.put(l.group(1), l.group(2));
+            }
+        }
+        return values;
+    }
+
+    /** The document's rule: each part as its length in decimal, ':' and its ASCII bytes, one after another. */
+    static String input(String... parts) {
+        StringBuilder b = new StringBuilder();
+        for (String p : parts) {
+            b.append(p.length()).append(':').append(p);
+        }
+        return b.toString();
+    }
+
+    static byte[] hmac(byte[] key, String input) throws Exception {
+        Mac mac = Mac.getInstance("HmacSHA256");
+        mac.init(new SecretKeySpec(key, "HmacSHA256"));
+        return mac.doFinal(input.getBytes(StandardCharsets.US_ASCII));
+    }
+
+    static String hex(byte[] b, int bytes) {
+        StringBuilder s = new StringBuilder();
+        for (int i = 0; i < bytes; i++) {
+            s.append(String.format("%02x", b[i]));
+        }
+        return s.toString();
+    }
+
+    private static byte[] ascii(String s) {
+        return s.getBytes(StandardCharsets.US_ASCII);
+    }
+
+    @Test
+    void theDocumentsValuesFollowFromItsInputsByItsRule() throws Exception {
+        Map<String, String> d = example();
+        byte[] secret = ascii(d.get("secret"));
+        String start = d.get("session.start");
+        String nonce = d.get("session.nonce");
+
+        // frames: frameKey = HMAC(secret, parts), mac = first 12 bytes of HMAC(frameKey, len:text)
+        assertThat(d.get("frameKey.input")).isEqualTo(input("smas-frame-key-v1", start, nonce));
+        byte[] frameKey = hmac(secret, d.get("frameKey.input"));
+        assertThat(d.get("frameKey")).isEqualTo(hex(frameKey, 32));
+        String frame = d.get("frame.text");
+        assertThat(d.get("frame.input")).isEqualTo(input(frame));
+        String frameMac = hex(hmac(frameKey, d.get("frame.input")), 12);
+        assertThat(d.get("frame.signed")).isEqualTo(frame + "FA " + start + " " + nonce + " " + frameMac + ";");
+
+        // subscriptions: AU start counter mac, mac over (text, start, counter) under the frame key
+        String sub = d.get("subscription.text");
+        String subCounter = d.get("subscription.counter");
+        assertThat(d.get("subscription.input")).isEqualTo(input(sub, start, subCounter));
+        assertThat(d.get("subscription.signed")).isEqualTo(sub + "AU " + start + " " + subCounter + " "
+                + hex(hmac(frameKey, d.get("subscription.input")), 12) + ";");
+
+        // the permit exchange
+        String coachNonce = d.get("permit.coachNonce");
+        String rcsNonce = d.get("permit.rcsNonce");
+        String wanted = d.get("permit.wantedId");
+        String name = d.get("permit.name");
+        assertThat(d.get("permit.answer")).isEqualTo(hex(hmac(secret,
+                input("smas-permit-v1", coachNonce, rcsNonce, wanted, name)), 16));
+        String robot = d.get("grant.robotId");
+        String epoch = d.get("grant.epoch");
+        assertThat(d.get("grant.proof")).isEqualTo(hex(hmac(secret,
+                input("smas-grant-v1", coachNonce, rcsNonce, robot, epoch)), 16));
+
+        // actions: the permit's key for this session, mac over (text, epoch, counter)
+        assertThat(d.get("actionKey.input")).isEqualTo(input("smas-action-key-v2", robot, epoch, start, nonce));
+        byte[] actionKey = hmac(secret, d.get("actionKey.input"));
+        assertThat(d.get("actionKey")).isEqualTo(hex(actionKey, 32));
+        String action = d.get("action.text");
+        String counter = d.get("action.counter");
+        assertThat(d.get("action.input")).isEqualTo(input(action, epoch, counter));
+        assertThat(d.get("action.signed")).isEqualTo(action + "AU " + epoch + " " + counter + " "
+                + hex(hmac(actionKey, d.get("action.input")), 12) + ";");
+
+        // instruction copies: the coach's key for this session
+        String coachEpoch = d.get("copy.coachEpoch");
+        assertThat(d.get("coachKey.input")).isEqualTo(input("smas-coach-key-v2", coachEpoch, start, nonce));
+        byte[] coachKey = hmac(secret, d.get("coachKey.input"));
+        String copy = d.get("copy.text");
+        String copyCounter = d.get("copy.counter");
+        assertThat(d.get("copy.input")).isEqualTo(input(copy, coachEpoch, copyCounter));
+        assertThat(d.get("copy.signed")).isEqualTo(copy + "AU " + coachEpoch + " " + copyCounter + " "
+                + hex(hmac(coachKey, d.get("copy.input")), 12) + ";");
+    }
+
+    @Test
+    void theProjectsCodeGivesTheDocumentsValues() throws Exception {
+        Map<String, String> d = example();
+        TeamSecret secret = TeamSecret.of(d.get("secret"));
+        Session session = new Session(Long.parseLong(d.get("session.start")), d.get("session.nonce"));
+        SessionSigner sim = new SessionSigner(secret, session);
+        VisionFrame frame = (VisionFrame) codec.decode(d.get("frame.text"));
+        assertThat(codec.encode(frame)).as("the example frame is canonical").isEqualTo(d.get("frame.text"));
+        assertThat(new String(sim.sign(codec.encodeBytes(frame)), StandardCharsets.US_ASCII))
+                .isEqualTo(d.get("frame.signed"));
+        VisionFrame signed = (VisionFrame) codec.decode(d.get("frame.signed"));
+        assertThat(new SessionFollower(secret).verify(signed)).isEqualTo(SessionFollower.Verdict.NEW_SESSION);
+
+        VisionSubscription sub = (VisionSubscription) codec.decode(d.get("subscription.signed"));
+        assertThat(codec.encode(sub.withAuth(null))).isEqualTo(d.get("subscription.text"));
+        assertThat(sim.verifies(sub, 0)).isTrue();
+
+        String coachNonce = d.get("permit.coachNonce");
+        String rcsNonce = d.get("permit.rcsNonce");
+        int robot = Integer.parseInt(d.get("grant.robotId"));
+        long epoch = Long.parseLong(d.get("grant.epoch"));
+        assertThat(PermitAuth.answer(secret, coachNonce, rcsNonce, Integer.parseInt(d.get("permit.wantedId")),
+                d.get("permit.name"))).isEqualTo(d.get("permit.answer"));
+        assertThat(PermitAuth.grantProof(secret, coachNonce, rcsNonce, robot, epoch)).isEqualTo(d.get("grant.proof"));
+        assertThat(hex(PermitAuth.actionKey(secret, robot, epoch, session), 32)).isEqualTo(d.get("actionKey"));
+
+        RobotAction action = (RobotAction) codec.decode(d.get("action.signed"));
+        assertThat(codec.encode(action.withAuth(null))).isEqualTo(d.get("action.text"));
+        ActionAuth au = action.auth();
+        assertThat(au.counter()).isEqualTo(Long.parseLong(d.get("action.counter")));
+        assertThat(new ActionVerifier(secret, session).verify(action)).isEqualTo(ActionVerifier.Verdict.NEW_PERMIT);
+
+        InstructionCopy copy = (InstructionCopy) codec.decode(d.get("copy.signed"));
+        assertThat(codec.encode(copy.withAuth(null))).isEqualTo(d.get("copy.text"));
+        assertThat(new CopyVerifier(secret, session).verify(copy)).isEqualTo(ActionVerifier.Verdict.NEW_PERMIT);
+        assertThat(List.of(d.get("frame.text"), d.get("action.text"))).allMatch(t -> t.endsWith(";"));
+    }
+
+    /** Prints the block's values from its inputs (to write the document; not a test). */
+    public static void main(String[] args) throws Exception {
+        String secret = "team-7-secret";
+        String start = "1765540000000";
+        String nonce = "00112233445566778899aabbccddeeff";
+        String frame = "CH 1;TAG 1200;SCR 1 0;GM 1;TK 1200 1765540000123456 0;ID 5 3 0.3 -0.1 0.0;ID 6 1 -1.25 0.0 0.0;";
+        String sub = "CH 7;TAG 2;SUB 50123 8;";
+        String coachNonce = "0a1b2c3d4e5f60718293a4b5c6d7e8f9";
+        String rcsNonce = "9b1f0c2d3e4a5b6c7d8e9f0a1b2c3d4e";
+        String robot = "8";
+        String epoch = "1765540000123";
+        String action = "CH 7;TAG 1200;ID 8 0.12 1.0 10;DT 850;";
+        String coachEpoch = "1765539990000";
+        String copy = "CH 2;TAG 901;IC 1200;GS 5 7;ID 9 3 7;ID 7 5 9;";
+        byte[] s = ascii(secret);
+        byte[] fk = hmac(s, input("smas-frame-key-v1", start, nonce));
+        byte[] ak = hmac(s, input("smas-action-key-v2", robot, epoch, start, nonce));
+        byte[] ck = hmac(s, input("smas-coach-key-v2", coachEpoch, start, nonce));
+        String[][] rows = {
+            {"secret", secret}, {"session.start", start}, {"session.nonce", nonce},
+            {"frameKey.input", input("smas-frame-key-v1", start, nonce)}, {"frameKey", hex(fk, 32)},
+            {"frame.text", frame}, {"frame.input", input(frame)},
+            {"frame.signed", frame + "FA " + start + " " + nonce + " " + hex(hmac(fk, input(frame)), 12) + ";"},
+            {"subscription.text", sub}, {"subscription.counter", "1"}, {"subscription.input", input(sub, start, "1")},
+            {"subscription.signed", sub + "AU " + start + " 1 " + hex(hmac(fk, input(sub, start, "1")), 12) + ";"},
+            {"permit.coachNonce", coachNonce}, {"permit.rcsNonce", rcsNonce}, {"permit.wantedId", "0"},
+            {"permit.name", "lab-pc-3"},
+            {"permit.answer", hex(hmac(s, input("smas-permit-v1", coachNonce, rcsNonce, "0", "lab-pc-3")), 16)},
+            {"grant.robotId", robot}, {"grant.epoch", epoch},
+            {"grant.proof", hex(hmac(s, input("smas-grant-v1", coachNonce, rcsNonce, robot, epoch)), 16)},
+            {"actionKey.input", input("smas-action-key-v2", robot, epoch, start, nonce)}, {"actionKey", hex(ak, 32)},
+            {"action.text", action}, {"action.counter", "17"}, {"action.input", input(action, epoch, "17")},
+            {"action.signed", action + "AU " + epoch + " 17 " + hex(hmac(ak, input(action, epoch, "17")), 12) + ";"},
+            {"copy.coachEpoch", coachEpoch}, {"coachKey.input", input("smas-coach-key-v2", coachEpoch, start, nonce)},
+            {"copy.text", copy}, {"copy.counter", "3"}, {"copy.input", input(copy, coachEpoch, "3")},
+            {"copy.signed", copy + "AU " + coachEpoch + " 3 " + hex(hmac(ck, input(copy, coachEpoch, "3")), 12) + ";"},
+        };
+        for (String[] r : rows) {
+            System.out.printf("%-22s%s%n", r[0], r[1]);
+        }
+    }
+}
