@@ -73,8 +73,8 @@ public final class CoachMain implements Callable<Integer> {
     long graceMs = CoachConfig.DEFAULT_GRACE_MILLIS;
 
     @Option(names = "--secret", paramLabel = "TEXT", description = "team secret (at least 8 characters): robots "
-            + "win a permit by challenge-response, and the grant gives them a per-permit action key; the secret never "
-            + "travels")
+            + "win a permit by challenge-response, and the grant gives them a per-permit action key; only frames "
+            + "signed for the simulator's session are taken; the secret never travels")
     String secret;
 
     @Option(names = "--secret-file", paramLabel = "FILE",

@@ -246,15 +246,7 @@ final class MessageReader {
             int id = robotId("robot id");
             int code = in.readInt("action code", ActionOp.CODE_STOP, ActionOp.CODE_KEEP);
             in.endPiece();
-            ActionAuth auth = null;
-            while (in.nextPiece()) {
-                if (in.prefix() == Piece.AU) {
-                    auth = actionAuth(auth);
-                } else {
-                    skip();
-                }
-            }
-            return new CodedAction(tag, id, code, auth);
+            return new CodedAction(tag, id, code, authOnly());
         }
         if (fields != 4) {
             throw in.error("action piece ID needs 2 fields (id code) or 4 (id steer speed op), got " + fields);
@@ -284,6 +276,19 @@ final class MessageReader {
             }
         }
         return new RobotAction(tag, id, steer, speed, op, decision, passTo, auth);
+    }
+
+    /** The remaining pieces, of which only an {@code AU} is read (others are skipped); its value or {@code null}. */
+    private ActionAuth authOnly() throws ProtocolException {
+        ActionAuth auth = null;
+        while (in.nextPiece()) {
+            if (in.prefix() == Piece.AU) {
+                auth = actionAuth(auth);
+            } else {
+                skip();
+            }
+        }
+        return auth;
     }
 
     private ActionAuth actionAuth(ActionAuth before) throws ProtocolException {
@@ -421,15 +426,7 @@ final class MessageReader {
             }
         }
         in.endPiece();
-        ActionAuth auth = null;
-        while (in.nextPiece()) {
-            if (in.prefix() == Piece.AU) {
-                auth = actionAuth(auth);
-            } else {
-                skip();
-            }
-        }
-        return new VisionSubscription(channel, tag, port, robotId, subscribe, auth);
+        return new VisionSubscription(channel, tag, port, robotId, subscribe, authOnly());
     }
 
     private Heartbeat heartbeat(int channel, long tag) throws ProtocolException {

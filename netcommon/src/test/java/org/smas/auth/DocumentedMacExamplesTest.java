@@ -90,11 +90,7 @@ class DocumentedMacExamplesTest {
         assertThat(d.get("frame.signed")).isEqualTo(frame + "FA " + start + " " + nonce + " " + frameMac + ";");
 
         // subscriptions: AU start counter mac, mac over (text, start, counter) under the frame key
-        String sub = d.get("subscription.text");
-        String subCounter = d.get("subscription.counter");
-        assertThat(d.get("subscription.input")).isEqualTo(input(sub, start, subCounter));
-        assertThat(d.get("subscription.signed")).isEqualTo(sub + "AU " + start + " " + subCounter + " "
-                + hex(hmac(frameKey, d.get("subscription.input")), 12) + ";");
+        assertSignedWithAu(d, "subscription", frameKey, start);
 
         // the permit exchange
         String coachNonce = d.get("permit.coachNonce");
@@ -112,21 +108,23 @@ class DocumentedMacExamplesTest {
         assertThat(d.get("actionKey.input")).isEqualTo(input("smas-action-key-v2", robot, epoch, start, nonce));
         byte[] actionKey = hmac(secret, d.get("actionKey.input"));
         assertThat(d.get("actionKey")).isEqualTo(hex(actionKey, 32));
-        String action = d.get("action.text");
-        String counter = d.get("action.counter");
-        assertThat(d.get("action.input")).isEqualTo(input(action, epoch, counter));
-        assertThat(d.get("action.signed")).isEqualTo(action + "AU " + epoch + " " + counter + " "
-                + hex(hmac(actionKey, d.get("action.input")), 12) + ";");
+        assertSignedWithAu(d, "action", actionKey, epoch);
 
         // instruction copies: the coach's key for this session
         String coachEpoch = d.get("copy.coachEpoch");
         assertThat(d.get("coachKey.input")).isEqualTo(input("smas-coach-key-v2", coachEpoch, start, nonce));
         byte[] coachKey = hmac(secret, d.get("coachKey.input"));
-        String copy = d.get("copy.text");
-        String copyCounter = d.get("copy.counter");
-        assertThat(d.get("copy.input")).isEqualTo(input(copy, coachEpoch, copyCounter));
-        assertThat(d.get("copy.signed")).isEqualTo(copy + "AU " + coachEpoch + " " + copyCounter + " "
-                + hex(hmac(coachKey, d.get("copy.input")), 12) + ";");
+        assertSignedWithAu(d, "copy", coachKey, coachEpoch);
+    }
+
+    /** {@code what.signed} = {@code what.text} + {@code AU epoch counter mac;}, the MAC over (text, epoch, counter). */
+    private static void assertSignedWithAu(Map<String, String> d, String what, byte[] key, String epoch)
+            throws Exception {
+        String text = d.get(what + ".text");
+        String counter = d.get(what + ".counter");
+        assertThat(d.get(what + ".input")).isEqualTo(input(text, epoch, counter));
+        assertThat(d.get(what + ".signed")).isEqualTo(text + "AU " + epoch + " " + counter + " "
+                + hex(hmac(key, d.get(what + ".input")), 12) + ";");
     }
 
     @Test
@@ -165,6 +163,14 @@ class DocumentedMacExamplesTest {
         assertThat(codec.encode(copy.withAuth(null))).isEqualTo(d.get("copy.text"));
         assertThat(new CopyVerifier(secret, session).verify(copy)).isEqualTo(ActionVerifier.Verdict.NEW_PERMIT);
         assertThat(List.of(d.get("frame.text"), d.get("action.text"))).allMatch(t -> t.endsWith(";"));
+    }
+
+    @Test
+    void theProtocolsExamplesAreTheWorkedExamples() throws Exception {
+        Map<String, String> d = example();
+        String protocol = Files.readString(Path.of("..", "docs", "PROTOCOL.md"), StandardCharsets.UTF_8);
+        assertThat(protocol).contains(d.get("frame.signed")).contains(d.get("subscription.signed"))
+                .contains("`" + d.get("action.input") + "`").contains("`" + d.get("action.text") + "`");
     }
 
     /** Prints the block's values from its inputs (to write the document; not a test). */

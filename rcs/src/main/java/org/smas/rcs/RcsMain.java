@@ -47,8 +47,8 @@ public final class RcsMain implements Callable<Integer> {
     private String name;
 
     @Option(names = "--secret", paramLabel = "SECRET", description = "Team secret, when the coach asks for one "
-            + "(at least 8 characters; it never travels: the permit is won by challenge-response and every action is "
-            + "signed with the permit's key).")
+            + "(at least 8 characters; it never travels: the permit is won by challenge-response, only frames signed "
+            + "for the simulator's session are taken, and every action is signed with the permit's key for it).")
     private String secret;
 
     @Option(names = "--secret-file", paramLabel = "FILE", description = "Read the team secret from the first line of FILE.")

@@ -63,7 +63,8 @@ public final class RobotControl implements AutoCloseable {
     private volatile InetSocketAddress simAddress;
     /** Signs the actions under the current permit's key (team secret), or {@code null}. */
     private volatile ActionSigner signer;
-    private final Map<String, Long> authRefusedBefore = new java.util.concurrent.ConcurrentHashMap<>();
+    /** Frames refused under the secret by the vision clients closed so far, by cause, in the clients' order. */
+    private final Map<String, Long> authRefusedBefore = java.util.Collections.synchronizedMap(new LinkedHashMap<>());
     /** The simulator session the frames come from (team secret), or {@code null}. */
     private volatile Session session;
     private final TeamSecret secret;
@@ -146,7 +147,10 @@ public final class RobotControl implements AutoCloseable {
      * {@code old_session}, {@code replayed}); all zero without a secret.
      */
     public Map<String, Long> framesRefusedByCause() {
-        Map<String, Long> out = new LinkedHashMap<>(authRefusedBefore);
+        Map<String, Long> out;
+        synchronized (authRefusedBefore) {
+            out = new LinkedHashMap<>(authRefusedBefore);
+        }
         VisionClient v = vision;
         if (v != null) {
             v.framesRefused().forEach((cause, n) -> out.merge(cause, n, Long::sum));

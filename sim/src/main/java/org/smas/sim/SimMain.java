@@ -112,8 +112,9 @@ public final class SimMain implements Callable<Integer> {
     long controlHoldMs;
 
     @Option(names = "--secret", paramLabel = "TEXT",
-            description = "team secret (at least 8 characters): take only actions signed under a robot's current "
-                    + "permit (give the same secret to the coach and the robots; default: unauthenticated)")
+            description = "team secret (at least 8 characters): sign every frame for this run's session and take only "
+                    + "actions signed under a robot's current permit for it (give the same secret to the coach and the "
+                    + "robots; default: unauthenticated)")
     String secret;
 
     @Option(names = "--secret-file", paramLabel = "FILE", description = "read the team secret from the first line of FILE")

@@ -469,14 +469,14 @@ class LanSystemTest {
 
     /** The RCS's exit line's frames refused under the secret, by cause. */
     private static Map<String, Long> framesRefusedUnderSecret(ChildProcess rcs) {
-        Matcher f = Pattern.compile("under the secret \\{unsigned=(\\d+), bad_mac=(\\d+), old_session=(\\d+), "
-                + "replayed=(\\d+)}").matcher(log(rcs));
+        Matcher f = Pattern.compile("under the secret \\{([^}]*)}").matcher(log(rcs));
         assertThat(f.find()).as(rcs.name() + ": " + log(rcs)).isTrue();
         Map<String, Long> m = new LinkedHashMap<>();
-        String[] causes = {"unsigned", "bad_mac", "old_session", "replayed"};
-        for (int i = 0; i < causes.length; i++) {
-            m.put(causes[i], Long.parseLong(f.group(i + 1)));
+        Matcher kv = Pattern.compile("(\\w+)=(\\d+)").matcher(f.group(1));
+        while (kv.find()) {
+            m.put(kv.group(1), Long.parseLong(kv.group(2)));
         }
+        assertThat(m).containsOnlyKeys("unsigned", "bad_mac", "old_session", "replayed");
         return m;
     }
 
