@@ -172,46 +172,4 @@ class DocumentedMacExamplesTest {
         assertThat(protocol).contains(d.get("frame.signed")).contains(d.get("subscription.signed"))
                 .contains("`" + d.get("action.input") + "`").contains("`" + d.get("action.text") + "`");
     }
-
-    /** Prints the block's values from its inputs (to write the document; not a test). */
-    public static void main(String[] args) throws Exception {
-        String secret = "team-7-secret";
-        String start = "1765540000000";
-        String nonce = "00112233445566778899aabbccddeeff";
-        String frame = "CH 1;TAG 1200;SCR 1 0;GM 1;TK 1200 1765540000123456 0;ID 5 3 0.3 -0.1 0.0;ID 6 1 -1.25 0.0 0.0;";
-        String sub = "CH 7;TAG 2;SUB 50123 8;";
-        String coachNonce = "0a1b2c3d4e5f60718293a4b5c6d7e8f9";
-        String rcsNonce = "9b1f0c2d3e4a5b6c7d8e9f0a1b2c3d4e";
-        String robot = "8";
-        String epoch = "1765540000123";
-        String action = "CH 7;TAG 1200;ID 8 0.12 1.0 10;DT 850;";
-        String coachEpoch = "1765539990000";
-        String copy = "CH 2;TAG 901;IC 1200;GS 5 7;ID 9 3 7;ID 7 5 9;";
-        byte[] s = ascii(secret);
-        byte[] fk = hmac(s, input("smas-frame-key-v1", start, nonce));
-        byte[] ak = hmac(s, input("smas-action-key-v2", robot, epoch, start, nonce));
-        byte[] ck = hmac(s, input("smas-coach-key-v2", coachEpoch, start, nonce));
-        String[][] rows = {
-            {"secret", secret}, {"session.start", start}, {"session.nonce", nonce},
-            {"frameKey.input", input("smas-frame-key-v1", start, nonce)}, {"frameKey", hex(fk, 32)},
-            {"frame.text", frame}, {"frame.input", input(frame)},
-            {"frame.signed", frame + "FA " + start + " " + nonce + " " + hex(hmac(fk, input(frame)), 12) + ";"},
-            {"subscription.text", sub}, {"subscription.counter", "1"}, {"subscription.input", input(sub, start, "1")},
-            {"subscription.signed", sub + "AU " + start + " 1 " + hex(hmac(fk, input(sub, start, "1")), 12) + ";"},
-            {"permit.coachNonce", coachNonce}, {"permit.rcsNonce", rcsNonce}, {"permit.wantedId", "0"},
-            {"permit.name", "lab-pc-3"},
-            {"permit.answer", hex(hmac(s, input("smas-permit-v1", coachNonce, rcsNonce, "0", "lab-pc-3")), 16)},
-            {"grant.robotId", robot}, {"grant.epoch", epoch},
-            {"grant.proof", hex(hmac(s, input("smas-grant-v1", coachNonce, rcsNonce, robot, epoch)), 16)},
-            {"actionKey.input", input("smas-action-key-v2", robot, epoch, start, nonce)}, {"actionKey", hex(ak, 32)},
-            {"action.text", action}, {"action.counter", "17"}, {"action.input", input(action, epoch, "17")},
-            {"action.signed", action + "AU " + epoch + " 17 " + hex(hmac(ak, input(action, epoch, "17")), 12) + ";"},
-            {"copy.coachEpoch", coachEpoch}, {"coachKey.input", input("smas-coach-key-v2", coachEpoch, start, nonce)},
-            {"copy.text", copy}, {"copy.counter", "3"}, {"copy.input", input(copy, coachEpoch, "3")},
-            {"copy.signed", copy + "AU " + coachEpoch + " 3 " + hex(hmac(ck, input(copy, coachEpoch, "3")), 12) + ";"},
-        };
-        for (String[] r : rows) {
-            System.out.printf("%-22s%s%n", r[0], r[1]);
-        }
-    }
 }
