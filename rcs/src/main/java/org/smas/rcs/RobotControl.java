@@ -171,6 +171,10 @@ public final class RobotControl implements AutoCloseable {
         InetSocketAddress to = simAddress;
         if (to != null) {
             ActionSigner s = signer;
+            if (s != null) {
+                VisionClient v = vision;
+                s.useSession(v == null ? null : v.session()); // the session of the frames, whoever saw it first
+            }
             udp.send(s != null && s.robotId() == action.robotId() ? s.sign(action) : action, to);
         }
     }

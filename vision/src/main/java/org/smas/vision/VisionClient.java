@@ -159,9 +159,17 @@ public final class VisionClient implements AutoCloseable {
         SessionFollower.Verdict v = follower.verify(f);
         if (v == SessionFollower.Verdict.NEW_SESSION) {
             Session s = follower.session();
-            LOG.info("simulator session {} from {}: subscribing for it", s, sender);
-            subscribe(true, true);
             onSession.accept(s);
+            // a frame may come while the socket is being bound; with multicast there is no subscription
+            if (options.multicastGroup() == null && udp != null) {
+                LOG.info("simulator session {} from {}: subscribing for it", s, sender);
+                subscribe(true, true);
+            } else {
+                LOG.info("simulator session {} from {}", s, sender);
+            }
+        } else if (v == SessionFollower.Verdict.REPLAYED) {
+            // counted, not logged: the network duplicates and reorders datagrams too
+            refused.get(v).increment();
         } else if (!v.accepted()) {
             refused.get(v).increment();
             authLog.warn(sender, "dropped frame " + f.tag(), () -> switch (v) {
