@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.concurrent.atomic.LongAdder;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
+import org.smas.auth.SessionSigner;
 import org.smas.protocol.Message;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.VisionFrame;
@@ -42,7 +43,7 @@ public final class VisionSystem implements AutoCloseable {
         this.options = options;
         long timeout = options.subscriberTimeout().toNanos();
         this.expiryCheckNanos = timeout == 0 ? Long.MAX_VALUE : Math.min(EXPIRY_CHECK_NANOS, Math.max(1, timeout / 4));
-        this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers());
+        this.table = new SubscriberTable(options.subscriberTimeout(), options.maxSubscribers(), options.sessions());
         UdpOptions udpOptions = UdpOptions.defaults();
         if (options.extraTarget() != null) {
             udpOptions = options.extraTarget().getAddress().isMulticastAddress()
@@ -55,8 +56,9 @@ public final class VisionSystem implements AutoCloseable {
     /** Starts listening for subscriptions. */
     public static VisionSystem start(VisionOptions options) throws IOException {
         VisionSystem v = new VisionSystem(options);
-        LOG.info("vision system listening on UDP {}{}", v.localAddress(),
-                options.extraTarget() != null ? ", also sending to " + options.extraTarget() : "");
+        LOG.info("vision system listening on UDP {}{}{}", v.localAddress(),
+                options.extraTarget() != null ? ", also sending to " + options.extraTarget() : "",
+                options.sessions() != null ? ", frames signed for session " + options.sessions().session() : "");
         return v;
     }
 
@@ -97,6 +99,10 @@ public final class VisionSystem implements AutoCloseable {
             return;
         }
         byte[] bytes = codec.encodeBytes(m);
+        SessionSigner sessions = options.sessions();
+        if (sessions != null && m instanceof VisionFrame) {
+            bytes = sessions.sign(bytes); // one MAC per frame, the same bytes for every subscriber
+        }
         for (InetSocketAddress t : targets) {
             send(bytes, t);
         }
@@ -126,6 +132,11 @@ public final class VisionSystem implements AutoCloseable {
                         s.port());
                 case REFUSED -> LOG.warn("refused vision subscriber {}:{}: already {} subscribers",
                         sender.getAddress().getHostAddress(), s.port(), options.maxSubscribers());
+                case UNAUTHENTICATED -> LOG.info("vision subscriber {}:{} naming robot {} is not signed for this "
+                        + "session: frames only, until it subscribes signed", sender.getAddress().getHostAddress(),
+                        s.port(), s.robotId());
+                case BAD_AUTH -> LOG.warn("vision subscriber {}:{}: its AU does not verify for this session or "
+                        + "repeats a counter: frames only", sender.getAddress().getHostAddress(), s.port());
                 default -> { }
             }
             return;
@@ -136,6 +147,16 @@ public final class VisionSystem implements AutoCloseable {
         } else {
             ignored.increment();
         }
+    }
+
+    /** Subscriptions not signed for the session (team secret only): they got frames, nothing else. */
+    public long unauthenticatedSubscriptions() {
+        return table.unauthenticated.sum();
+    }
+
+    /** Subscriptions whose {@code AU} did not verify or repeated a counter (team secret only): ignored. */
+    public long badSubscriptions() {
+        return table.badAuth.sum();
     }
 
     /** Who gets frames now, oldest first. */

@@ -5,6 +5,7 @@ import java.net.InetSocketAddress;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.CopySigner;
+import org.smas.auth.Session;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.Endpoint;
@@ -53,6 +54,13 @@ public final class InstructionCopies implements AutoCloseable {
         }
         InstructionCopy copy = new InstructionCopy(instruction);
         socket.send(signer == null ? copy : signer.sign(copy), simulator);
+    }
+
+    /** Signs for a new simulator session from now on (team secret; nothing without one). */
+    public void useSession(Session s) {
+        if (signer != null) {
+            signer.useSession(s);
+        }
     }
 
     @Override
