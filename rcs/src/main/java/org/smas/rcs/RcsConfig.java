@@ -23,7 +23,7 @@ import org.smas.transport.fault.FaultSpec;
  * @param faults            faults injected into the actions sent to the simulator ({@code --faults})
  * @param faultsSeed        seed of the injected faults (mixed with the name, so robots differ)
  */
-public record RcsConfig(Endpoint coach, Path fclDir, String bindHost, String name, String secret,
+record RcsConfig(Endpoint coach, Path fclDir, String bindHost, String name, String secret,
                         Duration answerTimeout, Duration minBackoff, Duration maxBackoff, Duration heartbeatInterval,
                         Duration resubscribeAfter, FaultSpec faults, long faultsSeed) {
 

@@ -34,7 +34,7 @@ import org.smas.vision.VisionClientOptions;
  * vision on a local UDP port, decides on every frame and sends the action to the simulator, until the match
  * ends. Startable in-process (tests run several in one JVM).
  */
-public final class RobotControl implements AutoCloseable {
+final class RobotControl implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(RobotControl.class);
     /** Exit code when the coach refuses for good (bad secret, malformed request). */
     public static final int EXIT_REFUSED = 2;

@@ -9,7 +9,7 @@ import org.smas.fcl.FclException;
  * Splits FCL text into tokens. Skips {@code //} line comments and {@code (* *)} and
  * {@code /* * /} block comments.
  */
-public final class Lexer {
+final class Lexer {
     private final String text;
     private final String file;
     private int at;

@@ -1,7 +1,7 @@
 package org.smas.fcl.parse;
 
 /** One lexical token; {@code text} keeps the spelling of the file. */
-public record Token(Kind kind, String text, double number, SourcePos pos) {
+record Token(Kind kind, String text, double number, SourcePos pos) {
 
     public enum Kind { WORD, NUMBER, ASSIGN, COLON, SEMICOLON, LPAREN, RPAREN, COMMA, DOTS, OP, END }
 

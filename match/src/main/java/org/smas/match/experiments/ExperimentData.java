@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Map;
 
 /** Every summary the experiments produced, and the matches that failed. */
-public final class ExperimentData {
+final class ExperimentData {
     /** Experiment 1: real-time match summary per coordination mode. */
     public final Map<String, ObjectNode> realtimeByMode = new LinkedHashMap<>();
     /** Experiments 2 and 3: the coached team (coach + five RCS processes) against DMod, one per seed. */

@@ -8,7 +8,7 @@ import java.util.Optional;
 import java.util.concurrent.TimeUnit;
 
 /** The machine, JDK and commit an experiment ran on, for the top of RESULTS.md. */
-public record MachineInfo(int cores, String cpu, String memory, String os, String jdk, String commit, String load) {
+record MachineInfo(int cores, String cpu, String memory, String os, String jdk, String commit, String load) {
 
     /** The same machine and commit, with the load average of now (the end of a run). */
     public MachineInfo withLoadNow() {

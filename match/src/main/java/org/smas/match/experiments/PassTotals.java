@@ -5,7 +5,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import java.util.List;
 
 /** Pass outcomes summed over matches; success = 100 × completed ÷ kicked (docs/PASSES.md). */
-public record PassTotals(long planned, long kicked, long completed, long completedTeammate, long intercepted,
+record PassTotals(long planned, long kicked, long completed, long completedTeammate, long intercepted,
                          long lost) {
 
     public static PassTotals of(List<? extends JsonNode> summaries) {

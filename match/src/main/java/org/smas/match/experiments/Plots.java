@@ -21,7 +21,7 @@ import java.util.List;
 import java.util.Map;
 
 /** The PNG plots of RESULTS.md, drawn headless with JFreeChart. */
-public final class Plots {
+final class Plots {
     private static final int WIDTH = 800;
     private static final int HEIGHT = 450;
 

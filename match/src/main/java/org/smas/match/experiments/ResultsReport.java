@@ -15,7 +15,7 @@ import org.smas.match.targets.Targets;
  * docs/RESULTS.md: the machine, then one section per experiment with its table, the design's figures and the
  * targets, each judged met or missed from the figures ({@link Targets}).
  */
-public final class ResultsReport {
+final class ResultsReport {
     private ResultsReport() {
     }
 

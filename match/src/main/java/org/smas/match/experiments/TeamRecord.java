@@ -5,7 +5,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import java.util.List;
 
 /** Wins, draws, losses and goals of the west team over a series of matches. */
-public record TeamRecord(String label, int matches, int wins, int draws, int losses, long goalsFor,
+record TeamRecord(String label, int matches, int wins, int draws, int losses, long goalsFor,
                          long goalsAgainst) {
 
     public static TeamRecord of(String label, List<? extends JsonNode> summaries) {

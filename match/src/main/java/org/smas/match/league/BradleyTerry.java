@@ -22,7 +22,7 @@ import java.util.TreeMap;
  * drawn seed bringing all its matches (the same seed's matches belong together), and the model is fitted again,
  * {@value #RESAMPLES} times from a random stream of fixed seed, so a report is reproduced byte for byte.
  */
-public final class BradleyTerry {
+final class BradleyTerry {
     public static final double ANCHOR = 1500;
     public static final double SCALE = 400;
     /** Virtual drawn matches credited to each pair that met. */

@@ -1,5 +1,5 @@
 package org.smas.match.league;
 
 /** A fixture that was not played to its end, and why. */
-public record Failure(Fixture fixture, String reason) {
+record Failure(Fixture fixture, String reason) {
 }

@@ -3,7 +3,7 @@ package org.smas.match.league;
 /**
  * One match of a league: a seed, who plays west, who plays east, and how long.
  */
-public record Fixture(long seed, LeagueTeam west, LeagueTeam east, double minutes) {
+record Fixture(long seed, LeagueTeam west, LeagueTeam east, double minutes) {
 
     /** The match's name in folders and files: {@code <west>_v_<east>-<seed>}. */
     public String name() {

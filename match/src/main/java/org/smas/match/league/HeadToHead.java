@@ -7,7 +7,7 @@ import java.util.List;
  * Every ordered pair's record: the team's results against the opponent, over all its matches with it and on
  * each side apart.
  */
-public final class HeadToHead {
+final class HeadToHead {
     private HeadToHead() {
     }
 

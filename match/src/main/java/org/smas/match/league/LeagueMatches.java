@@ -6,7 +6,7 @@ import java.nio.file.Path;
  * Who plays a league's matches: the one seam between the league (schedule, table, ratings, files) and the
  * match engines. Thread-safe: a league plays several fixtures at a time.
  */
-public interface LeagueMatches {
+interface LeagueMatches {
 
     /** Refuses, with one line naming the pair, a fixture this cannot play; called before any match starts. */
     void check(Fixture fixture);

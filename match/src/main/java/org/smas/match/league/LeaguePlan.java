@@ -17,7 +17,7 @@ import org.smas.match.tournament.Shard;
  * shard's share of the seeds. The first-named team of a pair plays west; with {@code bothSides} every pair plays
  * each seed twice, the sides swapped.
  */
-public record LeaguePlan(List<LeagueTeam> teams, SeedRange seeds, double minutes, boolean bothSides, Shard shard,
+record LeaguePlan(List<LeagueTeam> teams, SeedRange seeds, double minutes, boolean bothSides, Shard shard,
                          MatchEngineKind engine) {
     public static final String FILE = "plan.json";
 

@@ -17,7 +17,7 @@ import org.smas.match.tournament.Csv;
  * {@code head-to-head.png}. All of it follows from the plan and the results alone, so a merged set of shards
  * writes the same files, byte for byte, as one run.
  */
-public final class LeagueReport {
+final class LeagueReport {
     public static final String JSON = "league.json";
     public static final String CSV = "league.csv";
     public static final String MARKDOWN = "league.md";

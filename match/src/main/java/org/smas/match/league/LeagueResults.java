@@ -18,7 +18,7 @@ import org.smas.match.summary.JsonFiles;
  * the failed ones in {@code failures.json}. Read back in the plan's fixture order, so however the matches were
  * played (any {@code --jobs}, any shards) the same results come out in the same order.
  */
-public record LeagueResults(LeaguePlan plan, List<Played> played, List<Failure> failures) {
+record LeagueResults(LeaguePlan plan, List<Played> played, List<Failure> failures) {
     public static final String MATCHES = "matches";
     public static final String FAILURES = "failures.json";
 

@@ -17,7 +17,7 @@ import org.smas.sim.play.TeamKind;
  * @param spec          the built-in team and its options; null for a TeamBots team
  * @param teamBotsClass the TeamBots control-system class; null for a built-in team
  */
-public record LeagueTeam(String label, TeamSpec spec, String teamBotsClass) {
+record LeagueTeam(String label, TeamSpec spec, String teamBotsClass) {
     private static final String TEAMBOTS = "teambots:";
 
     public LeagueTeam {

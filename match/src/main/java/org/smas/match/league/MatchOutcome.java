@@ -8,7 +8,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
  * The few figures of a played match a league needs: the score, the match length in ticks, and each side's
  * passes (kicked and completed; zero for a side without a coach).
  */
-public record MatchOutcome(int goalsWest, int goalsEast, long ticks, Passes west, Passes east) {
+record MatchOutcome(int goalsWest, int goalsEast, long ticks, Passes west, Passes east) {
 
     /** A side's passes. */
     public record Passes(long kicked, long completed) {

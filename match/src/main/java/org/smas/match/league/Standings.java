@@ -8,7 +8,7 @@ import java.util.List;
  * The league table: each team's record over the matches it played, in table order — points (3 a win, 1 a
  * draw), then goal difference, then goals for, then the team's name.
  */
-public final class Standings {
+final class Standings {
     private Standings() {
     }
 

@@ -16,7 +16,7 @@ import java.util.function.ToDoubleFunction;
  * team and seed, with no wall times: the same seeds give the same aggregate, byte for byte, however many
  * jobs played them and however they were sharded.
  */
-public final class Aggregate {
+final class Aggregate {
     /** Resamples and seed of the comparison's bootstrap intervals. */
     public static final int BOOTSTRAP_RESAMPLES = 10_000;
     public static final long BOOTSTRAP_SEED = 1;

@@ -9,7 +9,7 @@ import java.util.List;
  *
  * @param team the west team's label in the tournament (e.g. {@code coached --pass-policy smart})
  */
-public record MatchRow(String team, long seed, String west, String east, int goalsFor, int goalsAgainst, long ticks,
+record MatchRow(String team, long seed, String west, String east, int goalsFor, int goalsAgainst, long ticks,
                        long passesPlanned, long passesKicked, long passesCompleted, long passesCompletedTeammate,
                        long passesIntercepted, long passesLost, long goalieSwaps) {
 

@@ -18,7 +18,7 @@ import org.smas.match.summary.JsonFiles;
  * What one tournament folder holds, read back for {@code smas tournament merge}: its plan, its match
  * summaries and its failures. Refuses a folder that is not a finished run of its plan.
  */
-public record ShardResults(Path dir, TournamentPlan plan, Map<String, ObjectNode> summaries, List<MatchRow> rows,
+record ShardResults(Path dir, TournamentPlan plan, Map<String, ObjectNode> summaries, List<MatchRow> rows,
                            List<FailedMatch> failures) {
     public static final String PLAN = "plan.json";
 

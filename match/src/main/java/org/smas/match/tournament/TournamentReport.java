@@ -19,7 +19,7 @@ import org.smas.match.targets.Targets;
  * {@code goals.png}, {@code passes.png}, {@code results.png}. All of it follows from the plan, the rows
  * and the failures alone, so a merged set of shards writes the same files as one run.
  */
-public final class TournamentReport {
+final class TournamentReport {
     public static final String CSV = "matches.csv";
     public static final String AGGREGATE = "aggregate.json";
     public static final String FAILURES = "failures.json";

@@ -9,7 +9,7 @@ import org.smas.transport.TcpConnection;
  * written, and a delayed one is written later, in order unless the spec reorders it. A send the fault layer
  * takes counts as sent, as on a real network; a closed connection still refuses at once.
  */
-public final class FaultyConnection implements TcpConnection {
+final class FaultyConnection implements TcpConnection {
     private final TcpConnection target;
     private final FaultInjector faults;
 

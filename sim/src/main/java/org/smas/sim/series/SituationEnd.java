@@ -3,7 +3,7 @@ package org.smas.sim.series;
 import java.util.Locale;
 
 /** Why a situation of a series stopped. */
-public enum SituationEnd {
+enum SituationEnd {
     /** The simulator's pass tracker closed a pass (completed, intercepted, out of play, expired). */
     PASS_ENDED,
     /** No pass was under way once the kick window had passed. */

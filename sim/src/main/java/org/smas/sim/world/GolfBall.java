@@ -3,7 +3,7 @@ package org.smas.sim.world;
 import org.smas.geom.Field;
 
 /** The TeamBots GolfBall: rolls with constant deceleration and bounces (DESIGN.md §3.4). */
-public final class GolfBall {
+final class GolfBall {
     /** Ball radius (DESIGN.md §3: ball radius 0.02). */
     public static final double RADIUS = Field.BALL_RADIUS;
     /** Rolling deceleration, m/s² (DESIGN.md §3.4: constant deceleration 0.10 m/s²). */

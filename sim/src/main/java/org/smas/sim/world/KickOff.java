@@ -8,7 +8,7 @@ import org.smas.protocol.Side;
  * number, the west team negates x; the receiving team pulls players 1 and 3 back. Robots face the other goal,
  * the ball lies still at the centre.
  */
-public final class KickOff {
+final class KickOff {
     /** East kick-off positions by player number 0..4 (x, y). */
     private static final double[][] KICKING = {{1.2, 0}, {0.5, 0}, {0.15, 0.5}, {0.15, 0}, {0.15, -0.5}};
     /** East positions of the receiving team: players 1 and 3 stand back at (0.5, ±0.25). */

@@ -199,7 +199,11 @@ class BadInputSystemTest {
                     .isGreaterThanOrEqualTo(40);
             assertThat(Long.parseLong(c.group(5))).as("idle closed").isGreaterThanOrEqualTo(20);
             assertThat(Long.parseLong(c.group(6))).as("wrong secrets declined").isGreaterThanOrEqualTo(10);
-            assertThat(coachLog).contains("permits 5 granted");
+            // every permit went to one of our five robots (a robot idle-closed on a loaded machine gets its id back)
+            assertThat(coachLog.lines().filter(l -> l.contains("permit granted: ") || l.contains("permit given back: ")))
+                    .as("permits").isNotEmpty().allMatch(l -> l.matches(".*\\(rcs-[1-5]\\).*"));
+            assertThat(coachLog.lines().filter(l -> l.contains("permit granted: "))).as("first grants")
+                    .hasSizeGreaterThanOrEqualTo(5);
 
             Path out = dir.resolve("replay.txt");
             assertThat(FaultTestSupport.replay(m.config.outputs().record(), out)).as(Files.readString(out)).isZero();

@@ -7,7 +7,7 @@ import org.smas.geom.Field;
  * aspect ratio and sits in the middle; y points up on the field and down on the screen. At 100 % one unit is
  * {@link Field#PIXELS_PER_UNIT} pixels.
  */
-public record FieldScale(double pixelsPerUnit, double centreX, double centreY) {
+record FieldScale(double pixelsPerUnit, double centreX, double centreY) {
 
     /** Blank pixels kept around the field (and its goals). */
     static final int PADDING = 12;

@@ -27,7 +27,7 @@ import org.smas.transport.TransportStats;
  * @param log           the match log ({@code --record}), or {@code null}
  * @param actionTraffic counters of the action port, or {@code null} when unknown
  */
-public record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint actions, int coachPort,
+record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint actions, int coachPort,
                          Side coachedSide, Path log, Supplier<TransportStats> actionTraffic) {
 
     public PanelSetup {
