@@ -60,7 +60,7 @@ class BallInterceptionTest {
             if (closest < CatchPass.CAUGHT) {
                 break;
             }
-            robot.step(receiver.decide(Situation.of().ball(bx, 0.2).tick(tick).robot(9, -0.4, 0.2, 0)
+            robot.step(receiver.decide(Scene.of().ball(bx, 0.2).tick(tick).robot(9, -0.4, 0.2, 0)
                     .robot(7, robot.x, robot.y, robot.heading).frame()));
         }
         assertThat(closest).isLessThan(CatchPass.CAUGHT);

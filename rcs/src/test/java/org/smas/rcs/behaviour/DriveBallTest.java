@@ -8,14 +8,14 @@ import org.smas.geom.Vec2;
 /** Robot 8 (player 3, the designated ball driver). */
 class DriveBallTest {
 
-    private static Command decide(int id, TeamStyle style, Situation s) {
+    private static Command decide(int id, TeamStyle style, Scene s) {
         return new PlayerBrain(id, style, FuzzyRules.bundled()).decide(s.frame());
     }
 
     /** Ball at the kick spot of a robot at (x, y) with heading h. */
-    private static Situation ballAtKicker(double x, double y, double h) {
+    private static Scene ballAtKicker(double x, double y, double h) {
         Vec2 spot = new Vec2(x, y).plus(Vec2.polar(0.06, h));
-        return Situation.of().ball(spot.x(), spot.y()).robot(8, x, y, h);
+        return Scene.of().ball(spot.x(), spot.y()).robot(8, x, y, h);
     }
 
     @Test
@@ -48,7 +48,7 @@ class DriveBallTest {
 
     @Test
     void pushesTowardsTheirGoalWhenLinedUp() {
-        Command c = decide(8, TeamStyle.SMAS, Situation.of().ball(0.0, 0.0).robot(8, -0.12, 0.0, 0));
+        Command c = decide(8, TeamStyle.SMAS, Scene.of().ball(0.0, 0.0).robot(8, -0.12, 0.0, 0));
         assertThat(Math.cos(c.heading())).isGreaterThan(0.95);
         assertThat(c.speed()).isEqualTo(1.0);
         assertThat(c.kick()).isFalse();
@@ -62,7 +62,7 @@ class DriveBallTest {
         double closest = Double.POSITIVE_INFINITY;
         PlayerBrain brain = new PlayerBrain(8, TeamStyle.SMAS, FuzzyRules.bundled());
         for (int tick = 0; tick < 60 && robot.x > ballX - 0.1; tick++) {
-            Command c = brain.decide(Situation.of().ball(ballX, 0).tick(tick).robot(8, robot.x, robot.y, robot.heading).frame());
+            Command c = brain.decide(Scene.of().ball(ballX, 0).tick(tick).robot(8, robot.x, robot.y, robot.heading).frame());
             robot.step(c);
             closest = Math.min(closest, Math.hypot(robot.x - ballX, robot.y));
         }
@@ -74,7 +74,7 @@ class DriveBallTest {
     void eastDriverAttacksTheWestGoal() {
         // east robot 13 (player 3) right behind the ball from the east, facing west, ball at its kicker
         Vec2 spot = new Vec2(-0.6, 0).plus(Vec2.polar(0.06, Math.PI));
-        Command c = decide(13, TeamStyle.DMOD, Situation.of().ball(spot.x(), spot.y()).robot(13, -0.6, 0, Math.PI));
+        Command c = decide(13, TeamStyle.DMOD, Scene.of().ball(spot.x(), spot.y()).robot(13, -0.6, 0, Math.PI));
         assertThat(c.kick()).isTrue();
         assertThat(Math.cos(c.heading())).isLessThan(-0.95);
     }

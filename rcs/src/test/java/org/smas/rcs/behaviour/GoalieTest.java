@@ -20,7 +20,7 @@ class GoalieTest {
         assertThat(goalie.currentRole()).isEqualTo(Strategy.GOALIE);
         Kinematics robot = new Kinematics(-1.30, startY, startHeading);
         for (int tick = 0; tick < 120; tick++) {
-            Command c = goalie.decide(Situation.of().ball(ballX, ballY).tick(tick)
+            Command c = goalie.decide(Scene.of().ball(ballX, ballY).tick(tick)
                     .robot(10, robot.x, robot.y, robot.heading).frame());
             robot.step(c);
             assertThat(Math.abs(robot.y)).as("goalie y at tick %d", tick)
@@ -33,7 +33,7 @@ class GoalieTest {
         PlayerBrain goalie = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
         Kinematics robot = new Kinematics(-1.30, 0, 0);
         for (int tick = 0; tick < 80; tick++) {
-            robot.step(goalie.decide(Situation.of().ball(-0.5, 0.5).tick(tick)
+            robot.step(goalie.decide(Scene.of().ball(-0.5, 0.5).tick(tick)
                     .robot(10, robot.x, robot.y, robot.heading).frame()));
         }
         assertThat(robot.y).isBetween(Goalie.GUARD_Y - Goalie.STOP, Goalie.GUARD_Y + Goalie.STOP);
@@ -42,7 +42,7 @@ class GoalieTest {
     @Test
     void standsStillWhenLevelWithTheBall() {
         PlayerBrain goalie = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
-        Command c = goalie.decide(Situation.of().ball(-0.4, 0.1 + 0.1 * Goalie.STOP)
+        Command c = goalie.decide(Scene.of().ball(-0.4, 0.1 + 0.1 * Goalie.STOP)
                 .robot(10, -1.30, 0.1, Math.PI / 2).frame());
         assertThat(c.speed()).isZero();
     }
@@ -50,7 +50,7 @@ class GoalieTest {
     @Test
     void returnsToGoalWhenOutOfTheGoalArea() {
         PlayerBrain goalie = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
-        Command c = goalie.decide(Situation.of().ball(0.3, 0).robot(10, -0.9, 0.3, 0).frame());
+        Command c = goalie.decide(Scene.of().ball(0.3, 0).robot(10, -0.9, 0.3, 0).frame());
         // heading back west-ish
         assertThat(Math.cos(c.heading())).isNegative();
         assertThat(c.speed()).isPositive();
@@ -61,7 +61,7 @@ class GoalieTest {
         PlayerBrain goalie = new PlayerBrain(15, TeamStyle.DMOD, FuzzyRules.bundled());
         Kinematics robot = new Kinematics(1.30, 0, Math.PI);
         for (int tick = 0; tick < 80; tick++) {
-            robot.step(goalie.decide(Situation.of().ball(0.5, -0.5).tick(tick)
+            robot.step(goalie.decide(Scene.of().ball(0.5, -0.5).tick(tick)
                     .robot(15, robot.x, robot.y, robot.heading).frame()));
         }
         assertThat(robot.x).isGreaterThan(1.28);

@@ -14,7 +14,7 @@ class ObstacleAvoidanceTest {
     /** Robot 8 at the centre facing east; one opponent (11) placed; target 0.8 ahead. */
     private WorldView view(double obstacleX, double obstacleY) {
         WorldView w = new WorldView(8);
-        w.update(Situation.of().ball(0, -0.5).robot(8, 0, 0, 0).robot(11, obstacleX, obstacleY, Math.PI).frame());
+        w.update(Scene.of().ball(0, -0.5).robot(8, 0, 0, 0).robot(11, obstacleX, obstacleY, Math.PI).frame());
         return w;
     }
 

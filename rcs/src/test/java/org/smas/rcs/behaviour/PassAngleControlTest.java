@@ -13,14 +13,14 @@ class PassAngleControlTest {
 
     private final PassAngleControl control = new PassAngleControl(FuzzyRules.bundled().passAngle());
 
-    private static WorldView view(Situation s) {
+    private static WorldView view(Scene s) {
         WorldView w = new WorldView(9);
         assertThat(w.update(s.frame())).isTrue();
         return w;
     }
 
-    private static Situation worked() {
-        return Situation.of().ball(0, 0)
+    private static Scene worked() {
+        return Scene.of().ball(0, 0)
                 .robot(9, -0.1, 0, 0).robot(7, 1.0, 0, Math.PI)
                 .robot(11, 0.2078, 0.1199, Math.PI).robot(12, 0.2699, -0.3217, Math.PI)
                 // the other opponents are farther from the ball than the receiver: they must not count
@@ -29,7 +29,7 @@ class PassAngleControlTest {
 
     @Test
     void opponentAboveTheLineAloneTurnsThePassDown() {
-        WorldView w = view(Situation.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
+        WorldView w = view(Scene.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
                 .robot(11, 0.2078, 0.1199, 0).robot(12, 1.2, -0.6, 0).robot(13, 1.2, 0.6, 0)
                 .robot(14, -1.2, 0.6, 0).robot(15, -1.2, -0.6, 0));
         assertThat(control.correction(w, BALL, RECEIVER)).isCloseTo(-0.3739, within(0.0005));
@@ -37,7 +37,7 @@ class PassAngleControlTest {
 
     @Test
     void opponentBelowTheLineAloneTurnsThePassUp() {
-        WorldView w = view(Situation.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
+        WorldView w = view(Scene.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
                 .robot(12, 0.2699, -0.3217, 0).robot(11, 1.2, -0.6, 0).robot(13, 1.2, 0.6, 0)
                 .robot(14, -1.2, 0.6, 0).robot(15, -1.2, -0.6, 0));
         assertThat(control.correction(w, BALL, RECEIVER)).isCloseTo(0.2155, within(0.0005));
@@ -57,7 +57,7 @@ class PassAngleControlTest {
 
     @Test
     void opponentsFartherThanTheReceiverAreIgnored() {
-        WorldView w = view(Situation.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
+        WorldView w = view(Scene.of().ball(0, 0).robot(9, -0.1, 0, 0).robot(7, 1.0, 0, 0)
                 .robot(11, 1.1, 0.05, 0).robot(12, 1.2, -0.6, 0).robot(13, 1.2, 0.6, 0)
                 .robot(14, -1.2, 0.6, 0).robot(15, -1.2, -0.6, 0));
         assertThat(control.correction(w, BALL, RECEIVER)).isZero();
@@ -83,7 +83,7 @@ class PassAngleControlTest {
         PlayerBrain driver = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         // a driver's approach: the same command as a brain told to drive the ball
         driver.instruct(Instructions.player(9, org.smas.protocol.Strategy.DRIVE_BALL, 0));
-        Situation s = worked().robot(9, -0.5, 0.25, 0);
+        Scene s = worked().robot(9, -0.5, 0.25, 0);
         assertThat(passer.decide(s.frame())).isEqualTo(driver.decide(s.frame()));
         assertThat(passer.currentRole()).isEqualTo(org.smas.protocol.Strategy.PASS);
     }

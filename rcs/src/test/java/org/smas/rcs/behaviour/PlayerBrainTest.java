@@ -49,7 +49,7 @@ class PlayerBrainTest {
         PlayerBrain b = brain(7, TeamStyle.SMAS);
         b.instruct(Instructions.pass(9, 7));
         assertThat(b.currentRole()).isEqualTo(Strategy.CATCH_PASS);
-        VisionFrame f = Situation.of().ball(0.0, 0.0).robot(9, -0.1, 0, 0).robot(7, 0.8, 0.3, Math.PI).frame();
+        VisionFrame f = Scene.of().ball(0.0, 0.0).robot(9, -0.1, 0, 0).robot(7, 0.8, 0.3, Math.PI).frame();
         for (int i = 0; i < Orders.CATCH_FRAMES; i++) {
             b.decide(f);
         }
@@ -60,7 +60,7 @@ class PlayerBrainTest {
     void caughtBallEndsTheCatch() {
         PlayerBrain b = brain(7, TeamStyle.SMAS);
         b.instruct(Instructions.pass(9, 7));
-        b.decide(Situation.of().ball(-0.05, 0.3).robot(9, -0.4, 0, 0).robot(7, 0.0, 0.3, Math.PI).frame());
+        b.decide(Scene.of().ball(-0.05, 0.3).robot(9, -0.4, 0, 0).robot(7, 0.0, 0.3, Math.PI).frame());
         assertThat(b.currentRole()).isEqualTo(Strategy.OFFSIDE);
     }
 
@@ -70,7 +70,7 @@ class PlayerBrainTest {
         PlayerBrain told = brain(7, TeamStyle.SMAS);
         told.instruct(Instructions.pass(9, 7));
         PlayerBrain untold = brain(7, TeamStyle.SMAS);
-        Situation s = Situation.of().ball(0.7, 0.2).robot(9, 0.6, 0.2, 0).robot(7, 1.0, 0.3, 0).robot(15, 1.28, 0, Math.PI);
+        Scene s = Scene.of().ball(0.7, 0.2).robot(9, 0.6, 0.2, 0).robot(7, 1.0, 0.3, 0).robot(15, 1.28, 0, Math.PI);
         assertThat(told.decide(s.frame())).isEqualTo(untold.decide(s.frame()));
         assertThat(told.currentRole()).isEqualTo(Strategy.CATCH_PASS);
     }
@@ -81,9 +81,9 @@ class PlayerBrainTest {
         b.instruct(Instructions.pass(9, 7));
         // an opponent just above the ball→receiver line bends the pass downwards: the receiver follows
         Kinematics robot = new Kinematics(0.8, 0.0, Math.PI);
-        Situation s = Situation.of();
+        Scene s = Scene.of();
         for (int tick = 0; tick < 60; tick++) {
-            s = Situation.of().ball(0.0, 0.0).tick(tick).robot(9, -0.1, 0, 0).robot(7, robot.x, robot.y, robot.heading)
+            s = Scene.of().ball(0.0, 0.0).tick(tick).robot(9, -0.1, 0, 0).robot(7, robot.x, robot.y, robot.heading)
                     .robot(11, 0.2078, 0.1199, Math.PI).robot(12, 1.2, 0.6, 0).robot(13, 1.2, -0.6, 0)
                     .robot(14, -1.2, 0.6, 0).robot(15, -1.2, -0.6, 0);
             robot.step(b.decide(s.frame()));
@@ -105,11 +105,11 @@ class PlayerBrainTest {
         PlayerBrain passer = brain(9, TeamStyle.SMAS);
         passer.instruct(Instructions.pass(9, 7));
         // lined up behind the ball at the kicker, aimed at the receiver at (1, 0): kick
-        Command kick = passer.decide(Situation.of().ball(0.0, 0.0).tick(1).robot(9, -0.06, 0, 0)
+        Command kick = passer.decide(Scene.of().ball(0.0, 0.0).tick(1).robot(9, -0.06, 0, 0)
                 .robot(7, 1.0, 0, Math.PI).frame());
         assertThat(kick.kick()).isTrue();
         // next frame the ball has left at kick speed
-        passer.decide(Situation.of().ball(0.0125, 0.0).tick(2).robot(9, -0.06, 0, 0).robot(7, 1.0, 0, Math.PI).frame());
+        passer.decide(Scene.of().ball(0.0125, 0.0).tick(2).robot(9, -0.06, 0, 0).robot(7, 1.0, 0, Math.PI).frame());
         assertThat(passer.currentRole()).isEqualTo(Strategy.CENTER);
         // the coach repeats its orders until it sees the catch: that is no new pass
         passer.instruct(Instructions.pass(9, 7));
@@ -125,7 +125,7 @@ class PlayerBrainTest {
         // the coach plans outside shooting range; a few frames of dribbling later the ball is inside it: the passer
         // still kicks to the receiver (it used to fall back on driving the ball there, and the pass was never made)
         double bearing = Math.atan2(0.3, 0.75);
-        Situation s = Situation.of().ball(0.45, 0.0).tick(1)
+        Scene s = Scene.of().ball(0.45, 0.0).tick(1)
                 .robot(9, 0.45 - 0.06 * Math.cos(bearing), -0.06 * Math.sin(bearing), bearing - BallControl.KICK_BIAS)
                 .robot(7, 1.2, 0.3, Math.PI).robot(15, 1.3, 0.0, Math.PI);
         assertThat(Math.hypot(Field.HALF_LENGTH - 0.45, 0.0)).isLessThan(TeamStyle.SMAS.shootRange());
@@ -145,7 +145,7 @@ class PlayerBrainTest {
         passer.instruct(Instructions.player(9, Strategy.GOALIE, 0));
         passer.instruct(Instructions.pass(9, 7));
         passer.instruct(Instructions.team(Strategy.TEAM_ASSIST, 8));
-        Situation far = Situation.of().ball(0.5, 0.5).robot(9, -0.6, -0.4, 0).robot(7, 1.0, 0, Math.PI);
+        Scene far = Scene.of().ball(0.5, 0.5).robot(9, -0.6, -0.4, 0).robot(7, 1.0, 0, Math.PI);
         // the pass order runs out unmade: the same pass would now be taken for the one already made
         for (int tick = 1; tick <= 61; tick++) {
             passer.decide(far.tick(tick).frame());
@@ -187,7 +187,7 @@ class PlayerBrainTest {
     @Test
     void standsStillUnlessTheGameRuns() {
         PlayerBrain b = brain(8, TeamStyle.SMAS);
-        VisionFrame f = Situation.of().ball(0.0, 0.0).robot(8, -0.5, 0, 0).frame();
+        VisionFrame f = Scene.of().ball(0.0, 0.0).robot(8, -0.5, 0, 0).frame();
         VisionFrame paused = new VisionFrame(f.tag(), 0, 0, f.objects(), f.tick(), -1, GameState.PAUSED, false);
         assertThat(b.decide(paused).speed()).isZero();
         assertThat(b.decide(f).speed()).isPositive();
@@ -196,7 +196,7 @@ class PlayerBrainTest {
     @Test
     void notInTheFrameMeansStop() {
         PlayerBrain b = brain(8, TeamStyle.SMAS);
-        VisionFrame f = Situation.of().ball(0.0, 0.0).frame();
+        VisionFrame f = Scene.of().ball(0.0, 0.0).frame();
         VisionFrame without = new VisionFrame(1, 0, 0,
                 f.objects().stream().filter(o -> o.id() != 8).toList(), 1, -1, GameState.RUNNING, false);
         assertThat(b.decide(without).speed()).isZero();
@@ -205,7 +205,7 @@ class PlayerBrainTest {
     @Test
     void eastRobotsSeeTheFieldMirrored() {
         PlayerBrain east = brain(13, TeamStyle.SMAS);
-        east.decide(Situation.of().ball(0.2, 0.1).robot(13, 0.5, 0.3, Math.PI).frame());
+        east.decide(Scene.of().ball(0.2, 0.1).robot(13, 0.5, 0.3, Math.PI).frame());
         WorldView w = east.view();
         assertThat(w.me().x()).isEqualTo(-0.5);
         assertThat(w.me().y()).isEqualTo(-0.3);
@@ -218,7 +218,7 @@ class PlayerBrainTest {
     void eastAndWestDecideAsMirrorImages() {
         PlayerBrain west = brain(8, TeamStyle.SMAS);
         PlayerBrain east = brain(13, TeamStyle.SMAS);
-        Situation s = Situation.of().ball(0.1, 0.2).robot(8, -0.4, -0.1, 0.3).robot(13, -0.2, 0.1, 2.0)
+        Scene s = Scene.of().ball(0.1, 0.2).robot(8, -0.4, -0.1, 0.3).robot(13, -0.2, 0.1, 2.0)
                 .robot(9, 0.3, -0.3, 1.0);
         Command cw = west.decide(s.frame());
         Command ce = east.decide(s.mirroredFrame());
@@ -232,7 +232,7 @@ class PlayerBrainTest {
         PlayerBrain a = brain(9, TeamStyle.SMAS);
         PlayerBrain b = brain(9, TeamStyle.SMAS);
         for (int t = 0; t < 50; t++) {
-            VisionFrame f = Situation.of().ball(0.01 * t, 0.2).tick(t).robot(9, -0.3, 0.1 - 0.002 * t, 0.1 * t)
+            VisionFrame f = Scene.of().ball(0.01 * t, 0.2).tick(t).robot(9, -0.3, 0.1 - 0.002 * t, 0.1 * t)
                     .robot(11, 0.1, 0.1, 3.0).frame();
             assertThat(a.decide(f)).isEqualTo(b.decide(f));
         }

@@ -13,7 +13,7 @@ import org.smas.protocol.Strategy;
 class RolePositionsTest {
 
     /** Runs a brain for {@code ticks} on a fixed situation, moving only its own robot. */
-    private static Kinematics run(PlayerBrain brain, Situation s, Kinematics robot, int ticks) {
+    private static Kinematics run(PlayerBrain brain, Scene s, Kinematics robot, int ticks) {
         for (int t = 0; t < ticks; t++) {
             if (brain.assisting() != 0 && t % 40 == 0) {
                 // the coach renews the team strategy while its pass is on
@@ -28,7 +28,7 @@ class RolePositionsTest {
     void backupHoldsBehindTheBallOnTheLineFromTheirGoal() {
         PlayerBrain backup = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         // a teammate (8) is nearer the ball, so the backup holds
-        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0);
+        Scene s = Scene.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0);
         Kinematics r = run(backup, s, new Kinematics(-0.6, -0.2, 0), 160);
         double dx = 0.2 - Field.HALF_LENGTH;
         double len = Math.hypot(dx, 0.2);
@@ -42,7 +42,7 @@ class RolePositionsTest {
     void sweeperWaitsGoalSideOfTheBallOnItsLineToOurGoal() {
         PlayerBrain sweeper = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         sweeper.instruct(Instructions.player(6, Strategy.SWEEPER, 0));
-        Situation s = Situation.of().ball(0.0, 0.2).robot(8, -0.05, 0.2, 0);
+        Scene s = Scene.of().ball(0.0, 0.2).robot(8, -0.05, 0.2, 0);
         Kinematics r = run(sweeper, s, new Kinematics(0.2, -0.3, 0), 200);
         double dx = -Field.HALF_LENGTH, dy = -0.2, len = Math.hypot(dx, dy);
         double wx = dx / len * Sweeper.DISTANCE, wy = 0.2 + dy / len * Sweeper.DISTANCE;
@@ -55,7 +55,7 @@ class RolePositionsTest {
     void sweeperHoldsInOurHalfWhileTheBallIsDeepInTheirs() {
         PlayerBrain sweeper = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         sweeper.instruct(Instructions.player(6, Strategy.SWEEPER, 0));
-        Situation s = Situation.of().ball(0.9, 0.3).robot(8, 0.85, 0.3, 0);
+        Scene s = Scene.of().ball(0.9, 0.3).robot(8, 0.85, 0.3, 0);
         Kinematics r = run(sweeper, s, new Kinematics(0.1, -0.3, 0), 200);
         assertThat(r.x).isCloseTo(Sweeper.MAX_X, offset(0.03));
         assertThat(r.y).isBetween(0.0, 0.3);
@@ -94,7 +94,7 @@ class RolePositionsTest {
     void forwardWaitsJustAheadOfTheBallOnItsLine() {
         PlayerBrain forward = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         forward.instruct(Instructions.player(9, Strategy.FORWARD, 0));
-        Situation s = Situation.of().ball(-0.1, 0.3).robot(8, -0.16, 0.3, 0);
+        Scene s = Scene.of().ball(-0.1, 0.3).robot(8, -0.16, 0.3, 0);
         Kinematics r = run(forward, s, new Kinematics(-0.5, -0.4, 0), 200);
         assertThat(Math.hypot(r.x - (-0.1 + Forward.AHEAD), r.y - 0.3)).isLessThan(0.03);
         assertThat(forward.currentRole()).isEqualTo(Strategy.FORWARD);
@@ -121,7 +121,7 @@ class RolePositionsTest {
     @Test
     void offsideParksBesideTheirGoalieOnTheBallSide() {
         PlayerBrain blocker = new PlayerBrain(7, TeamStyle.SMAS, FuzzyRules.bundled());
-        Situation s = Situation.of().ball(0.3, 0.4).robot(15, 1.28, 0.0, Math.PI);
+        Scene s = Scene.of().ball(0.3, 0.4).robot(15, 1.28, 0.0, Math.PI);
         Kinematics r = run(blocker, s, new Kinematics(0.15, 0.5, 0), 240);
         assertThat(r.x).isGreaterThan(1.2);
         assertThat(r.y).isBetween(Offside.BESIDE - 0.03, Offside.BESIDE + 0.03);
@@ -130,7 +130,7 @@ class RolePositionsTest {
     @Test
     void centerWaitsOnTheFarSideOfTheBall() {
         PlayerBrain center = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
-        Situation s = Situation.of().ball(0.2, 0.4).robot(8, 0.15, 0.4, 0);
+        Scene s = Scene.of().ball(0.2, 0.4).robot(8, 0.15, 0.4, 0);
         Kinematics r = run(center, s, new Kinematics(-0.15, -0.5, 0), 200);
         assertThat(r.y).isCloseTo(-0.2, within(0.03));
         assertThat(r.x).isCloseTo(0.2 - Center.BEHIND_BALL, within(0.03));
@@ -139,7 +139,7 @@ class RolePositionsTest {
     @Test
     void assistScreensTheThreatOrGetsOpenAhead() {
         // receiver 7 at (0.6, 0.3), its nearest opponent 12 at (0.9, 0.5); carrier 8 on the ball
-        Situation s = Situation.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
+        Scene s = Scene.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
                 .robot(12, 0.9, 0.5, Math.PI).robot(10, -1.3, 0, 0).robot(6, -0.8, 0, 0);
         PlayerBrain near = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         near.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
@@ -153,7 +153,7 @@ class RolePositionsTest {
         PlayerBrain far = new PlayerBrain(9, TeamStyle.SMAS, FuzzyRules.bundled());
         far.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
         // now teammate 6 is nearer the threat, so 9 supports: ahead of the receiver on the far side
-        Situation s2 = Situation.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
+        Scene s2 = Scene.of().ball(-0.2, 0.0).robot(8, -0.27, 0.0, 0).robot(7, 0.6, 0.3, 0)
                 .robot(12, 0.9, 0.5, Math.PI).robot(10, -1.3, 0, 0).robot(6, 0.8, 0.7, 0).robot(11, 1.3, -0.6, 0);
         Kinematics support = run(far, s2, new Kinematics(0.0, -0.3, 0), 200);
         assertThat(support.x).isCloseTo(0.6 + Assist.SUPPORT_AHEAD, within(0.04));
@@ -165,7 +165,7 @@ class RolePositionsTest {
         PlayerBrain backup = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         PlayerBrain told = new PlayerBrain(6, TeamStyle.SMAS, FuzzyRules.bundled());
         told.instruct(Instructions.team(Strategy.TEAM_ASSIST, 7));
-        Situation s = Situation.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0).robot(6, -0.5, 0, 0);
+        Scene s = Scene.of().ball(0.2, 0.2).robot(8, 0.15, 0.2, 0).robot(6, -0.5, 0, 0);
         assertThat(told.decide(s.frame())).isEqualTo(backup.decide(s.frame()));
     }
 }

@@ -23,8 +23,8 @@ class SupportTest {
     }
 
     /** 8 has the ball; I (9, the center) stand far from the spot the coach gives me. */
-    private static Situation play() {
-        return Situation.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(9, -0.4, -0.4, 0).robot(13, 0.5, -0.5, 0);
+    private static Scene play() {
+        return Scene.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(9, -0.4, -0.4, 0).robot(13, 0.5, -0.5, 0);
     }
 
     @Test
@@ -36,7 +36,7 @@ class SupportTest {
         assertThat(Math.abs(org.smas.geom.Angles.normalize(c.heading() - toSpot))).isLessThan(0.3);
         assertThat(c.speed()).isGreaterThan(0.5);
         // at the spot it stops and faces the ball
-        Command there = b.decide(Situation.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(9, 0.4, 0.3, 0).frame());
+        Command there = b.decide(Scene.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(9, 0.4, 0.3, 0).frame());
         assertThat(there.speed()).isZero();
         assertThat(Math.abs(org.smas.geom.Angles.normalize(there.heading() - new Vec2(-0.4, -0.3).t())))
                 .isLessThan(1e-9);
@@ -60,7 +60,7 @@ class SupportTest {
         PlayerBrain keeper = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
         PlayerBrain plain = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
         keeper.instruct(spot(10, 0.4, 0.3));
-        Situation s = Situation.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(10, -1.3, 0, 0);
+        Scene s = Scene.of().ball(0.0, 0.0).robot(8, -0.07, 0, 0).robot(10, -1.3, 0, 0);
         assertThat(keeper.decide(s.frame())).isEqualTo(plain.decide(s.frame()));
         PlayerBrain carrier = new PlayerBrain(8, TeamStyle.SMAS, FuzzyRules.bundled());
         PlayerBrain driver = new PlayerBrain(8, TeamStyle.SMAS, FuzzyRules.bundled());

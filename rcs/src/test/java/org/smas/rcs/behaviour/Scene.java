@@ -9,29 +9,29 @@ import org.smas.protocol.SeenObject;
 import org.smas.protocol.VisionFrame;
 
 /** Builds constructed vision frames: unplaced robots stand far out of the way along the side walls. */
-final class Situation {
+final class Scene {
     private final List<SeenObject> objects = new ArrayList<>();
     private double ballX;
     private double ballY;
     private long tick;
 
-    static Situation of() {
-        return new Situation();
+    static Scene of() {
+        return new Scene();
     }
 
-    Situation ball(double x, double y) {
+    Scene ball(double x, double y) {
         ballX = x;
         ballY = y;
         return this;
     }
 
-    Situation robot(int id, double x, double y, double heading) {
+    Scene robot(int id, double x, double y, double heading) {
         objects.removeIf(o -> o.id() == id);
         objects.add(new SeenObject(id, ObjectIds.flagOf(id), x, y, heading));
         return this;
     }
 
-    Situation tick(long t) {
+    Scene tick(long t) {
         tick = t;
         return this;
     }
