@@ -11,7 +11,6 @@ import org.smas.match.launch.MatchResult;
 import org.smas.match.launch.SideSetup;
 import org.smas.protocol.CoordinationMode;
 import org.smas.sim.ClockMode;
-import org.smas.sim.play.TeamKind;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.summary.SummaryPrinter;
 import org.smas.transport.fault.FaultSpec;
@@ -66,12 +65,15 @@ public final class MatchMain implements Callable<Integer> {
     @Option(names = "--mode", description = "coordination: synchronized or sequential (default ${DEFAULT-VALUE})")
     String mode = "synchronized";
 
-    @Option(names = "--opponent", description = "the east team (default ${DEFAULT-VALUE})")
+    @Option(names = {"--east", "--opponent"}, paramLabel = "TEAM", description = "the east team, as --west "
+            + "(default ${DEFAULT-VALUE})")
     String opponent = "dmod";
 
-    @Option(names = "--west", description = "the west team: remote (coach + five RCS processes), baseline "
-            + "(our behaviours inside the simulator, uncoached) or dmod (default ${DEFAULT-VALUE})")
-    String west = "remote";
+    @Option(names = "--west", paramLabel = "TEAM", description = "the west team: coached[:OPTIONS] (or remote: a "
+            + "coach + five RCS processes; OPTIONS are coach options, e.g. coached:--pass-policy=design), baseline "
+            + "(our behaviours inside the simulator, uncoached) or dmod (default coached). One side may be coached; "
+            + "--mode and the coach options below go to it")
+    String west = "coached";
 
     @Option(names = "--record", paramLabel = "FILE", description = "write the match log here (replay with smas replay)")
     Path record;
@@ -140,6 +142,16 @@ public final class MatchMain implements Callable<Integer> {
     @CommandLine.Mixin
     CoachOptions coachOptions = new CoachOptions();
 
+    /** The coached side with the common coach options ahead of its own; a built-in side as it is. */
+    private SideSetup withCommonCoachArgs(SideSetup side) {
+        if (!side.coached()) {
+            return side;
+        }
+        List<String> args = new java.util.ArrayList<>(coachOptions.args());
+        args.addAll(side.coachArgs());
+        return side.withCoachArgs(args);
+    }
+
     public static void main(String[] args) {
         System.exit(new CommandLine(new MatchMain()).execute(args));
     }
@@ -154,13 +166,18 @@ public final class MatchMain implements Callable<Integer> {
             boolean lockstep = clockMode == ClockMode.LOCKSTEP;
             Duration timeout = timeoutSeconds != null ? Duration.ofSeconds(timeoutSeconds)
                     : noDisplay ? MatchConfig.defaultTimeout(clockMode, minutes) : null;
-            SideSetup westSide = SideSetup.of(TeamKind.parse(west)).withMode(CoordinationMode.parse(mode));
+            CoordinationMode coordination = CoordinationMode.parse(mode);
+            SideSetup westSide = withCommonCoachArgs(SideSetup.parse(west, coordination));
+            SideSetup eastSide = withCommonCoachArgs(SideSetup.parse(opponent, coordination));
+            if (!westSide.coached() && !eastSide.coached() && !coachOptions.args().isEmpty()) {
+                throw new IllegalArgumentException("coach options need a coached team on one side");
+            }
             config = new MatchConfig.Builder().build().with(b -> {
                 b.seed = seed;
                 b.minutes = minutes;
                 b.clock = clockMode;
-                b.west = westSide.coached() ? westSide.withCoachArgs(coachOptions.args()) : westSide;
-                b.east = SideSetup.of(TeamKind.parse(opponent));
+                b.west = westSide;
+                b.east = eastSide;
                 b.record = record;
                 b.summary = summary;
                 b.basePort = basePort;

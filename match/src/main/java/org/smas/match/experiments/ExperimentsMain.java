@@ -157,7 +157,7 @@ public final class ExperimentsMain implements Callable<Integer> {
     private static java.util.Optional<ObjectNode> play(MatchLauncher launcher, MatchConfig c, Path dir,
                                                        ExperimentData data) throws IOException, InterruptedException {
         String what = c.west().label() + " " + c.game().clock().label() + " "
-                + (c.remoteWest() ? c.west().mode().label() + " " : "") + "seed " + c.game().seed();
+                + (c.coached() != null ? c.coached().mode().label() + " " : "") + "seed " + c.game().seed();
         System.out.println("experiments: " + what + " …");
         try {
             MatchResult r = launcher.play(c.withLogDir(dir));

@@ -48,7 +48,7 @@ import org.smas.protocol.ProtocolCodec;
 
 /**
  * A whole lockstep match in this JVM and on the calling thread: the simulator's {@link MatchEngine}, the
- * coach's {@link FrameDecider} and, for a coached west team, five {@link RobotDecider}s, wired by
+ * coach's {@link FrameDecider} and, for a coached team (either side), five {@link RobotDecider}s, wired by
  * {@link InMemoryLinks} (every message through the protocol codec, no sockets). Each part is configured from
  * the very command-line words {@link MatchCommands} gives the processes, so both deployments play the same
  * match: the same seed and options write the same match log, byte for byte.
@@ -81,7 +81,7 @@ public final class InProcessMatch {
     public static SimMain.Parsed checkOptions(MatchConfig config) {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
         SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
-        if (config.remoteWest()) {
+        if (config.coachedSide() != null) {
             CoachMain.configOf(commands.coachArgs());
         }
         return sim;
@@ -148,7 +148,7 @@ public final class InProcessMatch {
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
-            Team team = config.remoteWest() ? Team.coached(config, commands) : null;
+            Team team = config.coachedSide() != null ? Team.coached(config, commands) : null;
             if (team != null) {
                 team.links.injectFaults(faults);
                 team.links.connectSimulator(engine.intake());

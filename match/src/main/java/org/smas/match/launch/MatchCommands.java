@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.smas.protocol.Side;
 
 /** The command line of each process of a match (same JDK, the module's fat jar). */
 public final class MatchCommands {
@@ -90,17 +91,19 @@ public final class MatchCommands {
         return cmd;
     }
 
-    /** The coach's options (what follows its jar on the command line). */
+    /** The options of the coach of the coached side (what follows its jar on the command line). */
     public List<String> coachArgs() {
         List<String> cmd = new ArrayList<>();
         add(cmd, "--port", Integer.toString(ports.coach()));
         add(cmd, "--bind", HOST);
         add(cmd, "--vision", HOST + ":" + ports.vision());
         add(cmd, "--sim", HOST + ":" + ports.action());
-        add(cmd, "--team", "west");
-        add(cmd, "--mode", config.west().mode().label());
+        Side side = config.coachedSide();
+        SideSetup team = config.side(side);
+        add(cmd, "--team", side.name().toLowerCase(Locale.ROOT));
+        add(cmd, "--mode", team.mode().label());
         addFaults(cmd);
-        cmd.addAll(config.west().coachArgs());
+        cmd.addAll(team.coachArgs());
         return cmd;
     }
 

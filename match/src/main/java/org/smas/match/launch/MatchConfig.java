@@ -5,6 +5,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.function.Consumer;
 import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.sim.ClockMode;
 import org.smas.sim.play.TeamKind;
 
@@ -12,7 +13,8 @@ import org.smas.sim.play.TeamKind;
  * Everything one local match needs, in groups: the game, who plays each side, how long the processes wait,
  * the network, the outputs and how the processes run. {@link #with} and {@link Builder} make changed copies.
  *
- * @param west the west team; {@code east} the east team (a built-in team: baseline or dmod)
+ * @param west the west team; {@code east} the east team. Either may be the coached team (a coach and five RCSs),
+ *             not yet both at once
  */
 public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits, Network network, Outputs outputs,
                           Processes processes) {
@@ -75,8 +77,9 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
     }
 
     public MatchConfig {
-        if (east.coached()) {
-            throw new IllegalArgumentException("east must be baseline or dmod, not " + east.label());
+        if (west.coached() && east.coached()) {
+            throw new IllegalArgumentException("two coached teams in one match are not supported yet: one side must "
+                    + "be baseline or dmod");
         }
     }
 
@@ -126,6 +129,22 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return west.coached();
     }
 
+    /** The side a coach and five RCS processes play, or {@code null} when both sides are built-in teams. */
+    public Side coachedSide() {
+        return west.coached() ? Side.WEST : east.coached() ? Side.EAST : null;
+    }
+
+    /** The coached team's setup, or {@code null} when both sides are built-in teams. */
+    public SideSetup coached() {
+        Side s = coachedSide();
+        return s == null ? null : side(s);
+    }
+
+    /** The setup of {@code side}. */
+    public SideSetup side(Side side) {
+        return side == Side.WEST ? west : east;
+    }
+
     public MatchConfig withSeed(long s) {
         return with(b -> b.seed = s);
     }
@@ -148,6 +167,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return with(b -> {
             b.clock = c;
             b.west = b.west.withMode(m);
+            b.east = b.east.withMode(m);
             b.matchTimeout = defaultTimeout(c, game.minutes());
             if (rt) {
                 b.lockstepTimeoutMs = null;
@@ -221,9 +241,13 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             rcsJavaOpts = c.processes.rcsJavaOpts();
         }
 
-        /** The coached west team's coach options. */
+        /** The coached team's coach options (whichever side it plays). */
         public Builder coachArgs(List<String> args) {
-            west = west.withCoachArgs(args);
+            if (east.coached()) {
+                east = east.withCoachArgs(args);
+            } else {
+                west = west.withCoachArgs(args);
+            }
             return this;
         }
 

@@ -66,7 +66,7 @@ public final class MatchLauncher {
             ChildProcess sim = sup.start("sim", commands.sim(simSummary, statusFile), logDir.resolve("sim.log"));
             List<ChildProcess> rcs = new ArrayList<>();
             ChildProcess coach = null;
-            if (config.remoteWest()) {
+            if (config.coachedSide() != null) {
                 awaitReady(sup, "sim", () -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()));
                 coach = sup.start("coach", commands.coach(coachFile), logDir.resolve("coach.log"));
                 awaitReady(sup, "coach", () -> Ports.tcpListening(ports.coach()));

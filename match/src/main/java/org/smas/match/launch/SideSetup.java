@@ -1,12 +1,20 @@
 package org.smas.match.launch;
 
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import org.smas.coach.CoachMain;
 import org.smas.protocol.CoordinationMode;
 import org.smas.sim.play.TeamKind;
+import picocli.CommandLine;
 
 /**
  * Who plays one side and how: the team kind and, for the coached team ({@link TeamKind#REMOTE}: a coach and
  * five RCS processes), its coordination mode and the coach's own options.
+ *
+ * <p>Every command writes a side the same way ({@link #parse}): {@code coached[:OPTIONS]} (or {@code remote}),
+ * {@code baseline} or {@code dmod}, the options after a colon or after spaces
+ * ({@code coached:--pass-policy=design}, {@code "coached --pass-policy design"}).
  *
  * @param mode      the coached team's coordination mode; null for a built-in team
  * @param coachArgs extra options for the coach, as on {@code smas coach}'s command line (e.g.
@@ -40,6 +48,85 @@ public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coach
     /** {@code kind} with the defaults of its kind: the coached team synchronized, without coach options. */
     public static SideSetup of(TeamKind kind) {
         return kind == TeamKind.REMOTE ? coached(CoordinationMode.SYNCHRONIZED, List.of()) : builtIn(kind);
+    }
+
+    /** The team names a side may be given, as the user writes them. */
+    public static final List<String> TEAMS = List.of("coached", "baseline", "dmod");
+
+    /**
+     * A side as written on the command line; the coached team's options are checked by the coach's own command
+     * line, so an unknown option or a bad value fails here, before anything starts.
+     *
+     * @throws IllegalArgumentException with a one-line reason
+     */
+    public static SideSetup parse(String text, CoordinationMode mode) {
+        Written w = Written.of(text);
+        SideSetup side = of(kindOf(w.team())).withMode(mode);
+        if (!w.options().isEmpty()) {
+            if (!side.coached()) {
+                throw new IllegalArgumentException("team '" + w.text() + "': options need the coached team");
+            }
+            checkCoachArgs(w.text(), w.options());
+            side = side.withCoachArgs(w.options());
+        }
+        return side;
+    }
+
+    /** {@code coached} (or {@code remote}) is the coached team; the uncoached teams keep their names. */
+    public static TeamKind kindOf(String team) {
+        return switch (team) {
+            case "coached", "remote" -> TeamKind.REMOTE;
+            case "baseline" -> TeamKind.BASELINE;
+            case "dmod" -> TeamKind.DMOD;
+            default -> throw new IllegalArgumentException("a team must be coached[:OPTIONS], baseline or dmod, not '"
+                    + team + "'");
+        };
+    }
+
+    /** The coach's own command line reads the words, so an unknown option or a bad value fails here. */
+    public static void checkCoachArgs(String label, List<String> args) {
+        if (args.isEmpty()) {
+            return;
+        }
+        try {
+            new CommandLine(new CoachMain()).parseArgs(args.toArray(String[]::new));
+        } catch (CommandLine.ParameterException e) {
+            throw new IllegalArgumentException("team '" + label + "': coach option: " + e.getMessage());
+        }
+    }
+
+    /**
+     * A side as written: the team's name, then its options after a colon or after spaces.
+     *
+     * @param text the whole text, trimmed
+     */
+    public record Written(String text, String team, List<String> options) {
+        public Written {
+            options = List.copyOf(options);
+        }
+
+        public static Written of(String text) {
+            String s = text == null ? "" : text.trim();
+            int colon = s.indexOf(':');
+            int space = indexOfSpace(s);
+            int cut = colon >= 0 && (space < 0 || colon < space) ? colon : space;
+            String team = cut < 0 ? s : s.substring(0, cut);
+            String rest = cut < 0 ? "" : s.substring(cut + 1).trim();
+            List<String> words = new ArrayList<>();
+            if (!rest.isEmpty()) {
+                words.addAll(Arrays.asList(rest.split("\\s+")));
+            }
+            return new Written(s, team, words);
+        }
+
+        private static int indexOfSpace(String s) {
+            for (int i = 0; i < s.length(); i++) {
+                if (Character.isWhitespace(s.charAt(i))) {
+                    return i;
+                }
+            }
+            return -1;
+        }
     }
 
     /** Whether a coach and RCS processes play this side. */

@@ -33,7 +33,7 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
     /** The report of a match played from {@code cfg}; {@code coach} null when no coach played. */
     public static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, double wallSeconds) {
         return new MatchReport(cfg.game().seed(), cfg.game().minutes(), cfg.game().clock().label(),
-                cfg.remoteWest() ? cfg.west().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
+                cfg.coached() != null ? cfg.coached().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
                 coach, wallSeconds, Map.of(), null);
     }
 

@@ -2,10 +2,11 @@ package org.smas.match.tournament;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.List;
+import org.smas.protocol.Side;
 
 /**
- * One match of a tournament as a row of figures, read from its match summary. Goals "for" are the west
- * team's (the team under test), "against" the east team's.
+ * One match of a tournament as a row of figures, read from its match summary. Goals "for" are the team
+ * under test's (west unless the tournament plays it east), "against" its opponent's.
  *
  * @param team the west team's label in the tournament (e.g. {@code coached --pass-policy smart})
  */
@@ -17,11 +18,18 @@ public record MatchRow(String team, long seed, String west, String east, int goa
             "goals_against", "result", "ticks", "passes_planned", "passes_kicked", "passes_completed",
             "passes_completed_teammate", "passes_intercepted", "passes_lost", "pass_success_pct", "goalie_swaps");
 
-    /** The row of a {@code smas match --summary} JSON; {@code team} names the side that played it. */
+    /** The row of a {@code smas match --summary} JSON; {@code team} names the west team that played it. */
     public static MatchRow of(String team, JsonNode s) {
+        return of(team, Side.WEST, s);
+    }
+
+    /** Likewise for a team that played {@code side}: its goals are "for", the other side's "against". */
+    public static MatchRow of(String team, Side side, JsonNode s) {
         JsonNode p = s.path("passes");
+        String ours = side == Side.WEST ? "west" : "east";
+        String theirs = side == Side.WEST ? "east" : "west";
         return new MatchRow(team, s.path("seed").asLong(), s.path("west").asText(), s.path("east").asText(),
-                s.path("score").path("west").asInt(), s.path("score").path("east").asInt(), s.path("ticks").asLong(),
+                s.path("score").path(ours).asInt(), s.path("score").path(theirs).asInt(), s.path("ticks").asLong(),
                 p.path("planned").asLong(), p.path("kicked").asLong(), p.path("completed").asLong(),
                 p.path("completed_teammate").asLong(), p.path("intercepted").asLong(), p.path("lost").asLong(),
                 s.path("coach").path("goalie_swaps").asLong());

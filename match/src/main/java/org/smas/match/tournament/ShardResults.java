@@ -40,7 +40,7 @@ public record ShardResults(Path dir, TournamentPlan plan, Map<String, ObjectNode
                     if (labelOf.containsKey(name)) {
                         ObjectNode summary = JsonFiles.readObject(p);
                         summaries.put(name, summary);
-                        rows.add(MatchRow.of(labelOf.get(name), summary));
+                        rows.add(MatchRow.of(labelOf.get(name), plan.side(), summary));
                     }
                 }
             }

@@ -5,15 +5,14 @@ import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
 import java.util.Set;
-import org.smas.coach.CoachMain;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.SideSetup;
 import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.sim.play.TeamKind;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
@@ -33,8 +32,8 @@ import picocli.CommandLine;
 public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path fclDir, String faults, long faultsSeed,
                        List<String> coachArgs) {
 
-    /** The teams a tournament's west side can be, as the user names them. */
-    public static final List<String> TEAMS = List.of("coached", "baseline", "dmod");
+    /** The teams a tournament's side can be, as the user names them. */
+    public static final List<String> TEAMS = SideSetup.TEAMS;
     /** Coach flags that take one value and that a side's own value replaces. */
     private static final Set<String> SINGLE_VALUED = Set.of("--pass-policy", "--pass-margin", "--pass-line-up",
             "--goalie-swap", "--hysteresis", "--pass-timeout-frames", "--pass-cooldown-frames");
@@ -48,47 +47,24 @@ public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path 
 
     /** {@code coached} (or {@code remote}) is the coached team; the uncoached teams keep their names. */
     public static TeamKind westOf(String team) {
-        return switch (team) {
-            case "coached", "remote" -> TeamKind.REMOTE;
-            case "baseline" -> TeamKind.BASELINE;
-            case "dmod" -> TeamKind.DMOD;
-            default -> throw new IllegalArgumentException("team must be coached, baseline or dmod, not '" + team + "'");
-        };
+        return SideSetup.kindOf(team);
     }
 
-    /** A team as written on the command line, with the tournament's common options under its own. */
+    /** A team as written on the command line ({@link SideSetup.Written}), with the tournament's common options under its own. */
     public static TeamSpec parse(String text, TeamOptions common) {
-        String s = text == null ? "" : text.trim();
-        List<String> words = new ArrayList<>();
-        int colon = s.indexOf(':');
-        int space = indexOfSpace(s);
-        int cut = colon >= 0 && (space < 0 || colon < space) ? colon : space;
-        String team = cut < 0 ? s : s.substring(0, cut);
-        String rest = cut < 0 ? "" : s.substring(cut + 1).trim();
-        if (!rest.isEmpty()) {
-            words.addAll(Arrays.asList(rest.split("\\s+")));
-        }
-        TeamKind west = westOf(team);
+        SideSetup.Written w = SideSetup.Written.of(text);
+        TeamKind west = westOf(w.team());
         TeamOptions own = new TeamOptions();
-        if (!words.isEmpty()) {
+        if (!w.options().isEmpty()) {
             try {
-                new CommandLine(own).parseArgs(words.toArray(String[]::new));
+                new CommandLine(own).parseArgs(w.options().toArray(String[]::new));
             } catch (CommandLine.ParameterException e) {
-                throw new IllegalArgumentException("team '" + s + "': " + e.getMessage());
+                throw new IllegalArgumentException("team '" + w.text() + "': " + e.getMessage());
             }
         }
-        String name = west == TeamKind.REMOTE ? "coached" : team;
-        String label = words.isEmpty() ? name : name + " " + String.join(" ", words);
+        String name = west == TeamKind.REMOTE ? "coached" : w.team();
+        String label = w.options().isEmpty() ? name : name + " " + String.join(" ", w.options());
         return combine(label, west, common, own);
-    }
-
-    private static int indexOfSpace(String s) {
-        for (int i = 0; i < s.length(); i++) {
-            if (Character.isWhitespace(s.charAt(i))) {
-                return i;
-            }
-        }
-        return -1;
     }
 
     static TeamSpec combine(String label, TeamKind west, TeamOptions common, TeamOptions own) {
@@ -128,16 +104,8 @@ public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path 
         return out;
     }
 
-    /** The coach's own command line reads the words, so an unknown option or a bad value fails here. */
     private static void checkCoachArgs(String label, List<String> args) {
-        if (args.isEmpty()) {
-            return;
-        }
-        try {
-            new CommandLine(new CoachMain()).parseArgs(args.toArray(String[]::new));
-        } catch (CommandLine.ParameterException e) {
-            throw new IllegalArgumentException("team '" + label + "': coach option: " + e.getMessage());
-        }
+        SideSetup.checkCoachArgs(label, args);
     }
 
     /** True when both play the same way, whatever their labels say. */
@@ -162,10 +130,20 @@ public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path 
         return b.toString();
     }
 
-    /** This side's fields of a match configuration. */
+    /** This team's fields of a match configuration, the team playing west. */
     public void apply(MatchConfig.Builder b) {
+        apply(b, Side.WEST);
+    }
+
+    /** This team's fields of a match configuration, the team playing {@code on}. */
+    public void apply(MatchConfig.Builder b, Side on) {
         SideSetup side = SideSetup.of(west).withMode(mode);
-        b.west = side.coached() ? side.withCoachArgs(coachArgs) : side;
+        SideSetup team = side.coached() ? side.withCoachArgs(coachArgs) : side;
+        if (on == Side.WEST) {
+            b.west = team;
+        } else {
+            b.east = team;
+        }
         b.fclDir = fclDir;
         b.faults = faults;
         b.faultsSeed = faultsSeed;

@@ -23,11 +23,14 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import org.smas.protocol.Side;
+import org.smas.match.launch.SideSetup;
 
 /** {@code smas tournament}: many matches, one table; {@code smas tournament merge} combines shards. */
 @Command(name = "smas tournament", mixinStandardHelpOptions = true, version = "smas tournament 0.1.0",
         sortOptions = false,
-        description = {"Plays one west team (or two, compared on the same seeds) against an east team over a "
+        description = {"Plays one team (or two, compared on the same seeds) on one side (--side; west unless told) "
+                + "against a team on the other side over a "
                 + "range of seeds, several matches at a time, and writes one table: DIR/matches/<team>-<seed>.json "
                 + "(each match's summary, as smas match --summary), DIR/logs/<team>-<seed>/ (its logs), "
                 + "matches.csv, aggregate.json, tournament.md, goals.png, passes.png, results.png.",
@@ -37,6 +40,10 @@ import picocli.CommandLine.Parameters;
                         + "draws its fates from --faults-seed); a lost frame, instruction or action costs the robot "
                         + "that tick (it keeps its previous command). On the processes engine each loss costs "
                         + "a lockstep wait of wall time and the fates follow arrival order.",
+                "",
+                "--side east plays the team under test (--east, default coached, or --compare's two) east against "
+                        + "--west (default dmod): e.g. --side east --compare coached baseline. Two coached teams "
+                        + "cannot meet in one match yet.",
                 "",
                 "TEAM is coached, baseline or dmod, optionally followed by that side's own options (any of "
                         + "--mode, --fcl-dir, --faults, --faults-seed and the coach options below), which override "
@@ -66,14 +73,19 @@ public final class TournamentMain implements Callable<Integer> {
     double minutes = 5;
 
     @Option(names = "--west", paramLabel = "TEAM", description = "the west team: coached (coach + five RCSs), "
-            + "baseline (our behaviours, uncoached) or dmod (default coached)")
+            + "baseline (our behaviours, uncoached) or dmod (default: coached, or dmod with --side east)")
     String west;
 
-    @Option(names = "--east", paramLabel = "baseline|dmod", description = "the east team (default ${DEFAULT-VALUE})")
-    String east = "dmod";
+    @Option(names = "--east", paramLabel = "TEAM", description = "the east team, likewise (default: dmod, or "
+            + "coached with --side east)")
+    String east;
 
-    @Option(names = "--compare", arity = "2", paramLabel = "TEAM", description = "play both west teams on the same "
-            + "seeds and report the paired difference (instead of --west)")
+    @Option(names = "--side", paramLabel = "west|east", description = "the side of the team under test (--compare's "
+            + "two, or the one team) (default ${DEFAULT-VALUE})")
+    String side = "west";
+
+    @Option(names = "--compare", arity = "2", paramLabel = "TEAM", description = "play both teams on --side on the "
+            + "same seeds and report the paired difference (instead of --west, or --east with --side east)")
     List<String> compare;
 
     @Option(names = "--engine", paramLabel = "inproc|processes", converter = MatchEngineKind.Converter.class,
@@ -157,29 +169,34 @@ public final class TournamentMain implements Callable<Integer> {
         if (jobs < 1) {
             throw new IllegalArgumentException("--jobs must be at least 1, not " + jobs);
         }
+        Side on = switch (side) {
+            case "west" -> Side.WEST;
+            case "east" -> Side.EAST;
+            default -> throw new IllegalArgumentException("--side must be west or east, not '" + side + "'");
+        };
+        String tested = on == Side.WEST ? west : east;
+        String flag = on == Side.WEST ? "--west" : "--east";
         List<TeamSpec> teams = new ArrayList<>();
         if (compare != null) {
-            if (west != null) {
-                throw new IllegalArgumentException("--west and --compare do not go together: --compare names both "
-                        + "west teams");
+            if (tested != null) {
+                throw new IllegalArgumentException(flag + " and --compare do not go together: --compare names both "
+                        + on.name().toLowerCase(java.util.Locale.ROOT) + " teams");
             }
             for (String c : compare) {
                 teams.add(TeamSpec.parse(c, common));
             }
         } else {
-            String w = west != null ? west : "coached";
-            if (!TeamSpec.TEAMS.contains(w) && !w.equals("remote")) {
-                throw new IllegalArgumentException("--west must be coached, baseline or dmod, not '" + w + "'");
-            }
-            if (TeamSpec.westOf(w) != TeamKind.REMOTE && common.hasCoachOptions()) {
-                throw new IllegalArgumentException("coach options need the coached team, not --west " + w);
+            String w = tested != null ? tested : "coached";
+            if (TeamSpec.westOf(SideSetup.Written.of(w).team()) != TeamKind.REMOTE && common.hasCoachOptions()) {
+                throw new IllegalArgumentException("coach options need the coached team, not " + flag + " " + w);
             }
             teams.add(TeamSpec.parse(w, common));
         }
         if (timeoutSeconds != null && timeoutSeconds < 1) {
             throw new IllegalArgumentException("--timeout must be at least 1 second, not " + timeoutSeconds);
         }
-        TournamentPlan plan = new TournamentPlan(teams, east, minutes, seeds, shard, engine);
+        String opponent = on == Side.WEST ? (east != null ? east : "dmod") : (west != null ? west : "dmod");
+        TournamentPlan plan = new TournamentPlan(teams, on, opponent, minutes, seeds, shard, engine);
         for (TeamSpec t : teams) {
             MatchConfig c = tune(plan.config(new TournamentPlan.Match(0, t, seeds.first()), out.resolve("logs")));
             engine.check(c);
@@ -220,7 +237,7 @@ public final class TournamentMain implements Callable<Integer> {
         JsonFiles.write(out.resolve(ShardResults.PLAN), plan.toJson());
         int count = plan.matches().size();
         stdout.println("smas tournament: " + count + " matches (" + String.join(" vs ", labels(plan)) + " against "
-                + east + ", seeds " + seeds + (shard.whole() ? "" : ", shard " + shard) + ", " + minutes
+                + plan.opponent() + (plan.side() == Side.WEST ? "" : " (west)") + ", seeds " + seeds + (shard.whole() ? "" : ", shard " + shard) + ", " + minutes
                 + " min) on " + jobs + " jobs, engine " + engine.label() + "; output in " + out.toAbsolutePath());
         if (!done.isEmpty()) {
             stdout.println("smas tournament: resuming: " + done.size() + " of " + count + " matches already played");

@@ -11,22 +11,35 @@ import java.util.Set;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.SideSetup;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.sim.play.TeamKind;
 
 /**
- * What a tournament plays: one west team (or two, compared on the same seeds) against one east team, over a
- * range of seeds, of which this run plays its shard's share.
+ * What a tournament plays: one team (or two, compared on the same seeds) on one side, west unless told, against
+ * one opponent on the other side, over a range of seeds, of which this run plays its shard's share.
+ *
+ * @param side     the side the teams under test play
+ * @param opponent the team on the other side, as written ({@link SideSetup#parse})
  */
-public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, SeedRange seeds, Shard shard,
-                             MatchEngineKind engine) {
+public record TournamentPlan(List<TeamSpec> teams, Side side, String opponent, double minutes, SeedRange seeds,
+                             Shard shard, MatchEngineKind engine) {
 
     public TournamentPlan {
         teams = List.copyOf(teams);
         if (teams.isEmpty() || teams.size() > 2) {
-            throw new IllegalArgumentException("a tournament plays one west team, or two compared");
+            throw new IllegalArgumentException("a tournament plays one team, or two compared");
         }
-        if (!east.equals("baseline") && !east.equals("dmod")) {
-            throw new IllegalArgumentException("east must be baseline or dmod, not '" + east + "'");
+        if (side == null) {
+            throw new IllegalArgumentException("a tournament's teams need a side");
+        }
+        String other = side == Side.WEST ? "east" : "west";
+        SideSetup against = SideSetup.parse(opponent, CoordinationMode.SYNCHRONIZED);
+        for (TeamSpec t : teams) {
+            if (against.coached() && t.west() == TeamKind.REMOTE) {
+                throw new IllegalArgumentException("--" + other + " " + opponent + ": two coached teams in one match "
+                        + "are not supported yet");
+            }
         }
         if (!(minutes > 0) || Double.isInfinite(minutes)) {
             throw new IllegalArgumentException("minutes must be positive, not " + minutes);
@@ -43,12 +56,23 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
         }
     }
 
+    /** The teams on the west side against {@code east}, as before sides could be chosen. */
+    public TournamentPlan(List<TeamSpec> teams, String east, double minutes, SeedRange seeds, Shard shard,
+                          MatchEngineKind engine) {
+        this(teams, Side.WEST, east, minutes, seeds, shard, engine);
+    }
+
     /** One match to play. */
     public record Match(int team, TeamSpec spec, long seed) {
         /** The match's name in folders and files: {@code <team>-<seed>}. */
         public String name() {
             return spec.slug() + "-" + seed;
         }
+    }
+
+    /** The opponent's name in tables (as {@code east} was before sides could be chosen). */
+    public String opponentLabel() {
+        return opponent;
     }
 
     public boolean comparison() {
@@ -78,9 +102,14 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
      */
     public MatchConfig config(Match m, Path logDir) {
         return MatchConfig.lockstep(m.seed(), minutes, logDir).with(b -> {
-            m.spec().apply(b);
+            SideSetup against = SideSetup.parse(opponent, CoordinationMode.SYNCHRONIZED);
+            if (side == Side.WEST) {
+                b.east = against;
+            } else {
+                b.west = against;
+            }
+            m.spec().apply(b, side);
             b.faultsSeed = org.smas.transport.fault.FaultSpec.streamSeed(b.faultsSeed, "match-" + m.seed());
-            b.east = SideSetup.of(TeamKind.parse(east));
         });
     }
 
@@ -89,7 +118,12 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("seeds", seeds.toString());
         n.put("minutes", minutes);
-        n.put("east", east);
+        if (side == Side.WEST) {
+            n.put("east", opponent); // as before sides could be chosen
+        } else {
+            n.put("side", "east");
+            n.put("west", opponent);
+        }
         n.put("engine", engine.label());
         com.fasterxml.jackson.databind.node.ArrayNode a = n.putArray("teams");
         teams.forEach(t -> a.add(t.toJson()));
@@ -106,12 +140,14 @@ public record TournamentPlan(List<TeamSpec> teams, String east, double minutes, 
     public static TournamentPlan fromJson(JsonNode n) {
         List<TeamSpec> teams = new ArrayList<>();
         n.path("teams").forEach(t -> teams.add(TeamSpec.fromJson(t)));
-        return new TournamentPlan(teams, n.path("east").asText(), n.path("minutes").asDouble(),
+        Side side = n.path("side").asText("west").equals("east") ? Side.EAST : Side.WEST;
+        String opponent = side == Side.WEST ? n.path("east").asText() : n.path("west").asText();
+        return new TournamentPlan(teams, side, opponent, n.path("minutes").asDouble(),
                 SeedRange.parse(n.path("seeds").asText()), Shard.parse(n.path("shard").asText("1/1")),
                 MatchEngineKind.parse(n.path("engine").asText()));
     }
 
     public TournamentPlan withShard(Shard s) {
-        return new TournamentPlan(teams, east, minutes, seeds, s, engine);
+        return new TournamentPlan(teams, side, opponent, minutes, seeds, s, engine);
     }
 }

@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
+import org.smas.protocol.Side;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.targets.Target;
 import org.smas.match.targets.Targets;
@@ -59,7 +60,9 @@ public final class TournamentReport {
             List<Line> lines = new ArrayList<>();
             Aggregate.rowsOf(t.label(), rows).forEach(r -> lines.add(new Line(r.seed(), r.csv())));
             failures.stream().filter(x -> x.team().equals(t.label())).forEach(x -> lines.add(new Line(x.seed(),
-                    MatchRow.failedCsv(t.label(), x.seed(), t.west().label(), plan.east()))));
+                    plan.side() == Side.WEST
+                            ? MatchRow.failedCsv(t.label(), x.seed(), t.west().label(), plan.opponent())
+                            : MatchRow.failedCsv(t.label(), x.seed(), plan.opponent(), t.west().label()))));
             lines.stream().sorted(Comparator.comparingLong(Line::seed)).forEach(l -> b.append(l.text()).append('\n'));
         }
         return b.toString();
@@ -67,9 +70,10 @@ public final class TournamentReport {
 
     public static String markdown(TournamentPlan plan, List<MatchRow> rows, List<FailedMatch> failures) {
         StringBuilder b = new StringBuilder("# Tournament\n\n");
-        b.append(String.format(Locale.ROOT, "Seeds %s%s, %s simulated minutes per match, east: %s, engine: %s.%n%n",
+        b.append(String.format(Locale.ROOT, "Seeds %s%s, %s simulated minutes per match, %s: %s, engine: %s.%n%n",
                 plan.seeds(), plan.shard().whole() ? "" : " (shard " + plan.shard() + ": every " + plan.shard().count()
-                        + "th seed from the " + plan.shard().index() + "th)", Csv.number(plan.minutes()), plan.east(),
+                        + "th seed from the " + plan.shard().index() + "th)", Csv.number(plan.minutes()),
+                plan.side() == Side.WEST ? "east" : "west (the teams play east)", plan.opponent(),
                 plan.engine().label()));
         b.append("| team | matches | failed | W | D | L | win % | goals for | against | per match (for – against) | passes kicked "
                 + "| completed | success % | goalie swaps |\n");
@@ -81,7 +85,7 @@ public final class TournamentReport {
                     num(t.perMatch(t.goalsAgainst()), 2), t.passesKicked(), t.passesCompleted(),
                     num(t.passSuccessPct(), 1), t.goalieSwaps()));
         }
-        b.append(targets(plan.east(), Aggregate.totals(plan, rows, failures)));
+        b.append(targets(plan.opponent(), Aggregate.totals(plan, rows, failures)));
         if (plan.comparison()) {
             String a = plan.teams().get(0).label();
             String bb = plan.teams().get(1).label();

@@ -110,7 +110,7 @@ public final class TournamentRunner {
             ObjectNode summary = result.summary().deepCopy();
             summary.put("team", label);
             JsonFiles.write(out.resolve("matches").resolve(m.name() + ".json"), summary);
-            MatchRow row = MatchRow.of(label, summary);
+            MatchRow row = MatchRow.of(label, plan.side(), summary);
             progress.ended(label + " seed " + m.seed() + ": " + row.goalsFor() + "-" + row.goalsAgainst(), true);
             return new Ok(row);
         } catch (InterruptedException e) {
@@ -139,7 +139,7 @@ public final class TournamentRunner {
                 try {
                     ObjectNode s = JsonFiles.readObject(f);
                     if (s.path("seed").asLong() == m.seed() && s.path("team").asText().equals(m.spec().label())) {
-                        done.put(m.name(), MatchRow.of(m.spec().label(), s));
+                        done.put(m.name(), MatchRow.of(m.spec().label(), plan.side(), s));
                     }
                 } catch (IOException e) {
                     // half written when the run stopped: play it again

@@ -42,6 +42,19 @@ class MatchCommandsTest {
     }
 
     @Test
+    void aCoachedEastTeamGetsItsCoachOnTheEast(@TempDir Path root) throws Exception {
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> {
+            b.west = SideSetup.of(TeamKind.DMOD);
+            b.east = SideSetup.parse("coached:--pass-policy=design", CoordinationMode.SEQUENTIAL);
+        });
+        MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
+        assertThat(String.join(" ", c.sim(Path.of("/s.json")))).contains("--west dmod", "--east remote");
+        assertThat(c.coachArgs()).containsSequence("--team", "east").containsSequence("--mode", "sequential")
+                .contains("--pass-policy=design");
+        assertThat(cfg.coachedSide()).isEqualTo(org.smas.protocol.Side.EAST);
+    }
+
+    @Test
     void onlyAMatchWithItsPanelStartsTheUiJar(@TempDir Path root) throws Exception {
         MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless = false);
         String sim = String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
@@ -83,7 +96,8 @@ class MatchCommandsTest {
         assertThatThrownBy(() -> ClockMode.parse("fast")).hasMessageContaining("clock");
         assertThatThrownBy(() -> CoordinationMode.parse("chaotic")).hasMessageContaining("mode");
         assertThatThrownBy(() -> TeamKind.parse("martians")).hasMessageContaining("team");
-        assertThatThrownBy(() -> ok.with(b -> b.east = SideSetup.of(TeamKind.REMOTE))).hasMessageContaining("east");
+        assertThatThrownBy(() -> ok.with(b -> b.east = SideSetup.of(TeamKind.REMOTE)))
+                .hasMessageContaining("two coached teams");
         assertThatThrownBy(() -> SideSetup.builtIn(TeamKind.DMOD).withCoachArgs(List.of("--supporters", "2")))
                 .hasMessageContaining("coached team");
         assertThatThrownBy(() -> ok.withMinutes(0)).hasMessageContaining("minutes");

@@ -34,7 +34,8 @@ class BadInputTest {
         "--west nobody", "--east coached", "--east remote", "--engine warp", "--jobs 0", "--minutes 0",
         "--minutes -1", "--mode sideways", "--faults garbage=1", "--pass-policy nonsense", "--hysteresis lots",
         "--frobnicate", "--west baseline --hysteresis 3", "--coach-arg=--no-such-option",
-        "--compare coached", "--west coached --compare coached baseline", "--timeout 0", "--timeout soon"})
+        "--compare coached", "--west coached --compare coached baseline", "--timeout 0", "--timeout soon",
+        "--side up", "--side east --west coached", "--side east --east dmod --hysteresis 3", "--west teambots"})
     void isRefused(String args) {
         refused(args.split(" "));
     }
@@ -53,7 +54,11 @@ class BadInputTest {
     void theReasonIsNamed() {
         assertThat(refused("--seeds", "5-3").err()).contains("5-3 is empty");
         assertThat(refused("--shard", "3/2").err()).contains("shard 3/2 does not exist");
-        assertThat(refused("--east", "coached").err()).contains("east must be baseline or dmod");
+        assertThat(refused("--east", "coached").err()).contains("two coached teams");
+        assertThat(refused("--side", "north").err()).contains("--side must be west or east");
+        assertThat(refused("--west", "martians").err()).contains("coached[:OPTIONS], baseline or dmod");
+        assertThat(refused("--side", "east", "--east", "coached", "--compare", "coached", "baseline").err())
+                .contains("--east and --compare do not go together");
     }
 
     @Test
