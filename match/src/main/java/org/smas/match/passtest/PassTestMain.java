@@ -23,7 +23,9 @@ import picocli.CommandLine.Option;
                 + "until the carrier has had 6 s to kick; coach and robots start each one afresh.",
                 "Success = passes completed to the intended receiver / passes kicked; reported overall, by pass "
                         + "length and by the nearest opponent's distance from the lane, with the causes of "
-                        + "failures. Both engines play the same scenarios the same way."},
+                        + "failures. Both engines play the same scenarios the same way.",
+                "The coached team plays west and the DMod-style team east: the situations are arranged on the field "
+                        + "that way, so passtest takes no --west or --east."},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:all scenarios played", "1:the scenarios could not be played", "2:bad command line"})
 public final class PassTestMain implements Callable<Integer> {
