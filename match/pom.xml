@@ -27,6 +27,11 @@
       <artifactId>sim</artifactId>
     </dependency>
     <dependency>
+      <!-- TeamBots teams on a side of an in-process match -->
+      <groupId>org.smas</groupId>
+      <artifactId>teambots</artifactId>
+    </dependency>
+    <dependency>
       <groupId>org.smas</groupId>
       <artifactId>coach</artifactId>
     </dependency>

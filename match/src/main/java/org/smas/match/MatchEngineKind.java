@@ -34,6 +34,10 @@ public enum MatchEngineKind {
         if (this == INPROC) {
             InProcessMatch.check(config);
         } else {
+            if (!config.teamBotsSides().isEmpty()) {
+                throw new IllegalArgumentException("a TeamBots team (" + config.side(config.teamBotsSides().get(0))
+                        .label() + ") plays on --engine inproc only for now");
+            }
             InProcessMatch.checkOptions(config);
         }
     }

@@ -95,7 +95,8 @@ public final class MatchEngine implements AutoCloseable {
         this.match = new Match(setup, roster);
         List<Integer> remote = new ArrayList<>();
         for (int id = ObjectIds.WEST_FIRST; id <= ObjectIds.EAST_LAST; id++) {
-            if (setup.isRemote(id)) {
+            // relayed from outside the simulator (a roster may pilot a remote side itself: a TeamBots team)
+            if (setup.isRemote(id) && roster.relayed(id) != null) {
                 remote.add(id);
             }
         }

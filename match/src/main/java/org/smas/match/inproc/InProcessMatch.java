@@ -75,6 +75,9 @@ public final class InProcessMatch {
                     + "use --engine processes for real time");
         }
         LinkFaults.check(checkOptions(config).network().faults());
+        if (!config.teamBotsSides().isEmpty()) {
+            TeamBotsSides.check(config);
+        }
     }
 
     /** Refuses simulator and coach options their processes would refuse (any engine); returns the simulator's. */
@@ -112,15 +115,17 @@ public final class InProcessMatch {
         private final MatchEngine engine;
         private final Team team;
         private final LinkFaults faults;
+        private final TeamBotsSides teamBots;
         private final long t0 = System.nanoTime();
         private double wall;
         private double cpuSeconds;
 
-        private Session(MatchConfig config, MatchEngine engine, Team team, LinkFaults faults) {
+        private Session(MatchConfig config, MatchEngine engine, Team team, LinkFaults faults, TeamBotsSides teamBots) {
             this.config = config;
             this.engine = engine;
             this.team = team;
             this.faults = faults;
+            this.teamBots = teamBots;
         }
 
         /**
@@ -143,8 +148,14 @@ public final class InProcessMatch {
             // every answer is in when a frame's publish returns, or was lost: waiting would only cost wall time
             EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
             LinkFaults faults = LinkFaults.of(sim.network().faults(), sim.network().faultsSeed());
-            MatchEngine engine = new MatchEngine(settings,
-                    roster.apply(TeamRoster.of(settings.setup(), simConfig.game().fclDir())));
+            Roster ours = TeamRoster.of(settings.setup(), simConfig.game().fclDir());
+            TeamBotsSides teamBots;
+            try {
+                teamBots = TeamBotsSides.open(config, settings.setup(), ours);
+            } catch (IllegalArgumentException e) {
+                throw new MatchFailure("inproc", e.getMessage());
+            }
+            MatchEngine engine = new MatchEngine(settings, roster.apply(teamBots == null ? ours : teamBots.roster()));
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
@@ -161,7 +172,7 @@ public final class InProcessMatch {
                         Simulator.version());
                 engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
-            return new Session(config, engine, team, faults);
+            return new Session(config, engine, team, faults, teamBots);
         }
 
         public MatchEngine engine() {
@@ -184,6 +195,9 @@ public final class InProcessMatch {
 
         /** The summary ({@code smas match --summary} format), written where the configuration says. */
         public MatchResult result() throws IOException {
+            if (teamBots != null) {
+                teamBots.finish(config.outputs().logDir());
+            }
             SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
             CoachReport coach = team == null ? null : team.stats().report();
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing

@@ -58,8 +58,9 @@ public final class MatchCommands {
         add(cmd, "--seed", Long.toString(config.game().seed()));
         add(cmd, "--minutes", minutes(config.game().minutes()));
         add(cmd, "--clock", config.game().clock().label());
-        add(cmd, "--west", config.west().label());
-        add(cmd, "--east", config.east().label());
+        add(cmd, "--west", config.west().kind().label());
+        add(cmd, "--east", config.east().kind().label());
+
         add(cmd, "--bind", HOST);
         add(cmd, "--vision-port", Integer.toString(ports.vision()));
         add(cmd, "--action-port", Integer.toString(ports.action()));

@@ -27,8 +27,10 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
      * @param fclDir     fuzzy rule files of the simulator's teams and the RCSs; null = the bundled ones
      * @param situations the simulator plays these arranged situations one after another instead of a match
      *                   ({@code smas sim --scenarios FILE}; each lasts at most {@code minutes}); null = a match
+     * @param teamPath   where TeamBots sides load their classes from ({@code --team-path PATH[:PATH...]}); null =
+     *                   none
      */
-    public record Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations) {
+    public record Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations, String teamPath) {
         public Game {
             if (!(minutes > 0)) {
                 throw new IllegalArgumentException("minutes must be positive");
@@ -36,6 +38,10 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             if (clock == null) {
                 throw new IllegalArgumentException("a match needs a clock");
             }
+        }
+
+        public Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations) {
+            this(seed, minutes, clock, fclDir, situations, null);
         }
     }
 
@@ -79,7 +85,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
     public MatchConfig {
         if (west.coached() && east.coached()) {
             throw new IllegalArgumentException("two coached teams in one match are not supported yet: one side must "
-                    + "be baseline or dmod");
+                    + "be baseline, dmod or a TeamBots team");
         }
     }
 
@@ -138,6 +144,17 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
     public SideSetup coached() {
         Side s = coachedSide();
         return s == null ? null : side(s);
+    }
+
+    /** The sides a TeamBots team plays. */
+    public java.util.List<Side> teamBotsSides() {
+        java.util.List<Side> out = new java.util.ArrayList<>();
+        for (Side s : Side.values()) {
+            if (side(s).isTeamBots()) {
+                out.add(s);
+            }
+        }
+        return out;
     }
 
     /** The setup of {@code side}. */
@@ -211,6 +228,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         public String faults;
         public long faultsSeed = 1;
         public Path situations;
+        public String teamPath;
         private boolean timeoutSet;
 
         public Builder() {
@@ -222,6 +240,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             clock = c.game.clock();
             fclDir = c.game.fclDir();
             situations = c.game.situations();
+            teamPath = c.game.teamPath();
             west = c.west;
             east = c.east;
             matchTimeout = c.waits.matchTimeout();
@@ -260,7 +279,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
 
         public MatchConfig build() {
             Duration t = matchTimeout != null || timeoutSet ? matchTimeout : defaultTimeout(clock, minutes);
-            return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations), west, east,
+            return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations, teamPath), west, east,
                     new Waits(t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs), new Network(basePort, faults, faultsSeed),
                     new Outputs(logDir, record, summary, echo), new Processes(headless, javaOpts, rcsJavaOpts));
         }

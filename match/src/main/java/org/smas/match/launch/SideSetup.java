@@ -13,26 +13,49 @@ import picocli.CommandLine;
  * five RCS processes), its coordination mode and the coach's own options.
  *
  * <p>Every command writes a side the same way ({@link #parse}): {@code coached[:OPTIONS]} (or {@code remote}),
- * {@code baseline} or {@code dmod}, the options after a colon or after spaces
+ * {@code baseline}, {@code dmod} or {@code teambots:CLASS}, the options after a colon or after spaces
  * ({@code coached:--pass-policy=design}, {@code "coached --pass-policy design"}).
  *
- * @param mode      the coached team's coordination mode; null for a built-in team
+ * <p>A TeamBots team ({@code teambots:CLASS}, loaded from the match's team path) is, for the simulator, a
+ * {@code remote} side: it is commanded from outside the simulator's own teams, and its commands are in the record.
+ *
+ * @param mode      the coached team's coordination mode; null for any other team
  * @param coachArgs extra options for the coach, as on {@code smas coach}'s command line (e.g.
- *                  {@code --pass-policy design}); empty for a built-in team
+ *                  {@code --pass-policy design}); empty for any other team
+ * @param teamBots  the TeamBots team's main class; null for any other team
  */
-public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coachArgs) {
+public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coachArgs, String teamBots) {
+
+    /** How a TeamBots side is written: {@code teambots:CLASS}. */
+    public static final String TEAMBOTS = "teambots";
 
     public SideSetup {
         if (kind == null) {
             throw new IllegalArgumentException("a side needs a team");
         }
         coachArgs = List.copyOf(coachArgs);
-        if (kind == TeamKind.REMOTE && mode == null) {
+        if (teamBots != null && (kind != TeamKind.REMOTE || mode != null || !coachArgs.isEmpty())) {
+            throw new IllegalArgumentException("a TeamBots team takes no coach options");
+        }
+        if (kind == TeamKind.REMOTE && teamBots == null && mode == null) {
             throw new IllegalArgumentException("the coached team needs a coordination mode");
         }
         if (kind != TeamKind.REMOTE && (mode != null || !coachArgs.isEmpty())) {
             throw new IllegalArgumentException("coach options need the coached team, not " + kind.label());
         }
+    }
+
+    public SideSetup(TeamKind kind, CoordinationMode mode, List<String> coachArgs) {
+        this(kind, mode, coachArgs, null);
+    }
+
+    /** The TeamBots team {@code className}. */
+    public static SideSetup teamBots(String className) {
+        if (className == null || className.isBlank() || className.chars().anyMatch(Character::isWhitespace)) {
+            throw new IllegalArgumentException("a TeamBots team is teambots:CLASS, got 'teambots:"
+                    + (className == null ? "" : className) + "'");
+        }
+        return new SideSetup(TeamKind.REMOTE, null, List.of(), className);
     }
 
     /** The coached team with the coach's defaults. */
@@ -61,6 +84,9 @@ public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coach
      */
     public static SideSetup parse(String text, CoordinationMode mode) {
         Written w = Written.of(text);
+        if (w.team().equals(TEAMBOTS)) {
+            return teamBots(String.join(" ", w.options()));
+        }
         SideSetup side = of(kindOf(w.team())).withMode(mode);
         if (!w.options().isEmpty()) {
             if (!side.coached()) {
@@ -78,8 +104,8 @@ public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coach
             case "coached", "remote" -> TeamKind.REMOTE;
             case "baseline" -> TeamKind.BASELINE;
             case "dmod" -> TeamKind.DMOD;
-            default -> throw new IllegalArgumentException("a team must be coached[:OPTIONS], baseline or dmod, not '"
-                    + team + "'");
+            default -> throw new IllegalArgumentException("a team must be coached[:OPTIONS], baseline, dmod or "
+                    + "teambots:CLASS, not '" + team + "'");
         };
     }
 
@@ -131,11 +157,17 @@ public record SideSetup(TeamKind kind, CoordinationMode mode, List<String> coach
 
     /** Whether a coach and RCS processes play this side. */
     public boolean coached() {
-        return kind == TeamKind.REMOTE;
+        return kind == TeamKind.REMOTE && teamBots == null;
     }
 
+    /** Whether a TeamBots team plays this side. */
+    public boolean isTeamBots() {
+        return teamBots != null;
+    }
+
+    /** The side in reports: the team kind, or {@code teambots:CLASS}. */
     public String label() {
-        return kind.label();
+        return teamBots != null ? TEAMBOTS + ":" + teamBots : kind.label();
     }
 
     /** The coached team in {@code m} (a built-in team has no mode to set). */

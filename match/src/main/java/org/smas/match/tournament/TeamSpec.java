@@ -47,6 +47,10 @@ public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path 
 
     /** {@code coached} (or {@code remote}) is the coached team; the uncoached teams keep their names. */
     public static TeamKind westOf(String team) {
+        if (team.equals(SideSetup.TEAMBOTS)) {
+            throw new IllegalArgumentException("a TeamBots team plays a tournament as the opponent only for now "
+                    + "(--east teambots:CLASS, or --west with --side east)");
+        }
         return SideSetup.kindOf(team);
     }
 

@@ -77,8 +77,12 @@ public final class TournamentMain implements Callable<Integer> {
     String west;
 
     @Option(names = "--east", paramLabel = "TEAM", description = "the east team, likewise (default: dmod, or "
-            + "coached with --side east)")
+            + "coached with --side east); the opponent may also be teambots:CLASS (with --team-path)")
     String east;
+
+    @Option(names = "--team-path", paramLabel = "PATH[:PATH...]", description = "class folders and jars of a "
+            + "TeamBots opponent (--west/--east teambots:CLASS; --engine inproc)")
+    String teamPath;
 
     @Option(names = "--side", paramLabel = "west|east", description = "the side of the team under test (--compare's "
             + "two, or the one team) (default ${DEFAULT-VALUE})")
@@ -273,6 +277,7 @@ public final class TournamentMain implements Callable<Integer> {
         return c.with(b -> {
             b.javaOpts = words(javaOpts);
             b.rcsJavaOpts = words(rcsJavaOpts);
+            b.teamPath = teamPath;
             if (timeoutSeconds != null) {
                 b.matchTimeout = java.time.Duration.ofSeconds(timeoutSeconds);
             }

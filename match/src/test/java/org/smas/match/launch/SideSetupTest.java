@@ -38,7 +38,8 @@ class SideSetupTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"", "martians", "dmod:--pass-policy=design", "baseline --supporters 1",
-        "coached:--no-such-option", "coached --pass-policy nonsense", "coached:--supporters=lots", "teambots"})
+        "coached:--no-such-option", "coached --pass-policy nonsense", "coached:--supporters=lots", "teambots",
+        "teambots:"})
     void aBadSideIsRefusedWithItsReason(String text) {
         assertThatThrownBy(() -> SideSetup.parse(text, CoordinationMode.SYNCHRONIZED))
                 .isInstanceOf(IllegalArgumentException.class)

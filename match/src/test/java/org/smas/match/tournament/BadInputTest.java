@@ -56,7 +56,7 @@ class BadInputTest {
         assertThat(refused("--shard", "3/2").err()).contains("shard 3/2 does not exist");
         assertThat(refused("--east", "coached").err()).contains("two coached teams");
         assertThat(refused("--side", "north").err()).contains("--side must be west or east");
-        assertThat(refused("--west", "martians").err()).contains("coached[:OPTIONS], baseline or dmod");
+        assertThat(refused("--west", "martians").err()).contains("coached[:OPTIONS], baseline, dmod or teambots:CLASS");
         assertThat(refused("--side", "east", "--east", "coached", "--compare", "coached", "baseline").err())
                 .contains("--east and --compare do not go together");
     }
