@@ -50,12 +50,14 @@ public final class SimMain implements Callable<Integer> {
                     + "answered (default ${DEFAULT-VALUE})")
     String clock;
 
-    @Option(names = "--west", defaultValue = "remote", paramLabel = "remote|baseline|dmod",
-            description = "who plays west (default ${DEFAULT-VALUE})")
+    @Option(names = "--west", defaultValue = "remote", paramLabel = "remote|coached|baseline|dmod",
+            description = "who plays west: remote (or coached: robots commanded over the network, e.g. a coach and "
+                    + "five RCSs; either side may be), baseline or dmod (default ${DEFAULT-VALUE}; TeamBots teams play "
+                    + "in smas match --engine inproc)")
     String west;
 
-    @Option(names = "--east", defaultValue = "dmod", paramLabel = "remote|baseline|dmod",
-            description = "who plays east (default ${DEFAULT-VALUE})")
+    @Option(names = "--east", defaultValue = "dmod", paramLabel = "remote|coached|baseline|dmod",
+            description = "who plays east, likewise (default ${DEFAULT-VALUE})")
     String east;
 
     @Option(names = "--bind", defaultValue = "127.0.0.1", description = "address of the UDP ports (default ${DEFAULT-VALUE})")
@@ -253,10 +255,27 @@ public final class SimMain implements Callable<Integer> {
 
     SimConfig config() {
         return new SimConfig(headless, new SimConfig.Game(seed, minutes, tickMs, ClockMode.parse(clock),
-                TeamKind.parse(west), TeamKind.parse(east), fclDir),
+                team("--west", west), team("--east", east), fclDir),
                 new SimConfig.Sockets(bind, visionPort, actionPort, endpoint("--broadcast", broadcast),
                         endpoint("--multicast", multicast), interfaceName),
                 new SimConfig.Outputs(record, summary), new SimConfig.Waits(failsafeMs, lockstepTimeoutMs, startWhen));
+    }
+
+    /** {@code coached} is a remote side here: the simulator only sees robots commanded over the network. */
+    private static TeamKind team(String option, String value) {
+        String v = value.trim();
+        if (v.equals("coached")) {
+            return TeamKind.REMOTE;
+        }
+        if (v.startsWith("teambots:")) {
+            throw new IllegalArgumentException(option + " " + v + ": smas sim does not host TeamBots teams yet; play "
+                    + "them with smas match --engine inproc --clock lockstep " + option + " " + v + " --team-path P");
+        }
+        try {
+            return TeamKind.parse(v);
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException(option + ": " + e.getMessage());
+        }
     }
 
     private static SimConfig withHeadless(SimConfig c) {

@@ -18,7 +18,8 @@ class SimMainTest {
         "--minutes 0 | --minutes must be a positive number",
         "--minutes -3 | --minutes must be a positive number",
         "--clock fast | clock must be realtime or lockstep",
-        "--west robots | team must be remote, baseline or dmod",
+        "--west robots | --west: team must be remote, baseline or dmod",
+        "--east teambots:smasteams.FastBreak | smas sim does not host TeamBots teams yet",
         "--vision-port 70000 | --vision-port must be 0..65535",
         "--vision-port 5000 --action-port 5000 | must differ",
         "--broadcast nohostport | --broadcast: expected HOST:PORT",
@@ -44,6 +45,14 @@ class SimMainTest {
         }
         assertThat(rc).isNotZero();
         assertThat(err.toString(StandardCharsets.UTF_8)).contains(message);
+    }
+
+    @Test
+    void theCoachedTeamMayPlayEitherSide() {
+        SimMain m = new SimMain();
+        new CommandLine(m).parseArgs("--west", "dmod", "--east", "coached");
+        assertThat(m.config().game().east()).isEqualTo(org.smas.sim.play.TeamKind.REMOTE);
+        assertThat(m.config().game().west()).isEqualTo(org.smas.sim.play.TeamKind.DMOD);
     }
 
     @Test

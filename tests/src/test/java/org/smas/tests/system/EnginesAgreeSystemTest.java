@@ -10,6 +10,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchResult;
+import org.smas.match.launch.SideSetup;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -34,7 +35,21 @@ class EnginesAgreeSystemTest {
     void processesAndInProcessWriteTheSameLog(long seed, String mode, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
         MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.west = b.west.withMode(CoordinationMode.parse(mode)));
+        assertEnginesAgree(base, dir);
+    }
 
+    @ParameterizedTest(name = "seed {0}, {1} west, coached east")
+    @CsvSource({"11, dmod", "12, baseline"})
+    void theCoachedTeamEastWritesTheSameLogOnBoth(long seed, String west, TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> {
+            b.west = SideSetup.parse(west, CoordinationMode.SYNCHRONIZED);
+            b.east = SideSetup.parse("coached", CoordinationMode.SYNCHRONIZED);
+        });
+        assertEnginesAgree(base, dir);
+    }
+
+    private static void assertEnginesAgree(MatchConfig base, Path dir) throws Exception {
         MatchResult processes = SystemMatches.play(base.withLogDir(dir.resolve("processes"))
                 .withRecord(dir.resolve("processes.log")));
         SystemMatches.assertCleanLogs(processes);
