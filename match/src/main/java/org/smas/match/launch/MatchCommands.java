@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.smas.protocol.Side;
 
 /** The command line of each process of a match (same JDK, the module's fat jar). */
 public final class MatchCommands {
@@ -57,8 +58,9 @@ public final class MatchCommands {
         add(cmd, "--seed", Long.toString(config.game().seed()));
         add(cmd, "--minutes", minutes(config.game().minutes()));
         add(cmd, "--clock", config.game().clock().label());
-        add(cmd, "--west", config.west().label());
-        add(cmd, "--east", config.east().label());
+        add(cmd, "--west", config.west().kind().label());
+        add(cmd, "--east", config.east().kind().label());
+
         add(cmd, "--bind", HOST);
         add(cmd, "--vision-port", Integer.toString(ports.vision()));
         add(cmd, "--action-port", Integer.toString(ports.action()));
@@ -90,17 +92,19 @@ public final class MatchCommands {
         return cmd;
     }
 
-    /** The coach's options (what follows its jar on the command line). */
+    /** The options of the coach of the coached side (what follows its jar on the command line). */
     public List<String> coachArgs() {
         List<String> cmd = new ArrayList<>();
         add(cmd, "--port", Integer.toString(ports.coach()));
         add(cmd, "--bind", HOST);
         add(cmd, "--vision", HOST + ":" + ports.vision());
         add(cmd, "--sim", HOST + ":" + ports.action());
-        add(cmd, "--team", "west");
-        add(cmd, "--mode", config.west().mode().label());
+        Side side = config.coachedSide();
+        SideSetup team = config.side(side);
+        add(cmd, "--team", side.name().toLowerCase(Locale.ROOT));
+        add(cmd, "--mode", team.mode().label());
         addFaults(cmd);
-        cmd.addAll(config.west().coachArgs());
+        cmd.addAll(team.coachArgs());
         return cmd;
     }
 

@@ -5,6 +5,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.function.Consumer;
 import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.sim.ClockMode;
 import org.smas.sim.play.TeamKind;
 
@@ -12,7 +13,8 @@ import org.smas.sim.play.TeamKind;
  * Everything one local match needs, in groups: the game, who plays each side, how long the processes wait,
  * the network, the outputs and how the processes run. {@link #with} and {@link Builder} make changed copies.
  *
- * @param west the west team; {@code east} the east team (a built-in team: baseline or dmod)
+ * @param west the west team; {@code east} the east team. Either may be the coached team (a coach and five RCSs),
+ *             not yet both at once
  */
 public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits, Network network, Outputs outputs,
                           Processes processes) {
@@ -25,8 +27,10 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
      * @param fclDir     fuzzy rule files of the simulator's teams and the RCSs; null = the bundled ones
      * @param situations the simulator plays these arranged situations one after another instead of a match
      *                   ({@code smas sim --scenarios FILE}; each lasts at most {@code minutes}); null = a match
+     * @param teamPath   where TeamBots sides load their classes from ({@code --team-path PATH[:PATH...]}); null =
+     *                   none
      */
-    public record Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations) {
+    public record Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations, String teamPath) {
         public Game {
             if (!(minutes > 0)) {
                 throw new IllegalArgumentException("minutes must be positive");
@@ -34,6 +38,10 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             if (clock == null) {
                 throw new IllegalArgumentException("a match needs a clock");
             }
+        }
+
+        public Game(long seed, double minutes, ClockMode clock, Path fclDir, Path situations) {
+            this(seed, minutes, clock, fclDir, situations, null);
         }
     }
 
@@ -75,8 +83,9 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
     }
 
     public MatchConfig {
-        if (east.coached()) {
-            throw new IllegalArgumentException("east must be baseline or dmod, not " + east.label());
+        if (west.coached() && east.coached()) {
+            throw new IllegalArgumentException("two coached teams in one match are not supported yet: one side must "
+                    + "be baseline, dmod or a TeamBots team");
         }
     }
 
@@ -126,6 +135,33 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return west.coached();
     }
 
+    /** The side a coach and five RCS processes play, or {@code null} when both sides are built-in teams. */
+    public Side coachedSide() {
+        return west.coached() ? Side.WEST : east.coached() ? Side.EAST : null;
+    }
+
+    /** The coached team's setup, or {@code null} when both sides are built-in teams. */
+    public SideSetup coached() {
+        Side s = coachedSide();
+        return s == null ? null : side(s);
+    }
+
+    /** The sides a TeamBots team plays. */
+    public java.util.List<Side> teamBotsSides() {
+        java.util.List<Side> out = new java.util.ArrayList<>();
+        for (Side s : Side.values()) {
+            if (side(s).isTeamBots()) {
+                out.add(s);
+            }
+        }
+        return out;
+    }
+
+    /** The setup of {@code side}. */
+    public SideSetup side(Side side) {
+        return side == Side.WEST ? west : east;
+    }
+
     public MatchConfig withSeed(long s) {
         return with(b -> b.seed = s);
     }
@@ -148,6 +184,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return with(b -> {
             b.clock = c;
             b.west = b.west.withMode(m);
+            b.east = b.east.withMode(m);
             b.matchTimeout = defaultTimeout(c, game.minutes());
             if (rt) {
                 b.lockstepTimeoutMs = null;
@@ -191,6 +228,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         public String faults;
         public long faultsSeed = 1;
         public Path situations;
+        public String teamPath;
         private boolean timeoutSet;
 
         public Builder() {
@@ -202,6 +240,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             clock = c.game.clock();
             fclDir = c.game.fclDir();
             situations = c.game.situations();
+            teamPath = c.game.teamPath();
             west = c.west;
             east = c.east;
             matchTimeout = c.waits.matchTimeout();
@@ -221,9 +260,13 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             rcsJavaOpts = c.processes.rcsJavaOpts();
         }
 
-        /** The coached west team's coach options. */
+        /** The coached team's coach options (whichever side it plays). */
         public Builder coachArgs(List<String> args) {
-            west = west.withCoachArgs(args);
+            if (east.coached()) {
+                east = east.withCoachArgs(args);
+            } else {
+                west = west.withCoachArgs(args);
+            }
             return this;
         }
 
@@ -236,7 +279,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
 
         public MatchConfig build() {
             Duration t = matchTimeout != null || timeoutSet ? matchTimeout : defaultTimeout(clock, minutes);
-            return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations), west, east,
+            return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations, teamPath), west, east,
                     new Waits(t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs), new Network(basePort, faults, faultsSeed),
                     new Outputs(logDir, record, summary, echo), new Processes(headless, javaOpts, rcsJavaOpts));
         }
