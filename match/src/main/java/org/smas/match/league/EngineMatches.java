@@ -67,6 +67,6 @@ final class EngineMatches implements LeagueMatches {
             return TeamBotsFixture.play(f, sides, logDir);
         }
         MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir));
-        return SummaryOutcome.of(runner.play(config).summary(), config.remoteWest());
+        return SummaryOutcome.of(runner.play(config).summary(), config.coachedSide());
     }
 }

@@ -3,14 +3,14 @@ package org.smas.match.league;
 import java.nio.file.Path;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
-import org.smas.match.launch.SideSetup;
+import org.smas.protocol.Side;
 import org.smas.sim.play.MatchSetup;
 import org.smas.sim.play.TeamKind;
 import org.smas.transport.fault.FaultSpec;
 
 /**
- * How a fixture becomes a match the engines can play today, in one place: a {@link MatchConfig} when the west
- * side is coached, baseline or dmod and the east side baseline or dmod; a {@link MatchSetup} for
+ * How a fixture becomes a match the engines can play today, in one place: a {@link MatchConfig} when each side
+ * is coached, baseline or dmod (not both coached); a {@link MatchSetup} for
  * {@link TeamBotsFixture} when a side is a TeamBots team and the other baseline, dmod or a TeamBots team (in this
  * JVM only). Everything else is refused by
  * {@link #refusal} until the match configuration takes any team on either side; this class is what changes
@@ -36,12 +36,8 @@ final class FixtureSetup {
             return engine == MatchEngineKind.INPROC ? null
                     : pair + "TeamBots teams play on --engine inproc only yet";
         }
-        if (e.kind().equals("coached")) {
-            return pair + "the coached team cannot play east yet (without --both-sides, name it before its "
-                    + "opponents)";
-        }
-        if (e.hasOwnOptions()) {
-            return pair + "the east team takes no options of its own yet";
+        if (w.kind().equals("coached") && e.kind().equals("coached")) {
+            return pair + "two coached teams cannot meet yet";
         }
         return null;
     }
@@ -49,10 +45,12 @@ final class FixtureSetup {
     /** The match configuration of a fixture without a TeamBots team (see {@link #refusal}). */
     static MatchConfig config(Fixture f, Path logDir) {
         return MatchConfig.lockstep(f.seed(), f.minutes(), logDir).with(b -> {
-            f.west().spec().apply(b);
+            // each side's spec also sets the match's rule files and faults: the coached side's go last and win
+            boolean coachedEast = f.east().kind().equals("coached");
+            (coachedEast ? f.west() : f.east()).spec().apply(b, coachedEast ? Side.WEST : Side.EAST);
+            (coachedEast ? f.east() : f.west()).spec().apply(b, coachedEast ? Side.EAST : Side.WEST);
             // each match draws its faults from its own seed, as a tournament's do
             b.faultsSeed = FaultSpec.streamSeed(b.faultsSeed, "match-" + f.seed());
-            b.east = SideSetup.builtIn(TeamKind.parse(f.east().kind()));
         });
     }
 

@@ -53,13 +53,12 @@ class FixtureSetupTest {
         assertThat(FixtureSetup.refusal(f(3, 1), in)).isNull();
         assertThat(FixtureSetup.refusal(f(2, 3), in)).isNull();
         assertThat(FixtureSetup.refusal(f(3, 4), in)).isNull();
-        assertThat(FixtureSetup.refusal(f(1, 0), in))
-                .isEqualTo("baseline (west) v coached --pass-policy=design (east): the coached team cannot play "
-                        + "east yet (without --both-sides, name it before its opponents)");
+        assertThat(FixtureSetup.refusal(f(1, 0), in)).isNull();
+        assertThat(FixtureSetup.refusal(f(0, 0), in)).endsWith("two coached teams cannot meet yet");
         assertThat(FixtureSetup.refusal(f(0, 3), in)).endsWith("a TeamBots team cannot meet the coached team yet");
         assertThat(FixtureSetup.refusal(f(3, 5), in)).endsWith("a TeamBots team's opponent takes no options of its "
                 + "own yet");
-        assertThat(FixtureSetup.refusal(f(2, 5), in)).endsWith("the east team takes no options of its own yet");
+        assertThat(FixtureSetup.refusal(f(2, 5), in)).isNull();
         assertThat(FixtureSetup.refusal(f(3, 1), MatchEngineKind.PROCESSES)).endsWith("--engine inproc only yet");
         assertThat(FixtureSetup.refusal(f(0, 1), MatchEngineKind.PROCESSES)).isNull();
     }

@@ -73,12 +73,21 @@ class InProcessLeagueTest {
     }
 
     @Test
+    void theCoachedTeamPlaysEastToo() throws Exception {
+        assertThat(run(List.of("--teams", "coached", "dmod", "--both-sides", "--seeds", "1", "--minutes", "0.5",
+                "--out", tmp.resolve("e").toString()))).as(err.toString()).isZero();
+        List<String> csv = Files.readAllLines(tmp.resolve("e/league.csv"));
+        assertThat(csv).hasSize(3);
+        assertThat(csv.subList(1, 3)).anySatisfy(r -> assertThat(r.split(",")[2]).isEqualTo("coached"));
+    }
+
+    @Test
     void aPairingTheEnginesCannotPlayYetIsRefusedNamingThePair() {
-        assertThat(run(List.of("--teams", "coached", "dmod", "--both-sides", "--out", tmp.resolve("r").toString())))
-                .isEqualTo(2);
+        assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--out",
+                tmp.resolve("r").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8).trim())
-                .isEqualTo("smas league: dmod (west) v coached (east): the coached team cannot play east yet"
-                        + " (without --both-sides, name it before its opponents)");
+                .isEqualTo("smas league: coached (west) v coached --pass-policy=design (east): two coached teams "
+                        + "cannot meet yet");
         assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
                 "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): TeamBots "
