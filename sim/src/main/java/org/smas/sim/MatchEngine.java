@@ -62,6 +62,8 @@ public final class MatchEngine implements AutoCloseable {
     private final FrameTimes frameTimes = new FrameTimes();
     private final LatencyStats latency = new LatencyStats();
     private final ActionIntake intake;
+    /** Robot id → the receiver its applied kick passes to (0: none), for the record's pass labels. */
+    private final java.util.function.IntUnaryOperator passLabels;
     private volatile PassTracker passes;
     private final InstructionIntake instructions;
     private final PlanTracker plan = new PlanTracker();
@@ -103,6 +105,7 @@ public final class MatchEngine implements AutoCloseable {
         this.intake = new ActionIntake(setup::isRemote, settings.failsafeMillis(), System::nanoTime, frameTimes,
                 latency);
         this.intake.onAction(this::wake);
+        this.passLabels = intake::passTo;
         this.instructions = new InstructionIntake(frameTimes);
         this.instructions.onCopy(this::wake);
         this.passes = newPassTracker();
@@ -320,7 +323,7 @@ public final class MatchEngine implements AutoCloseable {
         takeCopies();
         MatchRecorder rec = recorder;
         if (rec != null) {
-            rec.recordTick(match, recordedCopies);
+            rec.recordTick(match, recordedCopies, passLabels);
         }
         long played = match.tick();
         Referee.Call call = match.advance();
@@ -334,7 +337,7 @@ public final class MatchEngine implements AutoCloseable {
                     Math.hypot(w.robotX(ri) - w.ballX(), w.robotY(ri) - w.ballY()),
                     plan.plannedTick(kicker, receiver));
         }
-        passes.onStep(played, w.touchedBy(), w.kickedBy(), call != Referee.Call.PLAY_ON);
+        passes.onStep(played, w.touchedBy(), w.kickedBy(), call != Referee.Call.PLAY_ON, w.ballX(), w.ballY());
         if (remoteIds.length > 0 && match.tick() % SUBSCRIBER_REFRESH_TICKS == 0) {
             subscribed = vision.subscribedRobots();
         }

@@ -45,9 +45,13 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, wallSeconds, exitCodes, cpu);
     }
 
-    /** Pass counts: planned from the coach, every outcome from the simulator's ground truth. */
+    /**
+     * Pass counts: planned from the coach, every outcome from the simulator's ground truth (the honest count:
+     * {@code kicked} and the outcomes hold passes of at least 0.25 that ended; {@code shortPasses} and
+     * {@code openAtEnd} are apart).
+     */
     public record Passes(long planned, long kicked, long completed, long completedTeammate, long intercepted,
-                         long lost) {
+                         long lost, long shortPasses, long openAtEnd) {
         /** Completed over kicked in percent (2 decimals), null when no pass was kicked. */
         public Double successPct() {
             return kicked > 0 ? round(100.0 * completed / kicked, 2) : null;
@@ -57,7 +61,7 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
     public Passes passes() {
         var p = sim.passes();
         return new Passes(coach == null ? 0 : coach.passesPlanned(), p.started(), p.completed(),
-                p.completedByOtherTeammate(), p.intercepted(), p.lost());
+                p.completedByOtherTeammate(), p.intercepted(), p.lost(), p.shortPasses(), p.openAtEnd());
     }
 
     /**
@@ -98,7 +102,7 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         out.put("ticks", sim.ticks());
         out.set("goals", simTree.get("goals"));
         out.set("passes", passesJson());
-        // each pass kicked: kick and end tick, passer, receiver, length, outcome, who touched it
+        // each pass kicked: kick and end tick, passer, receiver, length, travel, short, outcome, who touched it
         out.set("pass_list", simTree.get("pass_list"));
         out.put("frames_sent", sim.framesSent());
         out.put("actions_applied", sim.actionsApplied());
@@ -137,6 +141,8 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         n.put("completed_teammate", p.completedTeammate());
         n.put("intercepted", p.intercepted());
         n.put("lost", p.lost());
+        n.put("short", p.shortPasses());
+        n.put("open_at_end", p.openAtEnd());
         Double pct = p.successPct();
         if (pct != null) {
             n.put("success_pct", pct);

@@ -21,9 +21,10 @@ public final class SummaryPrinter {
         MatchReport.Passes p = r.passes();
         Double pct = p.successPct();
         b.append(String.format(Locale.ROOT,
-                "  passes: %d planned, %d kicked, %d completed (%s), %d to another teammate, %d intercepted, %d lost%n",
+                "  passes: %d planned, %d kicked, %d completed (%s), %d to another teammate, %d intercepted, %d lost;"
+                        + " apart: %d shorter than 0.25, %d open at the end%n",
                 p.planned(), p.kicked(), p.completed(), pct == null ? "no pass kicked" : pct + " %",
-                p.completedTeammate(), p.intercepted(), p.lost()));
+                p.completedTeammate(), p.intercepted(), p.lost(), p.shortPasses(), p.openAtEnd()));
         b.append(String.format(Locale.ROOT, "  frames sent %d, actions applied %d, dropped %d, late or missing %d%n",
                 sim.framesSent(), sim.actionsApplied(), sim.actionsDroppedTotal(), sim.lateOrMissingActions()));
         latency(b, "response_ms", sim.responseMs());

@@ -7,15 +7,17 @@ import java.util.List;
  * One match of a tournament as a row of figures, read from its match summary. Goals "for" are the west
  * team's (the team under test), "against" the east team's.
  *
- * @param team the west team's label in the tournament (e.g. {@code coached --pass-policy smart})
+ * @param team        the west team's label in the tournament (e.g. {@code coached --pass-policy smart})
+ * @param passesShort passes shorter than 0.25, not among the kicked (docs/PASSES.md, "Honest count")
  */
 public record MatchRow(String team, long seed, String west, String east, int goalsFor, int goalsAgainst, long ticks,
                        long passesPlanned, long passesKicked, long passesCompleted, long passesCompletedTeammate,
-                       long passesIntercepted, long passesLost, long goalieSwaps) {
+                       long passesIntercepted, long passesLost, long goalieSwaps, long passesShort) {
 
     public static final List<String> CSV_COLUMNS = List.of("team", "seed", "status", "west", "east", "goals_for",
             "goals_against", "result", "ticks", "passes_planned", "passes_kicked", "passes_completed",
-            "passes_completed_teammate", "passes_intercepted", "passes_lost", "pass_success_pct", "goalie_swaps");
+            "passes_completed_teammate", "passes_intercepted", "passes_lost", "pass_success_pct", "goalie_swaps",
+            "passes_short");
 
     /** The row of a {@code smas match --summary} JSON; {@code team} names the side that played it. */
     public static MatchRow of(String team, JsonNode s) {
@@ -24,7 +26,7 @@ public record MatchRow(String team, long seed, String west, String east, int goa
                 s.path("score").path("west").asInt(), s.path("score").path("east").asInt(), s.path("ticks").asLong(),
                 p.path("planned").asLong(), p.path("kicked").asLong(), p.path("completed").asLong(),
                 p.path("completed_teammate").asLong(), p.path("intercepted").asLong(), p.path("lost").asLong(),
-                s.path("coach").path("goalie_swaps").asLong());
+                s.path("coach").path("goalie_swaps").asLong(), p.path("short").asLong());
     }
 
     /** W, D or L for the west team. */
@@ -51,7 +53,8 @@ public record MatchRow(String team, long seed, String west, String east, int goa
                 Integer.toString(goalsFor), Integer.toString(goalsAgainst), result(), Long.toString(ticks),
                 Long.toString(passesPlanned), Long.toString(passesKicked), Long.toString(passesCompleted),
                 Long.toString(passesCompletedTeammate), Long.toString(passesIntercepted), Long.toString(passesLost),
-                passesKicked == 0 ? "" : Csv.number(passSuccessPct()), Long.toString(goalieSwaps));
+                passesKicked == 0 ? "" : Csv.number(passSuccessPct()), Long.toString(goalieSwaps),
+                Long.toString(passesShort));
     }
 
     /** The row of a match that was not played to its end: its team and seed, no figures. */

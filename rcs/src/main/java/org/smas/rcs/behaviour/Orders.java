@@ -10,7 +10,8 @@ import org.smas.protocol.TeamStrategy;
 
 /**
  * What the coach told this robot: a standing role, plus the temporary orders pass, catch and assist, which
- * run out after a number of frames (or when done) and fall back to the standing role.
+ * run out after a number of frames (or when done) and fall back to the standing role. A pass order also ends when
+ * the coach calls it off: a role for me, another order, or the team strategy none ({@code GS 0 0}).
  */
 final class Orders {
     /** Frames a pass order lasts at most (1.5 s): a pass not made by then is given up, the carrier plays on. */
@@ -74,8 +75,10 @@ final class Orders {
                 assistOf = team.object();
                 assistFrames = ASSIST_FRAMES;
             } else if (team.strategy() == Strategy.TEAM_NONE) {
+                // how the coach ends a pass: a pass order not yet kicked is called off with it
                 assistFrames = 0;
                 spotFrames = 0;
+                passFrames = 0;
             }
         }
         SupportSpot spot = instruction.spotFor(myId);
@@ -128,7 +131,12 @@ final class Orders {
                 spotFrames = 0;
             }
             case Strategy.BACKUP, Strategy.OFFSIDE, Strategy.DRIVE_BALL, Strategy.CENTER, Strategy.SWEEPER,
-                 Strategy.FORWARD -> role = s;
+                 Strategy.FORWARD -> {
+                // the coach tells a passer its role only once the pass is over: a pass order not kicked yet is
+                // called off (it used to stand for its 60 frames, and the robot then kicked a pass no one expected)
+                role = s;
+                passFrames = 0;
+            }
             default -> {
                 // unknown codes are ignored: a newer coach may know more roles
             }

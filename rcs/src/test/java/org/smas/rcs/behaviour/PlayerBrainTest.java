@@ -121,6 +121,40 @@ class PlayerBrainTest {
     }
 
     @Test
+    void aCalledOffPassIsNotKicked() {
+        // lined up behind the ball at the kicker, aimed at the receiver at (1, 0): the pass kick, were it still on
+        Situation lined = Situation.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 1.0, 0, Math.PI);
+        PlayerBrain told = brain(9, TeamStyle.SMAS);
+        told.instruct(Instructions.pass(9, 7));
+        assertThat(told.decide(lined.tick(1).frame()).kick()).isTrue();
+        assertThat(told.passKickTo()).isEqualTo(7);
+
+        // the coach calls the pass off before the kick: back to my role (the pass order used to stand 60 frames)
+        PlayerBrain roleBack = brain(9, TeamStyle.SMAS);
+        roleBack.instruct(Instructions.pass(9, 7));
+        roleBack.instruct(Instructions.player(9, Strategy.CENTER, 0));
+        roleBack.decide(lined.tick(1).frame());
+        assertThat(roleBack.currentRole()).isEqualTo(Strategy.CENTER);
+        assertThat(roleBack.passKickTo()).isZero();
+
+        // the team strategy none alone (how the coach ends a pass) calls it off too
+        PlayerBrain teamNone = brain(9, TeamStyle.SMAS);
+        teamNone.instruct(Instructions.pass(9, 7));
+        teamNone.instruct(Instructions.team(Strategy.TEAM_NONE, 0));
+        teamNone.decide(lined.tick(1).frame());
+        assertThat(teamNone.currentRole()).isEqualTo(Strategy.CENTER);
+        assertThat(teamNone.passKickTo()).isZero();
+
+        // replaced by a pass to another receiver: the kick, if any, names the new one
+        PlayerBrain replaced = brain(9, TeamStyle.SMAS);
+        replaced.instruct(Instructions.pass(9, 7));
+        replaced.instruct(Instructions.pass(9, 8));
+        replaced.decide(lined.robot(8, 1.0, 0.05, Math.PI).tick(1).frame());
+        assertThat(replaced.currentRole()).isEqualTo(Strategy.PASS);
+        assertThat(replaced.passKickTo()).isIn(0, 8);
+    }
+
+    @Test
     void aPlannedPassIsKickedInShootingRangeToo() {
         // the coach plans outside shooting range; a few frames of dribbling later the ball is inside it: the passer
         // still kicks to the receiver (it used to fall back on driving the ball there, and the pass was never made)

@@ -12,6 +12,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.zip.GZIPOutputStream;
 import java.util.List;
+import java.util.function.IntUnaryOperator;
 import org.smas.protocol.ActionOp;
 import org.smas.protocol.CoachInstruction;
 import org.smas.protocol.InstructionCopy;
@@ -24,7 +25,8 @@ import org.smas.sim.world.World;
 
 /**
  * Writes a match log: the {@link LogHeader}, then per tick the tick's frame and the command every robot got,
- * as protocol lines ({@code CH 1} frame tagged with the tick, {@code CH 7} actions tagged with the tick), then
+ * as protocol lines ({@code CH 1} frame tagged with the tick, {@code CH 7} actions tagged with the tick, a pass
+ * kick with its pass label {@code PS receiver}), then
  * the coach's instructions taken at that tick, if any ({@code CH 2} instruction copies tagged with the tick,
  * {@code IC} = the tick of the frame they answer, no signature), then the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
  * same match write the same bytes. Flushed every {@link #FLUSH_TICKS} ticks and on close: a killed simulator
@@ -65,16 +67,20 @@ public final class MatchRecorder implements Closeable {
                 codec, header);
     }
 
+    /** No robot kicks on a pass order (built-in teams only). */
+    private static final IntUnaryOperator NO_PASSES = id -> 0;
+
     /** Records a decided tick: its frame and the command each robot got. */
     public void recordTick(Match match) {
-        recordTick(match, List.of());
+        recordTick(match, List.of(), NO_PASSES);
     }
 
     /**
-     * Records a decided tick: its frame, the command each robot got and the coach's instructions taken at it, as
-     * the engine hands them over (TAG: this tick; frame tag: the tick of the frame they answer).
+     * Records a decided tick: its frame, the command each robot got — with the pass label {@code PS r} when its
+     * kick is a pass to r ({@code passTo}: robot id → receiver, 0 for none) — and the coach's instructions taken at
+     * it, as the engine hands them over (TAG: this tick; frame tag: the tick of the frame they answer).
      */
-    public synchronized void recordTick(Match match, List<CoachInstruction> instructions) {
+    public synchronized void recordTick(Match match, List<CoachInstruction> instructions, IntUnaryOperator passTo) {
         if (closed) {
             return;
         }
@@ -84,7 +90,8 @@ public final class MatchRecorder implements Closeable {
         line.append('\n');
         for (int i = 0; i < World.ROBOTS; i++) {
             RobotCommand c = match.command(i);
-            codec.encodeTo(action(frame.tick(), World.idOf(i), c), line);
+            int id = World.idOf(i);
+            codec.encodeTo(action(frame.tick(), id, c, c.kick() ? passTo.applyAsInt(id) : 0), line);
             line.append('\n');
         }
         for (CoachInstruction c : instructions) {
@@ -97,10 +104,15 @@ public final class MatchRecorder implements Closeable {
         }
     }
 
-    /** The command as a protocol action line (tag = tick, no decision time). */
+    /** The command as a protocol action line (tag = tick, no decision time, no pass label). */
     public static RobotAction action(long tick, int robotId, RobotCommand c) {
+        return action(tick, robotId, c, 0);
+    }
+
+    /** The command as a protocol action line with its pass label ({@code PS passTo}; 0: none). */
+    public static RobotAction action(long tick, int robotId, RobotCommand c, int passTo) {
         return new RobotAction(tick, robotId, c.heading(), c.speed(),
-                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, -1);
+                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, -1, passTo);
     }
 
     /** Records the frame after the last tick and the end line, and closes. */
