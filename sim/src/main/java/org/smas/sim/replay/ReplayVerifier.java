@@ -46,6 +46,7 @@ public final class ReplayVerifier {
         Match match = new Match(setup, roster);
         StringBuilder replayed = new StringBuilder(1024);
         long verified = 0;
+        int[] passLabels = new int[World.ROBOTS];
         MatchLogReader.TickLines tick;
         while ((tick = log.next(World.ROBOTS)) != null) {
             replayed.setLength(0);
@@ -70,12 +71,12 @@ public final class ReplayVerifier {
             if (bad != null) {
                 return diverged(match, verified, bad);
             }
-            bad = feedRemote(match.tick(), tick.actions(), roster);
+            bad = feedRemote(match.tick(), tick.actions(), roster, passLabels);
             if (bad != null) {
                 return diverged(match, verified, bad);
             }
             match.decide();
-            bad = checkActions(match, tick.actions());
+            bad = checkActions(match, tick.actions(), passLabels);
             if (bad != null) {
                 return diverged(match, verified, bad);
             }
@@ -93,8 +94,12 @@ public final class ReplayVerifier {
         return new ReplayReport(verified, false, d, match.scoreWest(), match.scoreEast());
     }
 
-    /** Hands the recorded commands of remote robots to their pilots. */
-    private Divergence feedRemote(long t, List<String> actions, Roster roster) {
+    /**
+     * Hands the recorded commands of remote robots to their pilots, and notes their pass labels ({@code PS}: only
+     * a remote robot's kick has one; records written before labels have none).
+     */
+    private Divergence feedRemote(long t, List<String> actions, Roster roster, int[] passLabels) {
+        java.util.Arrays.fill(passLabels, 0);
         for (String line : actions) {
             RobotAction a = decodeAction(line);
             if (a == null) {
@@ -103,6 +108,7 @@ public final class ReplayVerifier {
             RelayedPilot relay = roster.relayed(a.robotId());
             if (relay != null) {
                 relay.set(new RobotCommand(a.steer(), a.speed(), a.kick()));
+                passLabels[World.indexOf(a.robotId())] = a.kick() ? a.passTo() : 0;
             }
         }
         return null;
@@ -127,12 +133,12 @@ public final class ReplayVerifier {
         return null;
     }
 
-    /** Built-in robots must have decided exactly what was recorded. */
-    private Divergence checkActions(Match match, List<String> actions) {
+    /** Built-in robots must have decided exactly what was recorded (remote ones: with their pass labels). */
+    private Divergence checkActions(Match match, List<String> actions, int[] passLabels) {
         StringBuilder sb = new StringBuilder(64);
         for (int i = 0; i < World.ROBOTS; i++) {
             sb.setLength(0);
-            codec.encodeTo(MatchRecorder.action(match.tick(), World.idOf(i), match.command(i)), sb);
+            codec.encodeTo(MatchRecorder.action(match.tick(), World.idOf(i), match.command(i), passLabels[i]), sb);
             if (!actions.get(i).contentEquals(sb)) {
                 return new Divergence(match.tick(), World.idOf(i),
                         "action recorded '" + actions.get(i) + "', replayed '" + sb + "'");

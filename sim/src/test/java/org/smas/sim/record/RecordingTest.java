@@ -166,4 +166,39 @@ class RecordingTest {
         assertThat(report.truncated()).isTrue();
         assertThat(report.matches()).isTrue();
     }
+    @Test
+    void aPassKickCarriesItsPassLabelAndTheRecordReplaysAsAnOldOneDoes() throws IOException {
+        // remote west: robot 9 runs at the ball and kicks when close, each kick a pass to 7; the rest stand
+        MatchSetup setup = MatchSetup.of(4, 0.1, TeamKind.REMOTE, TeamKind.DMOD);
+        StringWriter out = new StringWriter();
+        MatchRecorder rec = new MatchRecorder(out, CODEC, new LogHeader(setup, null, "test"));
+        ChaserRoster roster = new ChaserRoster(setup);
+        Match match = new Match(setup, roster);
+        while (!match.finished()) {
+            var me = match.frame().object(9);
+            var ball = match.frame().object(org.smas.protocol.ObjectIds.BALL);
+            double dx = ball.x() - me.x();
+            double dy = ball.y() - me.y();
+            roster.relayed(9).set(new org.smas.sim.play.RobotCommand(Math.atan2(dy, dx), 1.0, dx * dx + dy * dy < 0.01));
+            match.decide();
+            rec.recordTick(match, java.util.List.of(), id -> id == 9 ? 7 : 0);
+            match.advance();
+        }
+        rec.finish(match);
+        String log = out.toString();
+        var nine = log.lines().filter(l -> l.startsWith("CH 7;") && l.contains(";ID 9 ")).toList();
+        // only a kick carries the label, and every kick of 9 here is a pass
+        assertThat(nine).filteredOn(l -> l.contains("PS 7;")).isNotEmpty().allMatch(l -> l.contains(" 11;PS 7;"));
+        assertThat(nine).filteredOn(l -> !l.contains(" 11;")).noneMatch(l -> l.contains("PS"));
+        assertThat(log.lines().filter(l -> l.startsWith("CH 7;") && !l.contains(";ID 9 "))).noneMatch(l -> l.contains("PS"));
+        ReplayReport report = replay(log);
+        assertThat(report.matches()).as(report.describe()).isTrue();
+        // the same record without its labels (as written before them) replays the same
+        ReplayReport old = replay(log.replace("PS 7;", ""));
+        assertThat(old.matches()).as(old.describe()).isTrue();
+        assertThat(old.ticksVerified()).isEqualTo(report.ticksVerified()).isEqualTo(240);
+        try (MatchLogReader reader = new MatchLogReader(new StringReader(log))) {
+            assertThat(org.smas.sim.replay.RecordedMatch.read(reader).lastTick()).isEqualTo(240);
+        }
+    }
 }

@@ -13,6 +13,14 @@ class PassTrackerTest {
         t.onStep(tick, touchedBy, kickedBy, leftPlay, x, 0);
     }
 
+    /** A pass on the order planned at {@code planned}, kicked from {@code fromX}, ended by a touch at {@code toX}. */
+    private static void pass(PassTracker t, int passer, int receiver, long planned, long kick, double fromX, long end,
+                             int toucher, double toX) {
+        t.passStarted(passer, receiver, kick, 0.5, planned);
+        step(t, kick, passer, passer, false, fromX);
+        step(t, end, toucher, 0, false, toX);
+    }
+
     @Test
     void countsCompletionsInterceptionsAndTimeouts() {
         PassTracker t = new PassTracker(100);
@@ -52,9 +60,7 @@ class PassTrackerTest {
         assertThat(t.passes()).extracting(PassTracker.Pass::outcome).containsExactly(PassTracker.Outcome.INTERCEPTED);
         assertThat(t.counts()).isEqualTo(new PassCounts(1, 0, 0, 1, 0, 0));
         // a new order for the same pair is a new pass
-        t.passStarted(9, 7, 300, 0.8, 290);
-        step(t, 300, 9, 9, false, 0);
-        step(t, 320, 7, 0, false, 0.7);
+        pass(t, 9, 7, 290, 300, 0, 320, 7, 0.7);
         assertThat(t.counts()).isEqualTo(new PassCounts(2, 1, 0, 1, 0, 0));
     }
 
@@ -75,17 +81,11 @@ class PassTrackerTest {
     void aPassShorterThanAQuarterIsReportedApartAndAnOpenOneIsNotKicked() {
         PassTracker t = new PassTracker(200);
         // the passer dribbled up to the receiver and touched the ball over: 0.1
-        t.passStarted(9, 7, 10, 0.12, 5);
-        step(t, 10, 9, 9, false, 0.40);
-        step(t, 14, 7, 0, false, 0.50);
+        pass(t, 9, 7, 5, 10, 0.40, 14, 7, 0.50);
         // a pass of exactly 0.25 counts
-        t.passStarted(7, 9, 40, 0.3, 35);
-        step(t, 40, 7, 7, false, 0.50);
-        step(t, 50, 9, 0, false, 0.75);
-        // a pass still rolling at the final whistle
-        t.passStarted(9, 8, 90, 0.6, 80);
-        step(t, 90, 9, 9, false, 0.75);
-        step(t, 91, 9, 0, false, 0.76);
+        pass(t, 7, 9, 35, 40, 0.50, 50, 9, 0.75);
+        // a pass still rolling at the final whistle (only the passer has touched it since)
+        pass(t, 9, 8, 80, 90, 0.75, 91, 9, 0.76);
         assertThat(t.counts()).isEqualTo(new PassCounts(1, 1, 0, 0, 0, 0, 1, 1));
         assertThat(t.records()).extracting(PassRecord::travel, PassRecord::shortPass)
                 .containsExactly(org.assertj.core.groups.Tuple.tuple(0.1, true),
@@ -96,12 +96,8 @@ class PassTrackerTest {
     @Test
     void aPassNamesTheTickItWasPlannedAsWellAsKicked() {
         PassTracker t = new PassTracker(200);
-        t.passStarted(9, 7, 130, 0.8, 112);
-        step(t, 130, 9, 9, false, 0);
-        step(t, 150, 7, 0, false, 0.5);
-        t.passStarted(8, 6, 300, 0.5, -1); // no copy of the order: unknown
-        step(t, 300, 8, 8, false, 0.5);
-        step(t, 320, 6, 0, false, 0);
+        pass(t, 9, 7, 112, 130, 0, 150, 7, 0.5);
+        pass(t, 8, 6, -1, 300, 0.5, 320, 6, 0); // no copy of the order: unknown
         assertThat(t.passes()).extracting(PassTracker.Pass::plannedTick).containsExactly(112L, -1L);
         assertThat(t.records().get(0)).extracting(PassRecord::plannedTick, PassRecord::kickTick)
                 .containsExactly(112L, 130L);
