@@ -185,7 +185,7 @@ class TournamentTest {
         assertThat(team.path("matches").asInt()).isEqualTo(11);
         assertThat(team.path("failed").asInt()).isEqualTo(1);
         assertThat(team.path("failed_seeds").toString()).isEqualTo("[5]");
-        assertThat(Files.readAllLines(out.resolve("matches.csv"))).contains("coached,5,failed,remote,dmod,,,,,,,,,,,,");
+        assertThat(Files.readAllLines(out.resolve("matches.csv"))).contains("coached,5,failed,remote,dmod,,,,,,,,,,,,,");
         JsonNode failures = JsonFiles.MAPPER.readTree(out.resolve("failures.json").toFile());
         assertThat(failures.get(0).path("log_dir").asText()).isEqualTo(logs.toString());
         assertThat(read(out.resolve("tournament.md"))).contains("## Failed matches", "coached seed 5");

@@ -40,12 +40,12 @@ class RegressionMatchesTest {
     private static final boolean RERECORD = Boolean.getBoolean("smas.rerecord");
 
     /**
-     * Seeds 1–3 with the coach's defaults (seed 3 holds a completed pass); seeds 13 and 2 with the design's pass
-     * rule, so the records hold more passes (seed 13: one completed and one intercepted, seed 2: one intercepted, and
-     * a goal) and the coach's pass orders.
+     * Seeds 1–3 with the coach's defaults (seed 3 holds a completed pass); seeds 13 and 144 with the design's pass
+     * rule, so the records hold more passes (seed 13: one completed and one kick blocked at once, a short one; seed
+     * 144: one intercepted, two short ones, and a goal) and the coach's pass orders.
      */
     @ParameterizedTest(name = "seed {0} {1}")
-    @CsvSource({"1,", "2,", "3,", "13,design", "2,design"})
+    @CsvSource({"1,", "2,", "3,", "13,design", "144,design"})
     void matchReproducesItsStoredSummaryAndReplays(long seed, String passPolicy, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
         List<String> coach = passPolicy == null ? List.of() : List.of("--pass-policy", passPolicy);
