@@ -123,7 +123,7 @@ class PlayerBrainTest {
     @Test
     void aCalledOffPassIsNotKicked() {
         // lined up behind the ball at the kicker, aimed at the receiver at (1, 0): the pass kick, were it still on
-        Situation lined = Situation.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 1.0, 0, Math.PI);
+        Scene lined = Scene.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 1.0, 0, Math.PI);
         PlayerBrain told = brain(9, TeamStyle.SMAS);
         told.instruct(Instructions.pass(9, 7));
         assertThat(told.decide(lined.tick(1).frame()).kick()).isTrue();
