@@ -177,34 +177,20 @@ public final class MatchMain implements Callable<Integer> {
             if (!westSide.coached() && !eastSide.coached() && !coachOptions.args().isEmpty()) {
                 throw new IllegalArgumentException("coach options need a coached team on one side");
             }
-            config = new MatchConfig.Builder().build().with(b -> {
-                b.seed = seed;
-                b.minutes = minutes;
-                b.clock = clockMode;
-                b.west = westSide;
-                b.east = eastSide;
-                b.teamPath = teamPath;
-                b.record = record;
-                b.summary = summary;
-                b.basePort = basePort;
-                b.logDir = logDir;
-                b.headless = noDisplay;
-                b.echo = echo;
-                b.javaOpts = split(javaOpts);
-                b.rcsJavaOpts = split(rcsJavaOpts);
-                b.matchTimeout = timeout;
-                b.lockstepTimeoutMs = orDeterministic(lockstepTimeoutMs, lockstep,
-                        MatchConfig.DETERMINISTIC_LOCKSTEP_TIMEOUT_MS);
-                b.failsafeMs = orDeterministic(failsafeMs, lockstep, MatchConfig.DETERMINISTIC_FAILSAFE_MS);
-                b.answerTimeoutMs = orDeterministic(answerTimeoutMs, lockstep,
-                        MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS);
-                b.fclDir = fclDir;
-                if (faults != null) {
-                    FaultSpec.parse(faults); // a bad spec fails here, before anything starts
-                    b.faults = faults;
-                    b.faultsSeed = faultsSeed;
-                }
-            });
+            if (faults != null) {
+                FaultSpec.parse(faults); // a bad spec fails here, before anything starts
+            }
+            MatchConfig.Builder b = new MatchConfig.Builder().noTimeout()
+                    .seed(seed).minutes(minutes).clock(clockMode).west(westSide).east(eastSide).teamPath(teamPath)
+                    .record(record).summary(summary).basePort(basePort).logDir(logDir).headless(noDisplay).echo(echo)
+                    .javaOpts(split(javaOpts)).rcsJavaOpts(split(rcsJavaOpts)).matchTimeout(timeout)
+                    .lockstepTimeoutMs(orDeterministic(lockstepTimeoutMs, lockstep,
+                            MatchConfig.DETERMINISTIC_LOCKSTEP_TIMEOUT_MS))
+                    .failsafeMs(orDeterministic(failsafeMs, lockstep, MatchConfig.DETERMINISTIC_FAILSAFE_MS))
+                    .answerTimeoutMs(orDeterministic(answerTimeoutMs, lockstep,
+                            MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS))
+                    .fclDir(fclDir);
+            config = (faults == null ? b : b.faults(faults).faultsSeed(faultsSeed)).build();
             engine.check(config);
         } catch (IllegalArgumentException e) {
             System.err.println("smas match: " + e.getMessage());

@@ -80,62 +80,62 @@ public record SimConfig(boolean headless, Game game, Sockets sockets, Outputs ou
 
     /** This configuration to change: a builder holding its values. */
     public Builder toBuilder() {
-        Builder b = new Builder();
-        b.headless = headless;
-        b.game = game;
-        b.sockets = sockets;
-        b.outputs = outputs;
-        b.waits = waits;
-        return b;
+        return new Builder(headless, game, sockets, outputs, waits);
     }
 
-    /** Builds a {@link SimConfig}; each setter replaces one value of its group. */
+    /**
+     * Builds a {@link SimConfig}. Immutable: each setter returns a new builder with one value of its group replaced
+     * and leaves this one as it was.
+     */
     public static final class Builder {
-        private boolean headless;
-        private Game game = new Game(1, MatchSetup.DEFAULT_MINUTES, MatchSetup.DEFAULT_TICK_MS, ClockMode.REALTIME,
-                TeamKind.REMOTE, TeamKind.DMOD, null);
-        private Sockets sockets = new Sockets("127.0.0.1", 40001, 40002, null, null, null);
-        private Outputs outputs = new Outputs(null, null);
-        private Waits waits = new Waits(EngineSettings.DEFAULT_FAILSAFE_MS, EngineSettings.DEFAULT_LOCKSTEP_TIMEOUT_MS,
-                -1);
+        private final boolean headless;
+        private final Game game;
+        private final Sockets sockets;
+        private final Outputs outputs;
+        private final Waits waits;
 
         private Builder() {
+            this(false, new Game(1, MatchSetup.DEFAULT_MINUTES, MatchSetup.DEFAULT_TICK_MS, ClockMode.REALTIME,
+                    TeamKind.REMOTE, TeamKind.DMOD, null), new Sockets("127.0.0.1", 40001, 40002, null, null, null),
+                    new Outputs(null, null), new Waits(EngineSettings.DEFAULT_FAILSAFE_MS,
+                            EngineSettings.DEFAULT_LOCKSTEP_TIMEOUT_MS, -1));
+        }
+
+        private Builder(boolean headless, Game game, Sockets sockets, Outputs outputs, Waits waits) {
+            this.headless = headless;
+            this.game = game;
+            this.sockets = sockets;
+            this.outputs = outputs;
+            this.waits = waits;
         }
 
         public Builder headless(boolean h) {
-            headless = h;
-            return this;
+            return new Builder(h, game, sockets, outputs, waits);
         }
 
         public Builder game(Game g) {
-            game = g;
-            return this;
+            return new Builder(headless, g, sockets, outputs, waits);
         }
 
         public Builder teams(TeamKind west, TeamKind east) {
-            game = new Game(game.seed(), game.minutes(), game.tickMs(), game.clock(), west, east, game.fclDir());
-            return this;
+            return game(new Game(game.seed(), game.minutes(), game.tickMs(), game.clock(), west, east, game.fclDir()));
         }
 
         public Builder sockets(Sockets s) {
-            sockets = s;
-            return this;
+            return new Builder(headless, game, s, outputs, waits);
         }
 
         /** Loopback with ports the system picks. */
         public Builder anyLoopbackPorts() {
-            sockets = new Sockets("127.0.0.1", 0, 0, null, null, null);
-            return this;
+            return sockets(new Sockets("127.0.0.1", 0, 0, null, null, null));
         }
 
         public Builder outputs(Path record, Path summary) {
-            outputs = new Outputs(record, summary);
-            return this;
+            return new Builder(headless, game, sockets, new Outputs(record, summary), waits);
         }
 
         public Builder waits(long failsafeMs, long lockstepTimeoutMs, int startWhen) {
-            waits = new Waits(failsafeMs, lockstepTimeoutMs, startWhen);
-            return this;
+            return new Builder(headless, game, sockets, outputs, new Waits(failsafeMs, lockstepTimeoutMs, startWhen));
         }
 
         public SimConfig build() {

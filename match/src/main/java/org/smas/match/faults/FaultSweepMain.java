@@ -122,15 +122,9 @@ public final class FaultSweepMain implements Callable<Integer> {
         Files.createDirectories(dir);
         ClockMode clockMode = ClockMode.parse(clock);
         boolean lockstep = clockMode == ClockMode.LOCKSTEP;
-        MatchConfig config = new MatchConfig.Builder().noTimeout().build().with(b -> {
-            b.seed = seed;
-            b.minutes = minutes;
-            b.clock = clockMode;
-            b.logDir = dir;
-            b.lockstepTimeoutMs = lockstep ? lockstepTimeoutMs : null;
-            b.failsafeMs = null;
-            b.answerTimeoutMs = lockstep ? answerTimeoutMs : null;
-        }).withFaults(spec, seed);
+        MatchConfig config = new MatchConfig.Builder().noTimeout().seed(seed).minutes(minutes).clock(clockMode)
+                .logDir(dir).lockstepTimeoutMs(lockstep ? lockstepTimeoutMs : null).failsafeMs(null)
+                .answerTimeoutMs(lockstep ? answerTimeoutMs : null).build().withFaults(spec, seed);
         MatchPorts ports = MatchPorts.from(0);
         MatchCommands commands = new MatchCommands(install, config, ports);
         Path summary = dir.resolve("sim-summary.json");

@@ -135,7 +135,7 @@ public final class InProcessMatch {
          */
         public static Session open(MatchConfig requested, UnaryOperator<Roster> roster)
                 throws MatchFailure, IOException {
-            MatchConfig config = requested.with(b -> b.headless = true);
+            MatchConfig config = requested.with(b -> b.headless(true));
             try {
                 check(config);
             } catch (IllegalArgumentException e) {

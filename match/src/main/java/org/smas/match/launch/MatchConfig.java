@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
 import java.util.function.Consumer;
+import java.util.function.UnaryOperator;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Side;
 import org.smas.sim.ClockMode;
@@ -104,11 +105,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
      * starting point. Nothing in it depends on how fast the processes run.
      */
     public static MatchConfig lockstep(long seed, double minutes, Path logDir) {
-        Builder b = new Builder();
-        b.seed = seed;
-        b.minutes = minutes;
-        b.logDir = logDir;
-        return b.build();
+        return new Builder().seed(seed).minutes(minutes).logDir(logDir).build();
     }
 
     /** Real time needs the match length plus start-up; lockstep is far faster but gets the same bound. */
@@ -116,18 +113,13 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return Duration.ofSeconds(Math.round(minutes * 60 * (clock == ClockMode.REALTIME ? 1.0 : 0.5)) + 90);
     }
 
-    /** This configuration with the changes {@code edit} makes to a copy of its fields. */
-    public MatchConfig with(Consumer<Builder> edit) {
-        Builder b = new Builder(this);
-        edit.accept(b);
-        return b.build();
+    /** This configuration with the changes {@code edit} makes to a builder holding its fields. */
+    public MatchConfig with(UnaryOperator<Builder> edit) {
+        return edit.apply(new Builder(this)).build();
     }
 
     public MatchConfig withFaults(String spec, long seed) {
-        return with(b -> {
-            b.faults = spec;
-            b.faultsSeed = seed;
-        });
+        return with(b -> b.faults(spec).faultsSeed(seed));
     }
 
     /** Whether a coach and five RCS processes play west. */
@@ -163,78 +155,96 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
     }
 
     public MatchConfig withSeed(long s) {
-        return with(b -> b.seed = s);
+        return with(b -> b.seed(s));
     }
 
     public MatchConfig withLogDir(Path dir) {
-        return with(b -> b.logDir = dir);
+        return with(b -> b.logDir(dir));
     }
 
     public MatchConfig withRecord(Path file) {
-        return with(b -> b.record = file);
+        return with(b -> b.record(file));
     }
 
     public MatchConfig withWest(SideSetup w) {
-        return with(b -> b.west = w);
+        return with(b -> b.west(w));
     }
 
     /** Real time takes the simulator's own lockstep and failsafe settings. */
     public MatchConfig withClockAndMode(ClockMode c, CoordinationMode m) {
         boolean rt = c == ClockMode.REALTIME;
         return with(b -> {
-            b.clock = c;
-            b.west = b.west.withMode(m);
-            b.east = b.east.withMode(m);
-            b.matchTimeout = defaultTimeout(c, game.minutes());
-            if (rt) {
-                b.lockstepTimeoutMs = null;
-                b.failsafeMs = null;
-                b.answerTimeoutMs = null;
-            }
+            Builder t = b.clock(c).west(b.west().withMode(m)).east(b.east().withMode(m))
+                    .matchTimeout(defaultTimeout(c, game.minutes()));
+            return rt ? t.lockstepTimeoutMs(null).failsafeMs(null).answerTimeoutMs(null) : t;
         });
     }
 
     public MatchConfig withMinutes(double min) {
-        return with(b -> {
-            b.minutes = min;
-            b.matchTimeout = defaultTimeout(game.clock(), min);
-        });
+        return with(b -> b.minutes(min).matchTimeout(defaultTimeout(game.clock(), min)));
     }
 
     /**
-     * The fields of a configuration, to change before {@link #build()}. A new builder holds the defaults of
-     * {@link #lockstep}: a headless, deterministic lockstep match of the coached team against DMod.
+     * An immutable builder: every setter returns a new builder and leaves this one as it was, so a builder can be
+     * shared and branched. A new builder holds the defaults of {@link #lockstep}: a headless, deterministic lockstep
+     * match of the coached team against DMod. A new option is one field and one setter here, and its record.
      */
     public static final class Builder {
-        public long seed = 1;
-        public double minutes = 5;
-        public ClockMode clock = ClockMode.LOCKSTEP;
-        public SideSetup west = SideSetup.of(TeamKind.REMOTE);
-        public SideSetup east = SideSetup.of(TeamKind.DMOD);
-        public Path record;
-        public Path summary;
-        public int basePort;
-        public Path logDir = Path.of("target", "smas-match");
-        public boolean headless = true;
-        public boolean echo;
-        public List<String> javaOpts = List.of();
-        public List<String> rcsJavaOpts = List.of();
-        /** Null: {@link #defaultTimeout} for the clock and minutes. */
-        public Duration matchTimeout;
-        public Integer lockstepTimeoutMs = DETERMINISTIC_LOCKSTEP_TIMEOUT_MS;
-        public Integer failsafeMs = DETERMINISTIC_FAILSAFE_MS;
-        public Integer answerTimeoutMs = DETERMINISTIC_ANSWER_TIMEOUT_MS;
-        public Path fclDir;
-        public String faults;
-        public long faultsSeed = 1;
-        public Path situations;
-        public String teamPath;
+        private long seed = 1;
+        private double minutes = 5;
+        private ClockMode clock = ClockMode.LOCKSTEP;
+        private SideSetup west = SideSetup.of(TeamKind.REMOTE);
+        private SideSetup east = SideSetup.of(TeamKind.DMOD);
+        private Path record;
+        private Path summary;
+        private int basePort;
+        private Path logDir = Path.of("target", "smas-match");
+        private boolean headless = true;
+        private boolean echo;
+        private List<String> javaOpts = List.of();
+        private List<String> rcsJavaOpts = List.of();
+        /** Null: {@link #defaultTimeout} for the clock and minutes, unless {@link #noTimeout}. */
+        private Duration matchTimeout;
+        private Integer lockstepTimeoutMs = DETERMINISTIC_LOCKSTEP_TIMEOUT_MS;
+        private Integer failsafeMs = DETERMINISTIC_FAILSAFE_MS;
+        private Integer answerTimeoutMs = DETERMINISTIC_ANSWER_TIMEOUT_MS;
+        private Path fclDir;
+        private String faults;
+        private long faultsSeed = 1;
+        private Path situations;
+        private String teamPath;
         private boolean timeoutSet;
 
         public Builder() {
         }
 
-        Builder(MatchConfig c) {
+        private Builder(Builder o) {
+            seed = o.seed;
+            minutes = o.minutes;
+            clock = o.clock;
+            west = o.west;
+            east = o.east;
+            record = o.record;
+            summary = o.summary;
+            basePort = o.basePort;
+            logDir = o.logDir;
+            headless = o.headless;
+            echo = o.echo;
+            javaOpts = o.javaOpts;
+            rcsJavaOpts = o.rcsJavaOpts;
+            matchTimeout = o.matchTimeout;
+            lockstepTimeoutMs = o.lockstepTimeoutMs;
+            failsafeMs = o.failsafeMs;
+            answerTimeoutMs = o.answerTimeoutMs;
+            fclDir = o.fclDir;
+            faults = o.faults;
+            faultsSeed = o.faultsSeed;
+            situations = o.situations;
+            teamPath = o.teamPath;
+            timeoutSet = o.timeoutSet;
+        }
+
+        private Builder(MatchConfig c) {
             seed = c.game.seed();
             minutes = c.game.minutes();
             clock = c.game.clock();
@@ -260,21 +270,124 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             rcsJavaOpts = c.processes.rcsJavaOpts();
         }
 
+        /** A copy with one change: the only place a builder's fields are written after it is made. */
+        private Builder changed(Consumer<Builder> change) {
+            Builder b = new Builder(this);
+            change.accept(b);
+            return b;
+        }
+
+        public Builder seed(long v) {
+            return changed(b -> b.seed = v);
+        }
+
+        public Builder minutes(double v) {
+            return changed(b -> b.minutes = v);
+        }
+
+        public Builder clock(ClockMode v) {
+            return changed(b -> b.clock = v);
+        }
+
+        public Builder west(SideSetup v) {
+            return changed(b -> b.west = v);
+        }
+
+        public Builder east(SideSetup v) {
+            return changed(b -> b.east = v);
+        }
+
+        public Builder record(Path v) {
+            return changed(b -> b.record = v);
+        }
+
+        public Builder summary(Path v) {
+            return changed(b -> b.summary = v);
+        }
+
+        public Builder basePort(int v) {
+            return changed(b -> b.basePort = v);
+        }
+
+        public Builder logDir(Path v) {
+            return changed(b -> b.logDir = v);
+        }
+
+        public Builder headless(boolean v) {
+            return changed(b -> b.headless = v);
+        }
+
+        public Builder echo(boolean v) {
+            return changed(b -> b.echo = v);
+        }
+
+        public Builder javaOpts(List<String> v) {
+            return changed(b -> b.javaOpts = v);
+        }
+
+        public Builder rcsJavaOpts(List<String> v) {
+            return changed(b -> b.rcsJavaOpts = v);
+        }
+
+        public Builder matchTimeout(Duration v) {
+            return changed(b -> b.matchTimeout = v);
+        }
+
+        public Builder lockstepTimeoutMs(Integer v) {
+            return changed(b -> b.lockstepTimeoutMs = v);
+        }
+
+        public Builder failsafeMs(Integer v) {
+            return changed(b -> b.failsafeMs = v);
+        }
+
+        public Builder answerTimeoutMs(Integer v) {
+            return changed(b -> b.answerTimeoutMs = v);
+        }
+
+        public Builder fclDir(Path v) {
+            return changed(b -> b.fclDir = v);
+        }
+
+        public Builder faults(String v) {
+            return changed(b -> b.faults = v);
+        }
+
+        public Builder faultsSeed(long v) {
+            return changed(b -> b.faultsSeed = v);
+        }
+
+        public Builder situations(Path v) {
+            return changed(b -> b.situations = v);
+        }
+
+        public Builder teamPath(String v) {
+            return changed(b -> b.teamPath = v);
+        }
+
+        public SideSetup west() {
+            return west;
+        }
+
+        public SideSetup east() {
+            return east;
+        }
+
+        public long faultsSeed() {
+            return faultsSeed;
+        }
+
         /** The coached team's coach options (whichever side it plays). */
         public Builder coachArgs(List<String> args) {
-            if (east.coached()) {
-                east = east.withCoachArgs(args);
-            } else {
-                west = west.withCoachArgs(args);
-            }
-            return this;
+            return east.coached() ? east(east.withCoachArgs(args)) : west(west.withCoachArgs(args));
         }
 
         /** No time-out at all (a match watched in the control panel). */
         public Builder noTimeout() {
-            matchTimeout = null;
-            timeoutSet = true;
-            return this;
+            return changed(b -> {
+                b.matchTimeout = null;
+                b.timeoutSet = true;
+            });
         }
 
         public MatchConfig build() {

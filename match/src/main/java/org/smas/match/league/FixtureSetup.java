@@ -46,11 +46,11 @@ final class FixtureSetup {
     static MatchConfig config(Fixture f, Path logDir) {
         return MatchConfig.lockstep(f.seed(), f.minutes(), logDir).with(b -> {
             // each side's spec also sets the match's rule files and faults: the coached side's go last and win
-            boolean coachedEast = f.east().kind().equals("coached");
-            (coachedEast ? f.west() : f.east()).spec().apply(b, coachedEast ? Side.WEST : Side.EAST);
-            (coachedEast ? f.east() : f.west()).spec().apply(b, coachedEast ? Side.EAST : Side.WEST);
+            MatchConfig.Builder t = f.east().kind().equals("coached")
+                    ? f.east().spec().apply(f.west().spec().apply(b, Side.WEST), Side.EAST)
+                    : f.west().spec().apply(f.east().spec().apply(b, Side.EAST), Side.WEST);
             // each match draws its faults from its own seed, as a tournament's do
-            b.faultsSeed = FaultSpec.streamSeed(b.faultsSeed, "match-" + f.seed());
+            return t.faultsSeed(FaultSpec.streamSeed(t.faultsSeed(), "match-" + f.seed()));
         });
     }
 

@@ -160,7 +160,7 @@ public final class LeagueMain implements Callable<Integer> {
     }
 
     private MatchConfig tune(MatchConfig c) {
-        return timeoutSeconds == null ? c : c.with(b -> b.matchTimeout = Duration.ofSeconds(timeoutSeconds));
+        return timeoutSeconds == null ? c : c.with(b -> b.matchTimeout(Duration.ofSeconds(timeoutSeconds)));
     }
 
     @Override

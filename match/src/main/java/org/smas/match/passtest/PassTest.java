@@ -45,11 +45,9 @@ public final class PassTest {
         Files.writeString(file, SituationFile.write(scenarios.stream().map(PassArrangement::of).toList()));
         long seed = scenarios.get(0).seed();
         MatchConfig config = MatchConfig.lockstep(seed, SCENARIO_MINUTES, workDir.resolve(engine.label()))
-                .with(b -> {
-                    b.coachArgs(coachArgs);
-                    b.situations = file;
-                    b.matchTimeout = Duration.ofSeconds(90).plus(TIMEOUT_PER_SCENARIO.multipliedBy(scenarios.size()));
-                });
+                .with(b -> b.coachArgs(coachArgs).situations(file)
+                        .matchTimeout(Duration.ofSeconds(90)
+                                .plus(TIMEOUT_PER_SCENARIO.multipliedBy(scenarios.size()))));
         // the words the processes would get, checked before anything starts (both engines run the same)
         InProcessMatch.check(config);
         MatchResult r = engine.runner().play(config);

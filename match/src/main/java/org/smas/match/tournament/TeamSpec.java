@@ -135,22 +135,15 @@ public record TeamSpec(String label, TeamKind west, CoordinationMode mode, Path 
     }
 
     /** This team's fields of a match configuration, the team playing west. */
-    public void apply(MatchConfig.Builder b) {
-        apply(b, Side.WEST);
+    public MatchConfig.Builder apply(MatchConfig.Builder b) {
+        return apply(b, Side.WEST);
     }
 
     /** This team's fields of a match configuration, the team playing {@code on}. */
-    public void apply(MatchConfig.Builder b, Side on) {
+    public MatchConfig.Builder apply(MatchConfig.Builder b, Side on) {
         SideSetup side = SideSetup.of(west).withMode(mode);
         SideSetup team = side.coached() ? side.withCoachArgs(coachArgs) : side;
-        if (on == Side.WEST) {
-            b.west = team;
-        } else {
-            b.east = team;
-        }
-        b.fclDir = fclDir;
-        b.faults = faults;
-        b.faultsSeed = faultsSeed;
+        return (on == Side.WEST ? b.west(team) : b.east(team)).fclDir(fclDir).faults(faults).faultsSeed(faultsSeed);
     }
 
     public ObjectNode toJson() {

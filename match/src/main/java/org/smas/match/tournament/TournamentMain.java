@@ -275,15 +275,11 @@ public final class TournamentMain implements Callable<Integer> {
     /** The run-time settings: they change how a match runs, never its result, so the plan leaves them out. */
     MatchConfig tune(MatchConfig c) {
         return c.with(b -> {
-            b.javaOpts = words(javaOpts);
-            b.rcsJavaOpts = words(rcsJavaOpts);
-            b.teamPath = teamPath;
+            MatchConfig.Builder t = b.javaOpts(words(javaOpts)).rcsJavaOpts(words(rcsJavaOpts)).teamPath(teamPath);
             if (timeoutSeconds != null) {
-                b.matchTimeout = java.time.Duration.ofSeconds(timeoutSeconds);
+                t = t.matchTimeout(java.time.Duration.ofSeconds(timeoutSeconds));
             }
-            if (record) {
-                b.record = c.outputs().logDir().resolve("match.log");
-            }
+            return record ? t.record(c.outputs().logDir().resolve("match.log")) : t;
         });
     }
 

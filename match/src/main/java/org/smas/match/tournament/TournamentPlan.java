@@ -103,13 +103,8 @@ public record TournamentPlan(List<TeamSpec> teams, Side side, String opponent, d
     public MatchConfig config(Match m, Path logDir) {
         return MatchConfig.lockstep(m.seed(), minutes, logDir).with(b -> {
             SideSetup against = SideSetup.parse(opponent, CoordinationMode.SYNCHRONIZED);
-            if (side == Side.WEST) {
-                b.east = against;
-            } else {
-                b.west = against;
-            }
-            m.spec().apply(b, side);
-            b.faultsSeed = org.smas.transport.fault.FaultSpec.streamSeed(b.faultsSeed, "match-" + m.seed());
+            MatchConfig.Builder t = m.spec().apply(side == Side.WEST ? b.east(against) : b.west(against), side);
+            return t.faultsSeed(org.smas.transport.fault.FaultSpec.streamSeed(t.faultsSeed(), "match-" + m.seed()));
         });
     }
 

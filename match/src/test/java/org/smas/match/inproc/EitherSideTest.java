@@ -22,10 +22,9 @@ class EitherSideTest {
     Path tmp;
 
     private MatchResult play(String west, String east, long seed, String name) throws Exception {
-        MatchConfig c = MatchConfig.lockstep(seed, MINUTES, tmp.resolve(name)).with(b -> {
-            b.west = SideSetup.parse(west, CoordinationMode.SYNCHRONIZED);
-            b.east = SideSetup.parse(east, CoordinationMode.SYNCHRONIZED);
-        }).withRecord(tmp.resolve(name + ".log"));
+        MatchConfig c = MatchConfig.lockstep(seed, MINUTES, tmp.resolve(name))
+                .with(b -> b.west(SideSetup.parse(west, CoordinationMode.SYNCHRONIZED))
+                .east(SideSetup.parse(east, CoordinationMode.SYNCHRONIZED))).withRecord(tmp.resolve(name + ".log"));
         return InProcessMatch.play(c);
     }
 

@@ -26,11 +26,10 @@ class TeamBotsSidesTest {
 
     private MatchConfig config(String west, String east, String name) {
         assertThat(TEAMS.resolve("smasteams")).as("the teambots module's teams are built").isDirectory();
-        return MatchConfig.lockstep(9, MINUTES, tmp.resolve(name)).with(b -> {
-            b.west = SideSetup.parse(west, CoordinationMode.SYNCHRONIZED);
-            b.east = SideSetup.parse(east, CoordinationMode.SYNCHRONIZED);
-            b.teamPath = TEAMS.toString();
-        }).withRecord(tmp.resolve(name + ".log"));
+        return MatchConfig.lockstep(9, MINUTES, tmp.resolve(name))
+                .with(b -> b.west(SideSetup.parse(west, CoordinationMode.SYNCHRONIZED))
+                .east(SideSetup.parse(east, CoordinationMode.SYNCHRONIZED))
+                .teamPath(TEAMS.toString())).withRecord(tmp.resolve(name + ".log"));
     }
 
     @ParameterizedTest
@@ -56,7 +55,7 @@ class TeamBotsSidesTest {
         MatchConfig missing = config("teambots:smasteams.NoSuchTeam", "dmod", "m");
         assertThatThrownBy(() -> MatchEngineKind.INPROC.check(missing)).isInstanceOf(IllegalArgumentException.class)
                 .hasMessageContaining("smasteams.NoSuchTeam").hasMessageContaining("refused before kick-off");
-        MatchConfig noPath = missing.with(b -> b.teamPath = null);
+        MatchConfig noPath = missing.with(b -> b.teamPath(null));
         assertThatThrownBy(() -> MatchEngineKind.INPROC.check(noPath)).hasMessageContaining("--team-path");
         MatchConfig ok = config("teambots:smasteams.FastBreak", "dmod", "p");
         assertThatThrownBy(() -> MatchEngineKind.PROCESSES.check(ok)).hasMessageContaining("--engine inproc");

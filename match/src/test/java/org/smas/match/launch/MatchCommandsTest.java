@@ -43,10 +43,9 @@ class MatchCommandsTest {
 
     @Test
     void aCoachedEastTeamGetsItsCoachOnTheEast(@TempDir Path root) throws Exception {
-        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> {
-            b.west = SideSetup.of(TeamKind.DMOD);
-            b.east = SideSetup.parse("coached:--pass-policy=design", CoordinationMode.SEQUENTIAL);
-        });
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs"))
+                .with(b -> b.west(SideSetup.of(TeamKind.DMOD))
+                        .east(SideSetup.parse("coached:--pass-policy=design", CoordinationMode.SEQUENTIAL)));
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
         assertThat(String.join(" ", c.sim(Path.of("/s.json")))).contains("--west dmod", "--east remote");
         assertThat(c.coachArgs()).containsSequence("--team", "east").containsSequence("--mode", "sequential")
@@ -56,7 +55,7 @@ class MatchCommandsTest {
 
     @Test
     void onlyAMatchWithItsPanelStartsTheUiJar(@TempDir Path root) throws Exception {
-        MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless = false);
+        MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless(false));
         String sim = String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
                 .sim(Path.of("/s.json")));
         assertThat(sim).contains(" -jar " + root + "/ui/target/smas-ui.jar ").doesNotContain("--headless");
@@ -96,7 +95,7 @@ class MatchCommandsTest {
         assertThatThrownBy(() -> ClockMode.parse("fast")).hasMessageContaining("clock");
         assertThatThrownBy(() -> CoordinationMode.parse("chaotic")).hasMessageContaining("mode");
         assertThatThrownBy(() -> TeamKind.parse("martians")).hasMessageContaining("team");
-        assertThatThrownBy(() -> ok.with(b -> b.east = SideSetup.of(TeamKind.REMOTE)))
+        assertThatThrownBy(() -> ok.with(b -> b.east(SideSetup.of(TeamKind.REMOTE))))
                 .hasMessageContaining("two coached teams");
         assertThatThrownBy(() -> SideSetup.builtIn(TeamKind.DMOD).withCoachArgs(List.of("--supporters", "2")))
                 .hasMessageContaining("coached team");

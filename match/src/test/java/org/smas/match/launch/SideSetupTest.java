@@ -57,13 +57,11 @@ class SideSetupTest {
     void onlyOneSideMayBeCoachedForNow() {
         MatchConfig c = MatchConfig.lockstep(1, 1, java.nio.file.Path.of("x"));
         assertThat(c.coachedSide()).isEqualTo(org.smas.protocol.Side.WEST);
-        MatchConfig east = c.with(b -> {
-            b.west = SideSetup.of(TeamKind.BASELINE);
-            b.east = SideSetup.of(TeamKind.REMOTE);
-        });
+        MatchConfig east = c.with(b -> b.west(SideSetup.of(TeamKind.BASELINE))
+                .east(SideSetup.of(TeamKind.REMOTE)));
         assertThat(east.coachedSide()).isEqualTo(org.smas.protocol.Side.EAST);
         assertThat(east.with(b -> b.coachArgs(List.of("--supporters", "1"))).east().coachArgs())
                 .containsExactly("--supporters", "1");
-        assertThat(c.with(b -> b.west = SideSetup.of(TeamKind.DMOD)).coachedSide()).isNull();
+        assertThat(c.with(b -> b.west(SideSetup.of(TeamKind.DMOD))).coachedSide()).isNull();
     }
 }

@@ -49,18 +49,16 @@ final class LiveMatch implements AutoCloseable {
     LiveMatch(Installation install, Path dir, String west, double minutes, List<String> simExtra,
               List<String> coachExtra, List<String> rcsExtra) throws IOException {
         this.dir = dir;
-        this.config = new MatchConfig.Builder().noTimeout().build().with(b -> {
-            b.seed = 5;
-            b.minutes = minutes;
-            b.clock = ClockMode.REALTIME;
-            b.west = SideSetup.of(TeamKind.parse(west));
-            b.record = dir.resolve("match.log");
-            b.logDir = dir;
-            b.javaOpts = STAMPED_LOGS;
-            b.lockstepTimeoutMs = null;
-            b.failsafeMs = null;
-            b.answerTimeoutMs = null;
-        });
+        this.config = new MatchConfig.Builder().noTimeout().build().with(b -> b.seed(5)
+                .minutes(minutes)
+                .clock(ClockMode.REALTIME)
+                .west(SideSetup.of(TeamKind.parse(west)))
+                .record(dir.resolve("match.log"))
+                .logDir(dir)
+                .javaOpts(STAMPED_LOGS)
+                .lockstepTimeoutMs(null)
+                .failsafeMs(null)
+                .answerTimeoutMs(null));
         this.ports = MatchPorts.from(0);
         this.commands = new MatchCommands(install, config, ports);
         this.supervisor = new ProcessSupervisor(dir, null, Duration.ofSeconds(5));

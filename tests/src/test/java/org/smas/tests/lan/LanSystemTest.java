@@ -597,16 +597,14 @@ class LanSystemTest {
 
     /** A headless real-time match with the simulator's own timeouts (no time-out of the whole match). */
     private static MatchConfig realtime(long seed, double minutes, Path dir, Path record, List<String> javaOpts) {
-        return new MatchConfig.Builder().noTimeout().build().with(b -> {
-            b.seed = seed;
-            b.minutes = minutes;
-            b.clock = org.smas.sim.ClockMode.REALTIME;
-            b.logDir = dir;
-            b.record = record;
-            b.javaOpts = javaOpts;
-            b.lockstepTimeoutMs = null;
-            b.failsafeMs = null;
-            b.answerTimeoutMs = null;
-        });
+        return new MatchConfig.Builder().noTimeout().build().with(b -> b.seed(seed)
+                .minutes(minutes)
+                .clock(org.smas.sim.ClockMode.REALTIME)
+                .logDir(dir)
+                .record(record)
+                .javaOpts(javaOpts)
+                .lockstepTimeoutMs(null)
+                .failsafeMs(null)
+                .answerTimeoutMs(null));
     }
 }

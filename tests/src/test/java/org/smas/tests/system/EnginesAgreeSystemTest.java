@@ -34,7 +34,8 @@ class EnginesAgreeSystemTest {
             "9, sequential", "10, sequential"})
     void processesAndInProcessWriteTheSameLog(long seed, String mode, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
-        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.west = b.west.withMode(CoordinationMode.parse(mode)));
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir)
+                .with(b -> b.west(b.west().withMode(CoordinationMode.parse(mode))));
         assertEnginesAgree(base, dir);
     }
 
@@ -42,10 +43,9 @@ class EnginesAgreeSystemTest {
     @CsvSource({"11, dmod", "12, baseline"})
     void theCoachedTeamEastWritesTheSameLogOnBoth(long seed, String west, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
-        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> {
-            b.west = SideSetup.parse(west, CoordinationMode.SYNCHRONIZED);
-            b.east = SideSetup.parse("coached", CoordinationMode.SYNCHRONIZED);
-        });
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir)
+                .with(b -> b.west(SideSetup.parse(west, CoordinationMode.SYNCHRONIZED))
+                .east(SideSetup.parse("coached", CoordinationMode.SYNCHRONIZED)));
         assertEnginesAgree(base, dir);
     }
 
