@@ -1,6 +1,7 @@
 package org.smas.match;
 
 import org.smas.match.cli.CoachOptions;
+import org.smas.match.cli.SecretOptions;
 import org.smas.match.cli.StatusLine;
 import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.Installation;
@@ -147,6 +148,9 @@ public final class MatchMain implements Callable<Integer> {
     @CommandLine.Mixin
     CoachOptions coachOptions = new CoachOptions();
 
+    @CommandLine.Mixin
+    SecretOptions secretOptions = new SecretOptions();
+
     /** The coached side with the common coach options ahead of its own; a built-in side as it is. */
     private SideSetup withCommonCoachArgs(SideSetup side) {
         if (!side.coached()) {
@@ -189,7 +193,7 @@ public final class MatchMain implements Callable<Integer> {
                     .failsafeMs(orDeterministic(failsafeMs, lockstep, MatchConfig.DETERMINISTIC_FAILSAFE_MS))
                     .answerTimeoutMs(orDeterministic(answerTimeoutMs, lockstep,
                             MatchConfig.DETERMINISTIC_ANSWER_TIMEOUT_MS))
-                    .fclDir(fclDir);
+                    .fclDir(fclDir).secret(secretOptions.source(engine));
             config = (faults == null ? b : b.faults(faults).faultsSeed(faultsSeed)).build();
             engine.check(config);
         } catch (IllegalArgumentException e) {

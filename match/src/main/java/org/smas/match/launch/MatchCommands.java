@@ -13,12 +13,19 @@ public final class MatchCommands {
     private final Installation install;
     private final MatchConfig config;
     private final MatchPorts ports;
+    private final Path secretFile;
 
     /** {@code install} may be null when only the options are wanted ({@link #simArgs} and the like). */
     public MatchCommands(Installation install, MatchConfig config, MatchPorts ports) {
+        this(install, config, ports, null);
+    }
+
+    /** Every process reads the team secret from {@code secretFile} (null: unauthenticated). */
+    public MatchCommands(Installation install, MatchConfig config, MatchPorts ports, Path secretFile) {
         this.install = install;
         this.config = config;
         this.ports = ports;
+        this.secretFile = secretFile;
     }
 
     private List<String> javaJar(String module, List<String> extraOpts) {
@@ -81,6 +88,7 @@ public final class MatchCommands {
             add(cmd, "--scenarios", config.game().situations().toAbsolutePath().toString());
         }
         addFaults(cmd);
+        addSecret(cmd);
         return cmd;
     }
 
@@ -104,6 +112,7 @@ public final class MatchCommands {
         add(cmd, "--team", side.name().toLowerCase(Locale.ROOT));
         add(cmd, "--mode", team.mode().label());
         addFaults(cmd);
+        addSecret(cmd);
         cmd.addAll(team.coachArgs());
         return cmd;
     }
@@ -126,7 +135,14 @@ public final class MatchCommands {
         if (config.game().fclDir() != null) {
             add(cmd, "--fcl-dir", config.game().fclDir().toAbsolutePath().toString());
         }
+        addSecret(cmd);
         return cmd;
+    }
+
+    private void addSecret(List<String> cmd) {
+        if (secretFile != null) {
+            add(cmd, "--secret-file", secretFile.toString());
+        }
     }
 
     /**

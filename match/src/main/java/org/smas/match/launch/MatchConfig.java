@@ -62,8 +62,12 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
      * @param faults     network faults injected into frames, actions and instructions ({@code FaultSpec} text);
      *                   null = none
      * @param faultsSeed seed of the injected faults (each process derives its own stream from it)
+     * @param secret     the team secret of the processes engine (the in-process engine has no network to guard)
      */
-    public record Network(int basePort, String faults, long faultsSeed) {
+    public record Network(int basePort, String faults, long faultsSeed, SecretSource secret) {
+        public Network {
+            secret = secret == null ? SecretSource.none() : secret;
+        }
     }
 
     /**
@@ -211,6 +215,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         private Path fclDir;
         private String faults;
         private long faultsSeed = 1;
+        private SecretSource secret = SecretSource.none();
         private Path situations;
         private String teamPath;
         private boolean timeoutSet;
@@ -239,6 +244,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             fclDir = o.fclDir;
             faults = o.faults;
             faultsSeed = o.faultsSeed;
+            secret = o.secret;
             situations = o.situations;
             teamPath = o.teamPath;
             timeoutSet = o.timeoutSet;
@@ -261,6 +267,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             basePort = c.network.basePort();
             faults = c.network.faults();
             faultsSeed = c.network.faultsSeed();
+            secret = c.network.secret();
             logDir = c.outputs.logDir();
             record = c.outputs.record();
             summary = c.outputs.summary();
@@ -357,6 +364,10 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
             return changed(b -> b.faultsSeed = v);
         }
 
+        public Builder secret(SecretSource v) {
+            return changed(b -> b.secret = v);
+        }
+
         public Builder situations(Path v) {
             return changed(b -> b.situations = v);
         }
@@ -393,7 +404,7 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         public MatchConfig build() {
             Duration t = matchTimeout != null || timeoutSet ? matchTimeout : defaultTimeout(clock, minutes);
             return new MatchConfig(new Game(seed, minutes, clock, fclDir, situations, teamPath), west, east,
-                    new Waits(t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs), new Network(basePort, faults, faultsSeed),
+                    new Waits(t, lockstepTimeoutMs, failsafeMs, answerTimeoutMs), new Network(basePort, faults, faultsSeed, secret),
                     new Outputs(logDir, record, summary, echo), new Processes(headless, javaOpts, rcsJavaOpts));
         }
     }

@@ -51,7 +51,7 @@ public final class MatchLauncher {
         Path logDir = config.outputs().logDir().toAbsolutePath();
         Files.createDirectories(logDir);
         MatchPorts ports = MatchPorts.from(config.network().basePort());
-        MatchCommands commands = new MatchCommands(install, config, ports);
+        MatchCommands commands = new MatchCommands(install, config, ports, config.network().secret().resolve(logDir));
         Path simSummary = logDir.resolve("sim-summary.json");
         Path coachFile = logDir.resolve("coach-report.json");
         Files.deleteIfExists(simSummary);

@@ -16,6 +16,7 @@ import java.util.function.Function;
 import org.smas.match.MatchEngineKind;
 import org.smas.sim.play.TeamKind;
 import org.smas.match.MatchRunner;
+import org.smas.match.cli.SecretOptions;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.summary.JsonFiles;
 import picocli.CommandLine;
@@ -111,6 +112,9 @@ public final class TournamentMain implements Callable<Integer> {
 
     @Mixin
     TeamOptions common = new TeamOptions();
+
+    @Mixin
+    SecretOptions secretOptions = new SecretOptions();
 
     @Option(names = "--resume", description = "go on with the tournament DIR holds (same options): play only "
             + "the matches it has no summary of (those not played yet, and those that failed)")
@@ -275,7 +279,8 @@ public final class TournamentMain implements Callable<Integer> {
     /** The run-time settings: they change how a match runs, never its result, so the plan leaves them out. */
     MatchConfig tune(MatchConfig c) {
         return c.with(b -> {
-            MatchConfig.Builder t = b.javaOpts(words(javaOpts)).rcsJavaOpts(words(rcsJavaOpts)).teamPath(teamPath);
+            MatchConfig.Builder t = b.javaOpts(words(javaOpts)).rcsJavaOpts(words(rcsJavaOpts)).teamPath(teamPath)
+                    .secret(secretOptions.source(engine));
             if (timeoutSeconds != null) {
                 t = t.matchTimeout(java.time.Duration.ofSeconds(timeoutSeconds));
             }

@@ -10,10 +10,12 @@ import org.junit.jupiter.params.provider.CsvSource;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchResult;
+import org.smas.match.launch.SecretSource;
 import org.smas.match.launch.SideSetup;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermission;
 import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
@@ -47,6 +49,22 @@ class EnginesAgreeSystemTest {
                 .with(b -> b.west(SideSetup.parse(west, CoordinationMode.SYNCHRONIZED))
                 .east(SideSetup.parse("coached", CoordinationMode.SYNCHRONIZED)));
         assertEnginesAgree(base, dir);
+    }
+
+    /** Secure by default: the launcher's fresh team secret signs every frame and action, and changes nothing else. */
+    @ParameterizedTest(name = "seed {0}, fresh team secret")
+    @CsvSource({"4"})
+    void aFreshTeamSecretPlaysTheSameMatch(long seed, TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir).with(b -> b.secret(SecretSource.fresh()));
+        assertEnginesAgree(base, dir);
+        Path key = dir.resolve("processes").resolve(SecretSource.KEY_FILE);
+        assertThat(Files.getPosixFilePermissions(key)).containsExactlyInAnyOrder(PosixFilePermission.OWNER_READ,
+                PosixFilePermission.OWNER_WRITE);
+        assertThat(Files.readString(key).strip()).matches("[0-9a-f]{64}");
+        String commands = Files.readString(dir.resolve("processes").resolve("commands.txt"));
+        assertThat(commands.split(java.util.regex.Pattern.quote("--secret-file " + key), -1))
+                .as("the simulator, the coach and the five RCSs read it: %s", commands).hasSize(8);
     }
 
     private static void assertEnginesAgree(MatchConfig base, Path dir) throws Exception {

@@ -1,0 +1,77 @@
+package org.smas.match.launch;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.security.SecureRandom;
+import java.util.HexFormat;
+
+/**
+ * Where a local match's team secret comes from: none (unauthenticated, for lab use), a fresh random one for
+ * this match (the launcher's default), a given text, or a given file. The launcher turns it into one file that
+ * only the user can read and hands that file to the simulator, the coach and every RCS.
+ */
+public record SecretSource(Kind kind, String text, Path file) {
+    public enum Kind { NONE, FRESH, TEXT, FILE }
+
+    /** The secret file the launcher writes in the match's log folder. */
+    public static final String KEY_FILE = "team.key";
+    /** Random bytes in a fresh secret: 256 bits, as the HMAC key length. */
+    private static final int FRESH_BYTES = 32;
+
+    public SecretSource {
+        if (kind == null) {
+            throw new IllegalArgumentException("secret kind missing");
+        }
+        if (kind == Kind.TEXT && (text == null || text.strip().length() < 8)) {
+            throw new IllegalArgumentException("--secret needs at least 8 characters");
+        }
+        if (kind == Kind.FILE && (file == null || !Files.isReadable(file))) {
+            throw new IllegalArgumentException("--secret-file " + file + " cannot be read");
+        }
+    }
+
+    public static SecretSource none() {
+        return new SecretSource(Kind.NONE, null, null);
+    }
+
+    public static SecretSource fresh() {
+        return new SecretSource(Kind.FRESH, null, null);
+    }
+
+    public static SecretSource text(String secret) {
+        return new SecretSource(Kind.TEXT, secret, null);
+    }
+
+    public static SecretSource file(Path f) {
+        return new SecretSource(Kind.FILE, null, f);
+    }
+
+    /**
+     * The file every process reads the secret from, or null without one. A fresh or given text is written to
+     * {@code dir/team.key}, created readable and writable by the user alone.
+     */
+    public Path resolve(Path dir) throws IOException {
+        switch (kind) {
+            case NONE:
+                return null;
+            case FILE:
+                return file.toAbsolutePath();
+            default:
+                String secret = kind == Kind.TEXT ? text.strip() : freshSecret();
+                Path key = dir.resolve(KEY_FILE).toAbsolutePath();
+                Files.deleteIfExists(key);
+                Files.createFile(key, PosixFilePermissions.asFileAttribute(PosixFilePermissions.fromString("rw-------")));
+                Files.writeString(key, secret + "\n", StandardCharsets.US_ASCII);
+                return key;
+        }
+    }
+
+    private static String freshSecret() {
+        byte[] b = new byte[FRESH_BYTES];
+        new SecureRandom().nextBytes(b);
+        return HexFormat.of().formatHex(b);
+    }
+}
