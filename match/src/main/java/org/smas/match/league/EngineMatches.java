@@ -1,28 +1,26 @@
 package org.smas.match.league;
 
+import java.io.File;
 import java.nio.file.Path;
-import java.util.Map;
-import java.util.TreeMap;
 import java.util.function.UnaryOperator;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.MatchRunner;
 import org.smas.match.launch.MatchConfig;
-import java.util.EnumMap;
-import org.smas.protocol.Side;
 import org.smas.teambots.host.TeamBotsTeam;
 import org.smas.teambots.load.TeamPath;
 import org.smas.teambots.load.TeamRefused;
 
 /**
- * The league's matches on the real engines: built-in and coached teams through the engine's {@link MatchRunner},
- * TeamBots teams through {@link TeamBotsFixture} in this JVM. TeamBots teams are loaded (and their linkage
- * checked) once, when this is made; each match gives every TeamBots side a fresh class loader.
+ * The league's matches on the real engines, every team through the engine's {@link MatchRunner}. TeamBots teams
+ * are loaded (and their linkage checked) once, when this is made, so a team we cannot play is refused before any
+ * match; each match then loads its TeamBots sides afresh, each in its own class loader.
  */
 final class EngineMatches implements LeagueMatches {
     private final MatchEngineKind engine;
     private final MatchRunner runner;
     private final UnaryOperator<MatchConfig> tuning;
-    private final Map<String, TeamBotsTeam> teamBots = new TreeMap<>();
+    /** The team path as the match configuration takes it; null when the league has no TeamBots team. */
+    private final String teamPath;
 
     /**
      * @param teamPath where the TeamBots teams are (the caller closes it); null when the league has none
@@ -33,40 +31,29 @@ final class EngineMatches implements LeagueMatches {
         this.engine = engine;
         this.runner = runner;
         this.tuning = tuning;
+        this.teamPath = teamPath == null ? null : String.join(File.pathSeparator,
+                teamPath.entries().stream().map(Path::toString).toList());
         for (LeagueTeam t : teams) {
             if (t.teamBots()) {
                 if (teamPath == null) {
                     throw new IllegalArgumentException(t.label() + " needs --team-path");
                 }
-                teamBots.put(t.teamBotsClass(), TeamBotsTeam.load(teamPath, t.teamBotsClass()));
+                TeamBotsTeam.load(teamPath, t.teamBotsClass());
             }
         }
     }
 
     @Override
     public void check(Fixture f) {
-        String refusal = FixtureSetup.refusal(f, engine);
+        String refusal = FixtureSetup.refusal(f, engine, teamPath);
         if (refusal != null) {
             throw new IllegalArgumentException(refusal);
-        }
-        if (!f.west().teamBots() && !f.east().teamBots()) {
-            engine.check(FixtureSetup.config(f, Path.of("target", "league-check")));
         }
     }
 
     @Override
     public MatchOutcome play(Fixture f, Path logDir) throws Exception {
-        if (f.west().teamBots() || f.east().teamBots()) {
-            Map<Side, TeamBotsTeam> sides = new EnumMap<>(Side.class);
-            if (f.west().teamBots()) {
-                sides.put(Side.WEST, teamBots.get(f.west().teamBotsClass()));
-            }
-            if (f.east().teamBots()) {
-                sides.put(Side.EAST, teamBots.get(f.east().teamBotsClass()));
-            }
-            return TeamBotsFixture.play(f, sides, logDir);
-        }
-        MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir));
+        MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir, teamPath));
         return SummaryOutcome.of(runner.play(config).summary(), config.coachedSide());
     }
 }

@@ -39,10 +39,9 @@ import picocli.CommandLine.Parameters;
                 "",
                 "TEAM is coached[:options] (the coach options below, or after a colon, e.g. "
                         + "coached:--pass-policy=design), baseline, dmod, or teambots:CLASS (a TeamBots team from "
-                        + "--team-path). Today the engines play coached, baseline or dmod west against baseline or "
-                        + "dmod east, and a TeamBots team on either side against baseline, dmod or another TeamBots "
-                        + "team (inproc only); a league with any other pairing is refused before it starts, naming "
-                        + "the pair.",
+                        + "--team-path). Any two teams meet on either side, except two coached teams; TeamBots teams "
+                        + "play on --engine inproc. A league with a pairing the engine cannot play is refused before "
+                        + "it starts, naming the pair.",
                 "",
                 "Sharding: --shard K/N plays every N-th seed starting at the K-th; 'smas league merge --out DIR "
                         + "SHARD_DIR...' combines the shards (docs/LEAGUE.md).",

@@ -82,16 +82,28 @@ class InProcessLeagueTest {
     }
 
     @Test
+    void theCoachedTeamMeetsATeamBotsTeamOnBothSides() throws Exception {
+        assertThat(run(List.of("--teams", "coached", "teambots:smasteams.ManMarking", "--team-path", TEAMS.toString(),
+                "--both-sides", "--seeds", "1", "--minutes", "1", "--out", tmp.resolve("tb").toString())))
+                .as(err.toString()).isZero();
+        List<String> csv = Files.readAllLines(tmp.resolve("tb/league.csv"));
+        assertThat(csv).hasSize(3);
+        assertThat(csv.subList(1, 3)).allSatisfy(l -> assertThat(l).doesNotContain(",failed,"))
+                .anySatisfy(l -> assertThat(l).startsWith("1,coached,teambots:smasteams.ManMarking,ok,"))
+                .anySatisfy(l -> assertThat(l).startsWith("1,teambots:smasteams.ManMarking,coached,ok,"));
+        assertThat(Files.readString(tmp.resolve("tb/league.md"))).contains("coached");
+    }
+
+    @Test
     void aPairingTheEnginesCannotPlayYetIsRefusedNamingThePair() {
         assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--out",
                 tmp.resolve("r").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8).trim())
-                .isEqualTo("smas league: coached (west) v coached --pass-policy=design (east): two coached teams "
-                        + "cannot meet yet");
+                .startsWith("smas league: coached (west) v coached --pass-policy=design (east): two coached teams");
         assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
                 "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): TeamBots "
-                + "teams play on --engine inproc only yet");
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): a TeamBots "
+                + "team (teambots:smasteams.FastBreak) plays on --engine inproc only");
         assertThat(run(List.of("--teams", "dmod", "teambots:NoSuchTeam", "--team-path", TEAMS.toString(), "--out",
                 tmp.resolve("n").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("NoSuchTeam");
