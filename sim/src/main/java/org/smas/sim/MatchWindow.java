@@ -18,6 +18,14 @@ public interface MatchWindow {
         open(simulator.engine(), config);
     }
 
+    /**
+     * Opens the window on a whole simulator that authenticates with the team secret in {@code keyFile} ({@code null}:
+     * unauthenticated), e.g. for a coach the window starts; by default as {@link #open(Simulator, SimConfig)}.
+     */
+    default void open(Simulator simulator, SimConfig config, java.nio.file.Path keyFile) {
+        open(simulator, config);
+    }
+
     /** Blocks until the user closes the window (returns at once for a window that does not outlive the match). */
     default void awaitClosed() throws InterruptedException {
     }

@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import java.util.function.Supplier;
+import org.smas.auth.SecretSource;
 import org.smas.auth.TeamSecret;
 import org.smas.protocol.Endpoint;
 import org.smas.sim.play.MatchSetup;
@@ -28,7 +29,8 @@ import java.time.Duration;
         description = "TeamBots-style soccer simulator: plays a match, broadcasts vision frames over UDP, takes "
                 + "robot actions over UDP, records and summarises.",
         footer = {"", "Control panel (smas-ui.jar, which scripts/smas sim runs; without --headless): press Coach, "
-                + "start five RCS processes (smas rcs --coach HOST:40000), press Start when all are connected. "
+                + "start five RCS processes (smas rcs --coach HOST:40000 --secret-file PATH, the key file the panel shows), "
+                + "press Start when all are connected. "
                 + "Keys: C Coach, S Start, P Pause/Resume, E End, T trails, F1 help."})
 public final class SimMain implements Callable<Integer> {
 
@@ -129,11 +131,17 @@ public final class SimMain implements Callable<Integer> {
     @Option(names = "--secret", paramLabel = "TEXT",
             description = "team secret (at least 8 characters): sign every frame for this run's session and take only "
                     + "actions signed under a robot's current permit for it (give the same secret to the coach and the "
-                    + "robots; default: unauthenticated)")
+                    + "robots; written to a key file only you can read)")
     String secret;
 
     @Option(names = "--secret-file", paramLabel = "FILE", description = "read the team secret from the first line of FILE")
     Path secretFile;
+
+    @Option(names = "--no-secret", description = "play unauthenticated (lab use). Default: headless, "
+            + "unauthenticated; with the control panel a fresh random secret for this match in a key file only you "
+            + "can read (mode 600, its path shown in the panel), which the Coach button's coach uses and robots "
+            + "take with smas rcs --secret-file PATH")
+    boolean noSecret;
 
     private final Supplier<Optional<MatchWindow>> windows;
 
@@ -162,11 +170,12 @@ public final class SimMain implements Callable<Integer> {
         SimConfig config;
         NetworkSettings network;
         SituationSeries series;
+        SecretSource secretChoice;
         try {
             config = config();
             series = series();
-            network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs,
-                    TeamSecret.fromOptions(secret, secretFile));
+            network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs);
+            secretChoice = SecretSource.fromOptions(secret, secretFile, noSecret, null);
         } catch (IllegalArgumentException e) {
             System.err.println("smas sim: " + e.getMessage());
             return 2;
@@ -177,6 +186,21 @@ public final class SimMain implements Callable<Integer> {
             if (window == null) {
                 config = withHeadless(config);
             }
+        }
+        // the session's secret is fixed at start: the panel's Coach button can only use what is made here
+        SecretSource secretSource = secretChoice != null ? secretChoice
+                : window != null ? SecretSource.fresh() : SecretSource.none();
+        Path keyFile;
+        try {
+            keyFile = secretSource.resolveTemporary("smas-sim-");
+            network = network.withSecret(keyFile == null ? null : TeamSecret.fromFile(keyFile));
+        } catch (IllegalArgumentException | java.io.IOException e) {
+            System.err.println("smas sim: team secret: " + e.getMessage());
+            return 2;
+        }
+        if (secretChoice == null && keyFile != null) {
+            System.err.println("smas sim: a fresh team secret for this match is in " + keyFile + " (mode 600); "
+                    + "start the robots with smas rcs --secret-file " + keyFile);
         }
         Simulator sim;
         try {
@@ -197,7 +221,7 @@ public final class SimMain implements Callable<Integer> {
         }
         Runtime.getRuntime().addShutdownHook(new Thread(sim::close, "smas-sim-shutdown"));
         if (window != null) {
-            window.open(sim, config);
+            window.open(sim, config, keyFile);
         }
         sim.runToEnd();
         var s = sim.engine().snapshot();

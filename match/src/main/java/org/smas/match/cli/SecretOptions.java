@@ -2,7 +2,7 @@ package org.smas.match.cli;
 
 import java.nio.file.Path;
 import org.smas.match.MatchEngineKind;
-import org.smas.match.launch.SecretSource;
+import org.smas.auth.SecretSource;
 import picocli.CommandLine.Option;
 
 /**
@@ -25,16 +25,7 @@ public final class SecretOptions {
 
     /** Where the secret comes from; fails on two choices at once or a bad one. */
     public SecretSource source(MatchEngineKind engine) {
-        int given = (text != null ? 1 : 0) + (file != null ? 1 : 0) + (none ? 1 : 0);
-        if (given > 1) {
-            throw new IllegalArgumentException("--secret, --secret-file and --no-secret exclude each other");
-        }
-        if (text != null) {
-            return SecretSource.text(text);
-        }
-        if (file != null) {
-            return SecretSource.file(file);
-        }
-        return none || engine == MatchEngineKind.INPROC ? SecretSource.none() : SecretSource.fresh();
+        return SecretSource.fromOptions(text, file, none,
+                engine == MatchEngineKind.INPROC ? SecretSource.none() : SecretSource.fresh());
     }
 }

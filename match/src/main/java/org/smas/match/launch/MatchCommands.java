@@ -89,6 +89,9 @@ public final class MatchCommands {
         }
         addFaults(cmd);
         addSecret(cmd);
+        if (secretFile == null) {
+            cmd.add("--no-secret"); // else the simulator with its panel would make a secret of its own
+        }
         return cmd;
     }
 

@@ -5,6 +5,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.function.Consumer;
 import java.util.function.UnaryOperator;
+import org.smas.auth.SecretSource;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Side;
 import org.smas.sim.ClockMode;

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import org.junit.jupiter.api.Test;
 import org.smas.match.MatchEngineKind;
-import org.smas.match.launch.SecretSource.Kind;
+import org.smas.auth.SecretSource.Kind;
 import picocli.CommandLine;
 
 class SecretOptionsTest {

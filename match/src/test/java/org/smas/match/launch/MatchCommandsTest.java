@@ -62,6 +62,18 @@ class MatchCommandsTest {
     }
 
     @Test
+    void theSimulatorIsToldWhenToPlayUnauthenticatedSoItsPanelMakesNoSecretOfItsOwn(@TempDir Path root)
+            throws Exception {
+        MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless(false));
+        MatchPorts ports = new MatchPorts(5000, 5001, 5002);
+        assertThat(new MatchCommands(fakeInstall(root), shown, ports).simArgs(Path.of("/s.json")))
+                .contains("--no-secret").doesNotContain("--secret-file");
+        Path key = root.resolve("team.key");
+        assertThat(new MatchCommands(fakeInstall(root), shown, ports, key).simArgs(Path.of("/s.json")))
+                .containsSequence("--secret-file", key.toString()).doesNotContain("--no-secret");
+    }
+
+    @Test
     void faultsAreInjectedOnceOnEveryStream(@TempDir Path root) throws Exception {
         MatchConfig plain = MatchConfig.lockstep(42, 0.5, root.resolve("logs"));
         MatchConfig cfg = plain.withFaults("loss=0.2,delay=5ms", 7).withMinutes(1);

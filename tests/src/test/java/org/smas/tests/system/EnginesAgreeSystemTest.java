@@ -10,7 +10,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchResult;
-import org.smas.match.launch.SecretSource;
+import org.smas.auth.SecretSource;
 import org.smas.match.launch.SideSetup;
 
 import java.nio.file.Files;

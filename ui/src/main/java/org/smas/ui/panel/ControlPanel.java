@@ -1,6 +1,7 @@
 package org.smas.ui.panel;
 
 import java.lang.reflect.InvocationTargetException;
+import java.nio.file.Path;
 import java.util.concurrent.CountDownLatch;
 import javax.swing.SwingUtilities;
 import org.smas.coach.CoachConfig;
@@ -13,7 +14,7 @@ import org.smas.sim.Simulator;
  * The simulator's Swing control panel (DESIGN.md §1): what {@code smas sim} opens without {@code --headless}.
  * The window reads the engine's snapshots and sends it commands; its Coach button starts the coaching system
  * in this process on {@link CoachConfig#DEFAULT_PORT} (or the port given), fed by the simulator's own vision
- * and action endpoints.
+ * and action endpoints and holding the simulator's team secret, if it has one.
  */
 public final class ControlPanel implements MatchWindow {
     private final int coachPort;
@@ -40,7 +41,13 @@ public final class ControlPanel implements MatchWindow {
 
     @Override
     public void open(Simulator simulator, SimConfig config) {
-        open(PanelSetup.of(simulator, config, coachPort));
+        open(simulator, config, null);
+    }
+
+    /** The Coach button's coach takes the simulator's secret from {@code keyFile}; the panel shows its path. */
+    @Override
+    public void open(Simulator simulator, SimConfig config, Path keyFile) {
+        open(PanelSetup.of(simulator, config, coachPort, keyFile));
     }
 
     /** Opens the window (waits until it shows when called off the Swing thread). */

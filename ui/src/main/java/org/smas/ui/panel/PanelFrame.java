@@ -65,6 +65,7 @@ final class PanelFrame extends JFrame {
     private final JLabel hint = new JLabel(" ");
     private final JLabel connected = new JLabel();
     private final JLabel steps = new JLabel();
+    private final JLabel teamKey = new JLabel();
     private final JButton coachButton;
     private final JButton startButton;
     private final JButton pauseButton;
@@ -251,11 +252,17 @@ final class PanelFrame extends JFrame {
     }
 
     private JPanel statusLine() {
-        JPanel p = new JPanel(new BorderLayout());
+        JPanel p = new JPanel(new java.awt.GridLayout(0, 1));
         String ports = String.format(Locale.ROOT, "vision %s · actions %s · coach port %s · log %s", setup.vision(),
                 setup.actions(), setup.coachPort() == 0 ? "any" : setup.coachPort(),
                 setup.log() == null ? "none" : setup.log());
-        p.add(new JLabel(ports), BorderLayout.WEST);
+        p.add(new JLabel(ports));
+        teamKey.setName("teamKey");
+        teamKey.setText(setup.keyFile() == null ? "unauthenticated (no team secret)"
+                : "team key " + setup.keyFile() + " (mode 600): smas rcs --secret-file " + setup.keyFile());
+        teamKey.setToolTipText(setup.keyFile() == null ? "Actions and frames are not signed: lab use only"
+                : "The simulator, the Coach button's coach and every robot need this team secret");
+        p.add(teamKey);
         return p;
     }
 
@@ -304,7 +311,7 @@ final class PanelFrame extends JFrame {
                 : "Ready: press Start (S)";
         String st = SetupSteps.html(engine.state(), setup.robotsNeeded(), setup.coachHostForRobots() + ":"
                 + (c != null ? Integer.toString(c.port()) : setup.coachPort() == 0 ? "PORT" : Integer.toString(setup.coachPort())),
-                c != null, slots.connected(), subscribed) + "<font color='#555555'>" + KEYS + "</font></html>";
+                setup.rcsSecretOption(), c != null, slots.connected(), subscribed) + "<font color='#555555'>" + KEYS + "</font></html>";
         if (!st.equals(steps.getText())) {
             steps.setText(st);
         }
@@ -397,6 +404,18 @@ final class PanelFrame extends JFrame {
 
     String scoreText() {
         return score.getText();
+    }
+
+    PanelSetup setup() {
+        return setup;
+    }
+
+    String stepsText() {
+        return steps.getText();
+    }
+
+    String teamKeyText() {
+        return teamKey.getText();
     }
 
     String hintText() {

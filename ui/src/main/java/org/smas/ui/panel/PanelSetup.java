@@ -5,6 +5,7 @@ import java.net.UnknownHostException;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.function.Supplier;
+import org.smas.auth.TeamSecret;
 import org.smas.coach.CoachConfig;
 import org.smas.protocol.Endpoint;
 import org.smas.protocol.Side;
@@ -26,9 +27,11 @@ import org.smas.transport.TransportStats;
  * @param coachedSide   the side whose robots the coach grants permits for
  * @param log           the match log ({@code --record}), or {@code null}
  * @param actionTraffic counters of the action port, or {@code null} when unknown
+ * @param keyFile       the team secret's key file the simulator authenticates with, handed to the coach it starts
+ *                      and shown to the user for the robots ({@code --secret-file}); {@code null}: unauthenticated
  */
 record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint actions, int coachPort,
-                         Side coachedSide, Path log, Supplier<TransportStats> actionTraffic) {
+                         Side coachedSide, Path log, Supplier<TransportStats> actionTraffic, Path keyFile) {
 
     public PanelSetup {
         Objects.requireNonNull(engine, "engine");
@@ -38,19 +41,23 @@ record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint act
         Objects.requireNonNull(coachedSide, "coachedSide");
     }
 
-    /** For a simulator that is open (its ports bound), with the coach on {@code coachPort}. */
-    public static PanelSetup of(Simulator sim, SimConfig config, int coachPort) {
+    /**
+     * For a simulator that is open (its ports bound), with the coach on {@code coachPort}, authenticating with the
+     * secret in {@code keyFile} ({@code null}: none).
+     */
+    public static PanelSetup of(Simulator sim, SimConfig config, int coachPort, Path keyFile) {
         String host = reachable(config.sockets().bind());
         return new PanelSetup(sim.engine(), config.sockets().bind(), new Endpoint(host, sim.visionPort()),
                 new Endpoint(host, sim.actionPort()), coachPort, coachedSide(config), config.outputs().record(),
-                sim::actionTraffic);
+                sim::actionTraffic, keyFile);
     }
 
     /** For an engine alone: the ports as configured, no traffic counters. */
     public static PanelSetup of(MatchEngine engine, SimConfig config, int coachPort) {
         String host = reachable(config.sockets().bind());
         return new PanelSetup(engine, config.sockets().bind(), new Endpoint(host, config.sockets().visionPort()),
-                new Endpoint(host, config.sockets().actionPort()), coachPort, coachedSide(config), config.outputs().record(), null);
+                new Endpoint(host, config.sockets().actionPort()), coachPort, coachedSide(config), config.outputs().record(), null,
+                null);
     }
 
     private static Side coachedSide(SimConfig config) {
@@ -76,10 +83,18 @@ record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint act
         return isWildcard(bind) ? "THIS-HOST" : bind;
     }
 
-    /** The coach's configuration: the simulator's own endpoints, advertised with a LAN address when bound wide. */
+    /** What a robot control system adds to its command line for this simulator's secret ("" without one). */
+    public String rcsSecretOption() {
+        return keyFile == null ? "" : " --secret-file " + keyFile;
+    }
+
+    /**
+     * The coach's configuration: the simulator's own endpoints, advertised with a LAN address when bound wide, and
+     * its team secret (read from the key file: call off the Swing thread).
+     */
     public CoachConfig coachConfig() {
         CoachConfig.Builder b = CoachConfig.builder().bindHost(bind).port(coachPort).vision(vision).sim(actions)
-                .side(coachedSide);
+                .side(coachedSide).secret(keyFile == null ? null : TeamSecret.fromFile(keyFile).text());
         if (isWildcard(bind)) {
             try {
                 b = b.advertiseHost(InetAddress.getLocalHost().getHostAddress());

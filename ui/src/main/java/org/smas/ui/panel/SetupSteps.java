@@ -11,18 +11,19 @@ final class SetupSteps {
      * The steps as HTML (an open {@code <html>} the caller may append to and must close).
      *
      * @param coachAt        the address robots give as {@code --coach}
+     * @param secretOption   what robots add for the team secret ({@code " --secret-file PATH"}, or "")
      * @param coachInProcess the panel's own coach runs
      * @param connected      robots holding a permit from the panel's coach
      * @param subscribed     robots subscribed to vision (with a permit from any coach)
      */
-    static String html(GameState game, int needed, String coachAt, boolean coachInProcess, int connected,
-                       int subscribed) {
+    static String html(GameState game, int needed, String coachAt, String secretOption, boolean coachInProcess,
+                       int connected, int subscribed) {
         boolean coachDone = coachInProcess || (needed > 0 && subscribed >= needed);
         boolean robotsDone = needed == 0 || connected >= needed || subscribed >= needed;
         int at = current(game, needed, coachDone, robotsDone);
         String[] lines = {
             "Press <b>Coach</b> (C): the coaching system starts in this process",
-            "Start each robot control system: <tt>smas rcs --coach " + coachAt + "</tt> (" + connected + " of "
+            "Start each robot control system: <tt>smas rcs --coach " + coachAt + secretOption + "</tt> (" + connected + " of "
                     + needed + " connected)",
             "Press <b>Start</b> (S) when all are connected",
             "Pause/Resume (P), End (E); the summary shows at the end",

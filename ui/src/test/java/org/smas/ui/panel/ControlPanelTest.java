@@ -232,7 +232,7 @@ class ControlPanelTest {
 
     // ---- helpers ----
 
-    private static Path root() {
+    static Path root() {
         String r = System.getProperty("smas.root");
         Path p = r != null ? Path.of(r) : Path.of("..");
         return p.toAbsolutePath().normalize();
@@ -245,7 +245,7 @@ class ControlPanelTest {
         return Integer.parseInt(played.substring(0, colon)) * 60 + Double.parseDouble(played.substring(colon + 1));
     }
 
-    private static String javaBin() {
+    static String javaBin() {
         return Path.of(System.getProperty("java.home"), "bin", "java").toString();
     }
 
@@ -265,7 +265,7 @@ class ControlPanelTest {
         return out.get();
     }
 
-    private static void click(AbstractButton b) throws Exception {
+    static void click(AbstractButton b) throws Exception {
         onEdt(() -> {
             assertThat(b.isEnabled()).as(b.getText() + " is enabled").isTrue();
             b.doClick();

@@ -1,4 +1,4 @@
-package org.smas.match.launch;
+package org.smas.auth;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;

@@ -1,4 +1,4 @@
-package org.smas.match.launch;
+package org.smas.auth;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -9,9 +9,11 @@ import java.security.SecureRandom;
 import java.util.HexFormat;
 
 /**
- * Where a local match's team secret comes from: none (unauthenticated, for lab use), a fresh random one for
- * this match (the launcher's default), a given text, or a given file. The launcher turns it into one file that
- * only the user can read and hands that file to the simulator, the coach and every RCS.
+ * Where a match's team secret comes from: none (unauthenticated, for lab use), a fresh random one for this match
+ * (the default of the local launcher and of the control panel), a given text, or a given file. The launcher and
+ * the simulator with its panel turn it into one file that only the user can read and hand that file to the
+ * simulator, the coach and every RCS. {@link #fromOptions} is the one reading of {@code --secret},
+ * {@code --secret-file} and {@code --no-secret} for every command that takes all three.
  */
 public record SecretSource(Kind kind, String text, Path file) {
     public enum Kind { NONE, FRESH, TEXT, FILE }
@@ -31,6 +33,30 @@ public record SecretSource(Kind kind, String text, Path file) {
         if (kind == Kind.FILE && (file == null || !Files.isReadable(file))) {
             throw new IllegalArgumentException("--secret-file " + file + " cannot be read");
         }
+    }
+
+    /**
+     * The source the three options choose, or {@code otherwise} when none is given.
+     *
+     * @throws IllegalArgumentException for two choices at once or an unusable one
+     */
+    public static SecretSource fromOptions(String text, Path file, boolean none, SecretSource otherwise) {
+        int given = (text != null ? 1 : 0) + (file != null ? 1 : 0) + (none ? 1 : 0);
+        if (given > 1) {
+            throw new IllegalArgumentException("--secret, --secret-file and --no-secret exclude each other");
+        }
+        if (text != null) {
+            return text(text);
+        }
+        if (file != null) {
+            return file(file);
+        }
+        return none ? none() : otherwise;
+    }
+
+    /** Whether {@link #resolve} writes a key file (a fresh or given text) rather than naming one or none. */
+    public boolean writesKeyFile() {
+        return kind == Kind.FRESH || kind == Kind.TEXT;
     }
 
     public static SecretSource none() {
@@ -67,6 +93,23 @@ public record SecretSource(Kind kind, String text, Path file) {
                 Files.writeString(key, secret + "\n", StandardCharsets.US_ASCII);
                 return key;
         }
+    }
+
+    /**
+     * As {@link #resolve}, a written key file going into a fresh folder under the temporary folder that only the
+     * user can open ({@code prefix…}); the file and the folder are deleted when this JVM exits (the secret is
+     * this run's alone).
+     */
+    public Path resolveTemporary(String prefix) throws IOException {
+        if (!writesKeyFile()) {
+            return resolve(null);
+        }
+        Path dir = Files.createTempDirectory(prefix,
+                PosixFilePermissions.asFileAttribute(PosixFilePermissions.fromString("rwx------")));
+        dir.toFile().deleteOnExit(); // registered first: deleted after the file
+        Path key = resolve(dir);
+        key.toFile().deleteOnExit();
+        return key;
     }
 
     private static String freshSecret() {
