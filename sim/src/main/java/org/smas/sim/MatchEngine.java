@@ -457,7 +457,7 @@ public final class MatchEngine implements AutoCloseable {
             boolean remote = setup.isRemote(id);
             robots[i] = new RobotView(id, ObjectIds.sideOf(id), w.robotX(i), w.robotY(i), w.robotHeading(i), remote,
                     remote && subscribed.contains(id), remote ? intake.appliedBy(id) : 0,
-                    remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id));
+                    remote ? intake.droppedFor(id) : 0, remote && intake.inFailsafe(id), match.displayString(i));
         }
         return new WorldSnapshot(new WorldSnapshot.Time(match.tick(), match.totalTicks(), setup.tickMs(), st,
                 settings.clock()), new Score(match.scoreWest(), match.scoreEast()), match.goals(),

@@ -9,4 +9,12 @@ import org.smas.protocol.VisionFrame;
 @FunctionalInterface
 public interface Pilot {
     RobotCommand decide(VisionFrame frame);
+
+    /**
+     * The label the robot's team shows under it ({@link DisplayString}), as of its last decision; {@code null} or
+     * empty for none (every pilot but a TeamBots team's). Read on the match thread after {@link #decide}.
+     */
+    default String displayString() {
+        return null;
+    }
 }

@@ -24,9 +24,13 @@ public final class MatchLogReader implements Closeable {
     /**
      * The lines recorded for one tick: the frame, the robots' actions, then the coach's instruction copies taken
      * at that tick ({@code CH 2}; none in logs of matches without them, and in logs written before they were
-     * recorded).
+     * recorded), then the display strings that changed at it ({@link DisplayLine}; none without TeamBots teams).
      */
-    public record TickLines(String frame, List<String> actions, List<String> instructions) {
+    public record TickLines(String frame, List<String> actions, List<String> instructions, List<String> displays) {
+        public TickLines(String frame, List<String> actions, List<String> instructions) {
+            this(frame, actions, instructions, List.of());
+        }
+
         public TickLines(String frame, List<String> actions) {
             this(frame, actions, List.of());
         }
@@ -115,16 +119,23 @@ public final class MatchLogReader implements Closeable {
         }
         pending = lines.next();
         checkCut();
-        List<String> instructions = List.of();
-        while (pending != null && pending.startsWith(INSTRUCTION_PREFIX)) {
-            if (instructions.isEmpty()) {
-                instructions = new ArrayList<>(1);
+        List<String> instructions = linesStarting(INSTRUCTION_PREFIX);
+        List<String> displays = linesStarting(DisplayLine.PREFIX);
+        return new TickLines(frame, actions, instructions, displays);
+    }
+
+    /** The run of lines from the pending one on that start with {@code prefix}. */
+    private List<String> linesStarting(String prefix) throws IOException {
+        List<String> run = List.of();
+        while (pending != null && pending.startsWith(prefix)) {
+            if (run.isEmpty()) {
+                run = new ArrayList<>(1);
             }
-            instructions.add(pending);
+            run.add(pending);
             pending = lines.next();
             checkCut();
         }
-        return new TickLines(frame, actions, instructions);
+        return run;
     }
 
     private void checkCut() {

@@ -19,6 +19,7 @@ import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.RobotAction;
 import org.smas.protocol.VisionFrame;
+import org.smas.sim.play.DisplayString;
 import org.smas.sim.play.Match;
 import org.smas.sim.play.RobotCommand;
 import org.smas.sim.world.World;
@@ -28,7 +29,9 @@ import org.smas.sim.world.World;
  * as protocol lines ({@code CH 1} frame tagged with the tick, {@code CH 7} actions tagged with the tick, a pass
  * kick with its pass label {@code PS receiver}), then
  * the coach's instructions taken at that tick, if any ({@code CH 2} instruction copies tagged with the tick,
- * {@code IC} = the tick of the frame they answer, no signature), then the final frame and an {@code # end} line. Only deterministic data: no wall-clock values, so two runs of the
+ * {@code IC} = the tick of the frame they answer, no signature), then any robot's display string that changed at
+ * that tick ({@link DisplayLine}: none in matches without TeamBots teams), then the final frame and an {@code # end}
+ * line. Only deterministic data: no wall-clock values, so two runs of the
  * same match write the same bytes. Flushed every {@link #FLUSH_TICKS} ticks and on close: a killed simulator
  * loses at most about a second.
  *
@@ -43,12 +46,15 @@ public final class MatchRecorder implements Closeable {
     private final Writer out;
     private final ProtocolCodec codec;
     private final StringBuilder line = new StringBuilder(1024);
+    /** The display string last recorded per robot (none at the start). */
+    private final String[] labels = new String[World.ROBOTS];
     private long ticksSinceFlush;
     private boolean closed;
 
     public MatchRecorder(Writer out, ProtocolCodec codec, LogHeader header) throws IOException {
         this.out = out;
         this.codec = codec;
+        java.util.Arrays.fill(labels, DisplayString.NONE);
         header.writeTo(out);
         out.flush();
     }
@@ -97,6 +103,14 @@ public final class MatchRecorder implements Closeable {
         for (CoachInstruction c : instructions) {
             codec.encodeTo(new InstructionCopy(c), line);
             line.append('\n');
+        }
+        for (int i = 0; i < World.ROBOTS; i++) {
+            String label = match.displayString(i);
+            if (!label.equals(labels[i])) {
+                labels[i] = label;
+                new DisplayLine(frame.tick(), World.idOf(i), label).appendTo(line);
+                line.append('\n');
+            }
         }
         write();
         if (++ticksSinceFlush >= FLUSH_TICKS) {

@@ -26,6 +26,7 @@ import org.smas.sim.play.Goal;
 import org.smas.sim.play.MatchSetup;
 import org.smas.sim.plan.CoachPlan;
 import org.smas.sim.plan.PlanTracker;
+import org.smas.sim.record.DisplayLine;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.world.World;
@@ -33,7 +34,8 @@ import org.smas.sim.world.World;
 /**
  * A match log read into memory as an indexed sequence of ticks, for watching it: per tick the ball, the ten
  * robots with their headings, the score and the game state as recorded, and the goals (from the score's
- * steps), and the coach's plan (pass order, support spots) from the recorded instructions. Tick {@code t} is the frame the robots saw before deciding tick {@code t}; the last index is the frame
+ * steps), the coach's plan (pass order, support spots) from the recorded instructions, and the robots' display
+ * strings from the recorded changes. Tick {@code t} is the frame the robots saw before deciding tick {@code t}; the last index is the frame
  * after the last tick played. A log cut off before its end line holds the ticks up to the cut and says so in
  * {@link #note()}. Immutable after loading; no window code.
  *
@@ -53,14 +55,17 @@ public final class RecordedMatch {
     /** Per tick the index into {@link #plans} of the coach's plan in force. */
     private final int[] planAt;
     private final List<CoachPlan> plans;
+    private final DisplayTimeline labels;
     private final List<Goal> goals;
     private final boolean truncated;
     private final String endLine;
     private final String note;
 
     private RecordedMatch(LogHeader header, int frames, double[] bodies, int[] scoreWest, int[] scoreEast,
-                          byte[] states, int[] planAt, List<CoachPlan> plans, boolean truncated, String endLine) {
+                          byte[] states, int[] planAt, List<CoachPlan> plans, DisplayTimeline labels, boolean truncated,
+                          String endLine) {
         this.planAt = planAt;
+        this.labels = labels;
         this.plans = List.copyOf(plans);
         this.header = header;
         this.frames = frames;
@@ -99,6 +104,7 @@ public final class RecordedMatch {
         int[] planAt = new int[capacity];
         List<CoachPlan> plans = new ArrayList<>(List.of(CoachPlan.NONE));
         PlanTracker tracker = new PlanTracker();
+        DisplayTimeline labels = new DisplayTimeline();
         int n = 0;
         MatchLogReader.TickLines tick;
         while ((tick = reader.next(World.ROBOTS)) != null) {
@@ -119,6 +125,10 @@ public final class RecordedMatch {
                 plans.add(tracker.plan());
             }
             planAt[n] = plans.size() - 1;
+            for (String line : tick.displays()) {
+                DisplayLine d = display(line, n);
+                labels.set(World.indexOf(d.robotId()), n + 1, d.text());
+            }
             int at = n * stride();
             SeenObject ball = body(f, ObjectIds.BALL, n);
             bodies[at] = ball.x();
@@ -147,7 +157,7 @@ public final class RecordedMatch {
                     ? "the log stops before its first tick (nothing recorded after the header)"
                     : "the log holds no tick");
         }
-        return new RecordedMatch(header, n, bodies, west, east, states, planAt, plans, reader.truncated(),
+        return new RecordedMatch(header, n, bodies, west, east, states, planAt, plans, labels, reader.truncated(),
                 reader.endLine());
     }
 
@@ -184,6 +194,16 @@ public final class RecordedMatch {
             // reported below
         }
         throw new IllegalArgumentException("tick " + tick + ": unreadable instruction line '" + abbreviate(line) + "'");
+    }
+
+    /** A display-string line of tick {@code tick}, for one of the ten robots. */
+    static DisplayLine display(String line, long tick) {
+        DisplayLine d = DisplayLine.parse(line);
+        if (d.tick() != tick || !ObjectIds.isRobot(d.robotId())) {
+            throw new IllegalArgumentException("tick " + tick + ": display-string line '" + abbreviate(line)
+                    + "' is not of this tick and a robot");
+        }
+        return d;
     }
 
     private static SeenObject body(VisionFrame f, int id, int tick) {
@@ -348,7 +368,7 @@ public final class RecordedMatch {
             int id = World.idOf(i);
             int k = at + 2 + 3 * i;
             robots[i] = new RobotView(id, ObjectIds.sideOf(id), bodies[k], bodies[k + 1], bodies[k + 2],
-                    setup.isRemote(id), false, 0, 0, false);
+                    setup.isRemote(id), false, 0, 0, false, labels.at(i, t));
         }
         int next = Math.min(t + 1, frames - 1);
         int prev = next == t ? Math.max(0, t - 1) : t;

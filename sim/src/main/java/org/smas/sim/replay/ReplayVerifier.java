@@ -68,6 +68,9 @@ public final class ReplayVerifier {
                         "recorded " + tick.actions().size() + " actions, expected " + World.ROBOTS));
             }
             Divergence bad = checkInstructions(match.tick(), tick.instructions());
+            if (bad == null) {
+                bad = checkDisplays(match.tick(), tick.displays());
+            }
             if (bad != null) {
                 return diverged(match, verified, bad);
             }
@@ -94,6 +97,21 @@ public final class ReplayVerifier {
             }
         }
         return new ReplayReport(verified, log.truncated(), null, match.scoreWest(), match.scoreEast());
+    }
+
+    /**
+     * Display strings are the team's own (not re-simulated: the team does not run in a replay); each line must be of
+     * this tick and a robot.
+     */
+    private static Divergence checkDisplays(long tick, List<String> lines) {
+        for (String line : lines) {
+            try {
+                RecordedMatch.display(line, tick);
+            } catch (IllegalArgumentException e) {
+                return new Divergence(tick, -1, e.getMessage());
+            }
+        }
+        return null;
     }
 
     private static final java.util.regex.Pattern END = java.util.regex.Pattern.compile(

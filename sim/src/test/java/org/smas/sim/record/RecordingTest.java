@@ -201,4 +201,62 @@ class RecordingTest {
             assertThat(org.smas.sim.replay.RecordedMatch.read(reader).lastTick()).isEqualTo(240);
         }
     }
+
+    /** Robot 7 (remote west) labelled "keeper" from tick 0, a label to clean from tick 100, none from tick 200. */
+    private static String recordWithLabels(boolean labelled) throws IOException {
+        MatchSetup setup = MatchSetup.of(4, 0.1, TeamKind.REMOTE, TeamKind.DMOD);
+        StringWriter out = new StringWriter();
+        MatchRecorder rec = new MatchRecorder(out, CODEC, new LogHeader(setup, null, "test"));
+        ChaserRoster base = new ChaserRoster(setup);
+        long[] seen = {0};
+        java.util.function.IntFunction<org.smas.sim.play.Pilot> pilots = id -> {
+            org.smas.sim.play.Pilot p = base.apply(id);
+            return id != 7 || !labelled ? p : new org.smas.sim.play.Pilot() {
+                @Override
+                public org.smas.sim.play.RobotCommand decide(org.smas.protocol.VisionFrame frame) {
+                    seen[0] = frame.tick();
+                    return p.decide(frame);
+                }
+
+                @Override
+                public String displayString() {
+                    return seen[0] < 100 ? "keeper" : seen[0] < 200 ? "marks\n9 \u00fcber" : null;
+                }
+            };
+        };
+        Match match = new Match(setup, pilots);
+        while (!match.finished()) {
+            match.decide();
+            rec.recordTick(match);
+            match.advance();
+        }
+        rec.finish(match);
+        return out.toString();
+    }
+
+    @Test
+    void aDisplayStringIsRecordedWhenItChangesShownFromTheNextFrameAndTheRecordStillVerifies() throws IOException {
+        String log = recordWithLabels(true);
+        assertThat(log.lines().filter(DisplayLine::isOne))
+                .containsExactly("DS 0 7 keeper", "DS 100 7 marks?9 ?ber", "DS 200 7");
+        // only those lines are added: without labels the same match writes the rest byte for byte
+        assertThat(log.lines().filter(l -> !DisplayLine.isOne(l)).toList())
+                .isEqualTo(recordWithLabels(false).lines().toList());
+        ReplayReport report = replay(log);
+        assertThat(report.matches()).as(report.describe()).isTrue();
+        assertThat(report.ticksVerified()).isEqualTo(240);
+        try (MatchLogReader reader = new MatchLogReader(new StringReader(log))) {
+            org.smas.sim.replay.RecordedMatch m = org.smas.sim.replay.RecordedMatch.read(reader);
+            assertThat(m.snapshot(0).robot(7).displayString()).isEmpty();
+            assertThat(m.snapshot(1).robot(7).displayString()).isEqualTo("keeper");
+            assertThat(m.snapshot(100).robot(7).displayString()).isEqualTo("keeper");
+            assertThat(m.snapshot(101).robot(7).displayString()).isEqualTo("marks?9 ?ber");
+            assertThat(m.snapshot(201).robot(7).displayString()).isEmpty();
+            assertThat(m.snapshot(101).robot(8).displayString()).isEmpty();
+        }
+        // a display line of another tick is a bad record, named as such
+        ReplayReport bad = replay(log.replace("DS 100 7 ", "DS 99 7 "));
+        assertThat(bad.matches()).isFalse();
+        assertThat(bad.describe()).contains("display-string line");
+    }
 }

@@ -19,6 +19,9 @@ import org.smas.sim.play.RobotCommand;
  * written to the team's console. Match thread only.
  */
 public final class TeamBotsSide {
+    /** The display string a TeamBots robot starts with: no label. */
+    private static final String BLANK = "blank";
+
     private final Side side;
     private final FieldView view = new FieldView();
     private final HostedRobot[] robots = new HostedRobot[ObjectIds.TEAM_SIZE];
@@ -44,10 +47,21 @@ public final class TeamBotsSide {
         return side;
     }
 
-    /** The pilot of robot {@code robotId} of this side. */
+    /** The pilot of robot {@code robotId} of this side; its display string is the team's label for the robot. */
     public Pilot pilot(int robotId) {
         int i = index(robotId);
-        return frame -> step(i, frame);
+        return new Pilot() {
+            @Override
+            public RobotCommand decide(VisionFrame frame) {
+                return step(i, frame);
+            }
+
+            @Override
+            public String displayString() {
+                String s = robots[i].displayString();
+                return BLANK.equals(s) ? null : s; // TeamBots draws no label for its initial "blank"
+            }
+        };
     }
 
     /** The label the team last set for a robot with {@code setDisplayString} ("blank" until then). */

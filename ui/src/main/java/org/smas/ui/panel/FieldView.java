@@ -22,7 +22,8 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.world.CornerCircles;
 
 /**
- * The field to scale with its goals and rounded corners, the robots (team colour, id, heading), the ball,
+ * The field to scale with its goals and rounded corners, the robots (team colour, id, heading, the label their team
+ * shows under them), the ball,
  * the coach's plan ({@link PlanLayer}: pass order, support spots) and, optionally, the trails. Paints the last snapshot it was given; Swing thread only.
  */
 final class FieldView extends JComponent {
@@ -32,6 +33,8 @@ final class FieldView extends JComponent {
     static final Color WEST = new Color(0x1e63d6);
     static final Color EAST = new Color(0xd8352a);
     static final Color BALL = new Color(0xff9800);
+    /** Behind a robot's display string: dark enough to read on grass and on a robot. */
+    static final Color LABEL_TAG = new Color(0, 0, 0, 150);
 
     private WorldSnapshot snapshot;
     private final Trails trails = new Trails();
@@ -117,6 +120,9 @@ final class FieldView extends JComponent {
                 drawRobot(g, f, r);
             }
             drawBall(g, f, s.ball().x(), s.ball().y());
+            for (RobotView r : s.robots()) {
+                drawDisplayString(g, f, r); // over every body, so a neighbour never hides a label
+            }
             drawState(g, f, s.time().state());
             drawZoom(g, f);
         } finally {
@@ -217,6 +223,25 @@ final class FieldView extends JComponent {
         String id = Integer.toString(r.id());
         g.setColor(Color.WHITE);
         g.drawString(id, (float) (cx - fm.stringWidth(id) / 2.0), (float) (cy + (fm.getAscent() - fm.getDescent()) / 2.0));
+    }
+
+    /** The label the robot's team shows (TeamBots' setDisplayString) under it, on a dark tag; none when empty. */
+    private void drawDisplayString(Graphics2D g, FieldScale f, RobotView r) {
+        String label = r.displayString();
+        if (label.isEmpty()) {
+            return;
+        }
+        double rad = f.length(Field.ROBOT_RADIUS);
+        g.setFont(getFont().deriveFont(Font.PLAIN, (float) Math.max(9, rad * 0.8)));
+        FontMetrics fm = g.getFontMetrics();
+        double w = fm.stringWidth(label) + 6;
+        double h = fm.getAscent() + fm.getDescent() + 2;
+        double left = f.x(r.x()) - w / 2;
+        double top = f.y(r.y()) + rad * 1.25;
+        g.setColor(LABEL_TAG);
+        g.fill(new java.awt.geom.RoundRectangle2D.Double(left, top, w, h, 6, 6));
+        g.setColor(Color.WHITE);
+        g.drawString(label, (float) (left + 3), (float) (top + 1 + fm.getAscent()));
     }
 
     private void drawBall(Graphics2D g, FieldScale f, double x, double y) {
