@@ -44,6 +44,12 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <!-- TeamBots teams in the panel and replay screenshot tests (their labels) -->
+      <groupId>org.smas</groupId>
+      <artifactId>teambots</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

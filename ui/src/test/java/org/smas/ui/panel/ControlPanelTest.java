@@ -331,21 +331,6 @@ class ControlPanelTest {
 
     /** Paints the window into an image and saves it as a PNG. */
     private static void shotWindow(Window w, String name) throws Exception {
-        assertThat(w).as("window for screenshot " + name).isNotNull();
-        BufferedImage img = onEdt(() -> {
-            JComponent root = (JComponent) ((javax.swing.RootPaneContainer) w).getRootPane();
-            BufferedImage i = new BufferedImage(Math.max(1, root.getWidth()), Math.max(1, root.getHeight()),
-                    BufferedImage.TYPE_INT_RGB);
-            Graphics2D g = i.createGraphics();
-            root.paint(g);
-            g.dispose();
-            return i;
-        });
-        File out = SHOTS.resolve(name + ".png").toFile();
-        try {
-            ImageIO.write(img, "png", out);
-        } catch (IOException e) {
-            throw new IOException("cannot write " + out + ": " + e.getMessage(), e);
-        }
+        Screenshots.save(w, SHOTS.resolve(name + ".png"));
     }
 }
