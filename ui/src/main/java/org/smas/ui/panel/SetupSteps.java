@@ -23,8 +23,9 @@ final class SetupSteps {
         int at = current(game, needed, coachDone, robotsDone);
         String[] lines = {
             "Press <b>Coach</b> (C): the coaching system starts in this process",
-            "Start each robot control system: <tt>smas rcs --coach " + coachAt + secretOption + "</tt> (" + connected + " of "
-                    + needed + " connected)",
+            "Start each robot control system: <tt>smas rcs --coach " + coachAt + "</tt> (" + connected + " of "
+                    + needed + " connected)" + (secretOption.isEmpty() ? ""
+                    : "<br>&nbsp;&nbsp;&nbsp;&nbsp;&nbsp;&nbsp;with <tt>" + secretOption.strip() + "</tt>"),
             "Press <b>Start</b> (S) when all are connected",
             "Pause/Resume (P), End (E); the summary shows at the end",
         };

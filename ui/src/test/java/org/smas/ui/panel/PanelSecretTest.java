@@ -78,6 +78,7 @@ class PanelSecretTest {
         assertThat(stranger.waitFor(90, TimeUnit.SECONDS)).as("the stranger gave up").isTrue();
         assertThat(stranger.exitValue()).as("refused: no secret (exit 2)").isEqualTo(2);
         assertThat(onEdt(() -> f.slots().connected())).isEqualTo(1);
+        Screenshots.save(f, OUT.resolve("keyed.png"));
     }
 
     @Test
