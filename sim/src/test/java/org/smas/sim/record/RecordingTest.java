@@ -28,9 +28,15 @@ class RecordingTest {
     /** Records a match, ended early after {@code stopAfter} ticks. */
     static String record(long seed, double minutes, long stopAfter) throws IOException {
         MatchSetup setup = MatchSetup.of(seed, minutes, TeamKind.BASELINE, TeamKind.DMOD);
+        return record(setup, new ChaserRoster(setup), stopAfter);
+    }
+
+    /** Records a match of {@code pilots}, ended early after {@code stopAfter} ticks. */
+    private static String record(MatchSetup setup, java.util.function.IntFunction<org.smas.sim.play.Pilot> pilots,
+                                 long stopAfter) throws IOException {
         StringWriter out = new StringWriter();
         MatchRecorder rec = new MatchRecorder(out, CODEC, new LogHeader(setup, null, "test"));
-        Match match = new Match(setup, new ChaserRoster(setup));
+        Match match = new Match(setup, pilots);
         while (!match.finished() && match.tick() < stopAfter) {
             match.decide();
             rec.recordTick(match);
@@ -205,8 +211,6 @@ class RecordingTest {
     /** Robot 7 (remote west) labelled "keeper" from tick 0, a label to clean from tick 100, none from tick 200. */
     private static String recordWithLabels(boolean labelled) throws IOException {
         MatchSetup setup = MatchSetup.of(4, 0.1, TeamKind.REMOTE, TeamKind.DMOD);
-        StringWriter out = new StringWriter();
-        MatchRecorder rec = new MatchRecorder(out, CODEC, new LogHeader(setup, null, "test"));
         ChaserRoster base = new ChaserRoster(setup);
         long[] seen = {0};
         java.util.function.IntFunction<org.smas.sim.play.Pilot> pilots = id -> {
@@ -224,14 +228,7 @@ class RecordingTest {
                 }
             };
         };
-        Match match = new Match(setup, pilots);
-        while (!match.finished()) {
-            match.decide();
-            rec.recordTick(match);
-            match.advance();
-        }
-        rec.finish(match);
-        return out.toString();
+        return record(setup, pilots, Long.MAX_VALUE);
     }
 
     @Test

@@ -4,7 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.awaitility.Awaitility.await;
 import static org.smas.ui.panel.ControlPanelTest.onEdt;
 
-import java.awt.Graphics2D;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
@@ -14,7 +13,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
-import javax.imageio.ImageIO;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
@@ -279,15 +277,7 @@ class ReplayViewerTest {
 
     /** Pixels of the field view painted exactly in {@code c} (alpha blended over the grass: compared opaque). */
     private static long pixelsOf(ReplayFrame f, java.awt.Color c) throws Exception {
-        BufferedImage img = onEdt(() -> {
-            JComponent field = f.field();
-            BufferedImage i = new BufferedImage(Math.max(1, field.getWidth()), Math.max(1, field.getHeight()),
-                    BufferedImage.TYPE_INT_RGB);
-            Graphics2D g = i.createGraphics();
-            field.paint(g);
-            g.dispose();
-            return i;
-        });
+        BufferedImage img = Screenshots.paint(f.field());
         // the colour over grass: blend as the layer does
         java.awt.Color grass = FieldView.GRASS;
         double a = c.getAlpha() / 255.0;
@@ -315,15 +305,6 @@ class ReplayViewerTest {
     }
 
     private static void shot(ReplayFrame f, String name) throws Exception {
-        BufferedImage img = onEdt(() -> {
-            JComponent root = f.getRootPane();
-            BufferedImage i = new BufferedImage(Math.max(1, root.getWidth()), Math.max(1, root.getHeight()),
-                    BufferedImage.TYPE_INT_RGB);
-            Graphics2D g = i.createGraphics();
-            root.paint(g);
-            g.dispose();
-            return i;
-        });
-        ImageIO.write(img, "png", SHOTS.resolve(name + ".png").toFile());
+        Screenshots.save(f, SHOTS.resolve(name + ".png"));
     }
 }

@@ -17,17 +17,21 @@ final class Screenshots {
     private Screenshots() {
     }
 
-    static void save(Window w, Path png) throws Exception {
-        assertThat(w).as("window for screenshot " + png).isNotNull();
-        BufferedImage img = ControlPanelTest.onEdt(() -> {
-            JComponent root = ((RootPaneContainer) w).getRootPane();
-            BufferedImage i = new BufferedImage(Math.max(1, root.getWidth()), Math.max(1, root.getHeight()),
+    /** The component as it paints now (on the Swing thread). */
+    static BufferedImage paint(JComponent c) throws Exception {
+        return ControlPanelTest.onEdt(() -> {
+            BufferedImage i = new BufferedImage(Math.max(1, c.getWidth()), Math.max(1, c.getHeight()),
                     BufferedImage.TYPE_INT_RGB);
             Graphics2D g = i.createGraphics();
-            root.paint(g);
+            c.paint(g);
             g.dispose();
             return i;
         });
+    }
+
+    static void save(Window w, Path png) throws Exception {
+        assertThat(w).as("window for screenshot " + png).isNotNull();
+        BufferedImage img = paint(((RootPaneContainer) w).getRootPane());
         Files.createDirectories(png.toAbsolutePath().getParent());
         if (!ImageIO.write(img, "png", png.toFile())) {
             throw new IOException("no PNG writer for " + png);
