@@ -3,12 +3,8 @@ package org.smas.ui.panel;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.awaitility.Awaitility.await;
 
-import java.awt.Graphics2D;
 import java.awt.GraphicsEnvironment;
 import java.awt.Window;
-import java.awt.image.BufferedImage;
-import java.io.File;
-import java.io.IOException;
 import java.lang.reflect.InvocationTargetException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -17,9 +13,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicReference;
-import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
-import javax.swing.JComponent;
 import javax.swing.JDialog;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
@@ -232,7 +226,7 @@ class ControlPanelTest {
 
     // ---- helpers ----
 
-    private static Path root() {
+    static Path root() {
         String r = System.getProperty("smas.root");
         Path p = r != null ? Path.of(r) : Path.of("..");
         return p.toAbsolutePath().normalize();
@@ -245,7 +239,7 @@ class ControlPanelTest {
         return Integer.parseInt(played.substring(0, colon)) * 60 + Double.parseDouble(played.substring(colon + 1));
     }
 
-    private static String javaBin() {
+    static String javaBin() {
         return Path.of(System.getProperty("java.home"), "bin", "java").toString();
     }
 
@@ -265,7 +259,7 @@ class ControlPanelTest {
         return out.get();
     }
 
-    private static void click(AbstractButton b) throws Exception {
+    static void click(AbstractButton b) throws Exception {
         onEdt(() -> {
             assertThat(b.isEnabled()).as(b.getText() + " is enabled").isTrue();
             b.doClick();
@@ -331,21 +325,6 @@ class ControlPanelTest {
 
     /** Paints the window into an image and saves it as a PNG. */
     private static void shotWindow(Window w, String name) throws Exception {
-        assertThat(w).as("window for screenshot " + name).isNotNull();
-        BufferedImage img = onEdt(() -> {
-            JComponent root = (JComponent) ((javax.swing.RootPaneContainer) w).getRootPane();
-            BufferedImage i = new BufferedImage(Math.max(1, root.getWidth()), Math.max(1, root.getHeight()),
-                    BufferedImage.TYPE_INT_RGB);
-            Graphics2D g = i.createGraphics();
-            root.paint(g);
-            g.dispose();
-            return i;
-        });
-        File out = SHOTS.resolve(name + ".png").toFile();
-        try {
-            ImageIO.write(img, "png", out);
-        } catch (IOException e) {
-            throw new IOException("cannot write " + out + ": " + e.getMessage(), e);
-        }
+        Screenshots.save(w, SHOTS.resolve(name + ".png"));
     }
 }
