@@ -37,6 +37,12 @@
       <artifactId>coach</artifactId>
     </dependency>
     <dependency>
+      <!-- hosts TeamBots teams in the simulator (smas sim with a teambots:CLASS side), found by ServiceLoader -->
+      <groupId>org.smas</groupId>
+      <artifactId>teambots</artifactId>
+      <scope>runtime</scope>
+    </dependency>
+    <dependency>
       <groupId>org.smas</groupId>
       <artifactId>sim</artifactId>
       <version>${project.version}</version>

@@ -2,6 +2,7 @@ package org.smas.match;
 
 import java.util.Locale;
 import org.smas.match.inproc.InProcessMatch;
+import org.smas.match.inproc.TeamBotsSides;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchLauncher;
@@ -34,11 +35,10 @@ public enum MatchEngineKind {
         if (this == INPROC) {
             InProcessMatch.check(config);
         } else {
-            if (!config.teamBotsSides().isEmpty()) {
-                throw new IllegalArgumentException("a TeamBots team (" + config.side(config.teamBotsSides().get(0))
-                        .label() + ") plays on --engine inproc only for now");
-            }
             InProcessMatch.checkOptions(config);
+            if (!config.teamBotsSides().isEmpty()) {
+                TeamBotsSides.check(config); // the simulator process hosts it: refused here, before anything starts
+            }
         }
     }
 

@@ -73,12 +73,12 @@ public final class MatchMain implements Callable<Integer> {
     @Option(names = "--west", paramLabel = "TEAM", description = "the west team: coached[:OPTIONS] (or remote: a "
             + "coach + five RCS processes; OPTIONS are coach options, e.g. coached:--pass-policy=design), baseline "
             + "(our behaviours inside the simulator, uncoached), dmod, or teambots:CLASS (a TeamBots team from "
-            + "--team-path; --engine inproc) (default coached). One side may be coached; --mode and the coach "
+            + "--team-path, hosted by the simulator on either engine) (default coached). One side may be coached; --mode and the coach "
             + "options below go to it")
     String west = "coached";
 
     @Option(names = "--team-path", paramLabel = "PATH[:PATH...]", description = "class folders and jars of the "
-            + "TeamBots teams (--west/--east teambots:CLASS; --engine inproc)")
+            + "TeamBots teams (--west/--east teambots:CLASS)")
     String teamPath;
 
     @Option(names = "--record", paramLabel = "FILE", description = "write the match log here (replay with smas replay)")

@@ -10,6 +10,8 @@ import org.smas.sim.play.MatchSetup;
 import org.smas.sim.play.TeamKind;
 import org.smas.sim.series.SituationFile;
 import org.smas.sim.series.SituationSeries;
+import org.smas.rcs.hosted.TeamHost;
+import org.smas.sim.team.HostedTeams;
 import org.smas.transport.fault.FaultSpec;
 import org.smas.vision.VisionOptions;
 import picocli.CommandLine;
@@ -50,15 +52,19 @@ public final class SimMain implements Callable<Integer> {
                     + "answered (default ${DEFAULT-VALUE})")
     String clock;
 
-    @Option(names = "--west", defaultValue = "remote", paramLabel = "remote|coached|baseline|dmod",
+    @Option(names = "--west", defaultValue = "remote", paramLabel = "remote|coached|baseline|dmod|teambots:CLASS",
             description = "who plays west: remote (or coached: robots commanded over the network, e.g. a coach and "
-                    + "five RCSs; either side may be), baseline or dmod (default ${DEFAULT-VALUE}; TeamBots teams play "
-                    + "in smas match --engine inproc)")
+                    + "five RCSs; either side may be), baseline, dmod, or teambots:CLASS (a TeamBots team from "
+                    + "--team-path, played inside the simulator and recorded as remote) (default ${DEFAULT-VALUE})")
     String west;
 
-    @Option(names = "--east", defaultValue = "dmod", paramLabel = "remote|coached|baseline|dmod",
+    @Option(names = "--east", defaultValue = "dmod", paramLabel = "remote|coached|baseline|dmod|teambots:CLASS",
             description = "who plays east, likewise (default ${DEFAULT-VALUE})")
     String east;
+
+    @Option(names = "--team-path", paramLabel = "PATH[:PATH...]",
+            description = "folders and jars a teambots:CLASS side loads its classes from")
+    String teamPath;
 
     @Option(names = "--bind", defaultValue = "127.0.0.1", description = "address of the UDP ports (default ${DEFAULT-VALUE})")
     String bind;
@@ -162,11 +168,14 @@ public final class SimMain implements Callable<Integer> {
         SimConfig config;
         NetworkSettings network;
         SituationSeries series;
+        HostedTeams hosted;
         try {
             config = config();
             series = series();
             network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs,
                     TeamSecret.fromOptions(secret, secretFile));
+            hosted = HostedTeams.of(west, east, teamPath);
+            hosted.check();
         } catch (IllegalArgumentException e) {
             System.err.println("smas sim: " + e.getMessage());
             return 2;
@@ -180,7 +189,7 @@ public final class SimMain implements Callable<Integer> {
         }
         Simulator sim;
         try {
-            sim = Simulator.open(config, network);
+            sim = Simulator.open(config, network, hosted::over);
         } catch (java.io.IOException e) {
             System.err.println("smas sim: cannot open ports or files: " + e.getMessage());
             return 2;
@@ -200,6 +209,7 @@ public final class SimMain implements Callable<Integer> {
             window.open(sim, config);
         }
         sim.runToEnd();
+        hosted.finish();
         var s = sim.engine().snapshot();
         System.out.println("final score " + s.score().west() + "-" + s.score().east() + " after " + s.time().tick() + " ticks");
         sim.close();
@@ -268,12 +278,9 @@ public final class SimMain implements Callable<Integer> {
         if (v.equals("coached")) {
             return TeamKind.REMOTE;
         }
-        if (v.startsWith("teambots:")) {
-            throw new IllegalArgumentException(option + " " + v + ": smas sim does not host TeamBots teams yet; play "
-                    + "them with smas match --engine inproc --clock lockstep " + option + " " + v + " --team-path P");
-        }
         try {
-            return TeamKind.parse(v);
+            // a hosted team (teambots:CLASS) is commanded from outside the simulator's own teams: remote
+            return TeamHost.Spec.parse(v) != null ? TeamKind.REMOTE : TeamKind.parse(v);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException(option + ": " + e.getMessage());
         }

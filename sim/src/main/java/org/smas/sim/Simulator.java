@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.time.Duration;
 import java.util.LinkedHashMap;
 import java.util.Map;
+import java.util.function.BiFunction;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.slf4j.Logger;
@@ -13,6 +14,8 @@ import org.smas.auth.SessionSigner;
 import org.smas.protocol.InstructionCopy;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.sim.net.AuthenticatedIntake;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Roster;
 import org.smas.sim.net.ControlGuard;
 import org.smas.sim.net.CopyGate;
 import org.smas.sim.net.FaultyVisionPublisher;
@@ -76,8 +79,18 @@ public final class Simulator implements AutoCloseable {
 
     /** Opens sockets and the log with these network settings; the match does not run yet. */
     public static Simulator open(SimConfig config, NetworkSettings network) throws IOException {
+        return open(config, network, (setup, ours) -> ours);
+    }
+
+    /**
+     * Likewise, with the roster {@code roster} makes of the simulator's own (e.g. hosted teams on some sides:
+     * {@link org.smas.sim.team.HostedTeams#over}).
+     */
+    public static Simulator open(SimConfig config, NetworkSettings network,
+                                 BiFunction<MatchSetup, Roster, Roster> roster) throws IOException {
         EngineSettings settings = config.engineSettings();
-        MatchEngine engine = new MatchEngine(settings, TeamRoster.of(settings.setup(), config.game().fclDir()));
+        MatchEngine engine = new MatchEngine(settings,
+                roster.apply(settings.setup(), TeamRoster.of(settings.setup(), config.game().fclDir())));
         VisionOptions vo = VisionOptions.defaults().withBind(config.sockets().bind(), config.sockets().visionPort());
         if (config.extraTarget() != null) {
             vo = vo.withExtraTarget(config.extraTarget(), config.networkInterface());

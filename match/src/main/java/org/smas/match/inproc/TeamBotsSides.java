@@ -25,7 +25,7 @@ import org.smas.teambots.load.TeamRefused;
  * {@code teambots-console.log} in the match's log folder, and ended ({@code trialEnd}, {@code quit}) at the final
  * whistle.
  */
-final class TeamBotsSides {
+public final class TeamBotsSides {
     static final String CONSOLE_LOG = "teambots-console.log";
 
     private final TeamPath path;
@@ -44,7 +44,7 @@ final class TeamBotsSides {
      *
      * @throws IllegalArgumentException naming the team and every missing name
      */
-    static void check(MatchConfig config) {
+    public static void check(MatchConfig config) {
         if (config.game().teamPath() == null) {
             throw new IllegalArgumentException("a TeamBots team (" + config.side(config.teamBotsSides().get(0)).label()
                     + ") needs --team-path PATH[:PATH...]");

@@ -9,6 +9,7 @@ import org.smas.protocol.Side;
 /** The command line of each process of a match (same JDK, the module's fat jar). */
 public final class MatchCommands {
     static final String HOST = "127.0.0.1";
+    private static final String SIM_MAIN = "org.smas.sim.SimMain";
 
     private final Installation install;
     private final MatchConfig config;
@@ -39,9 +40,20 @@ public final class MatchCommands {
         return cmd;
     }
 
-    /** The simulator: headless from the sim jar, with its control panel from the ui jar. */
+    /**
+     * The simulator: headless from the sim jar, with its control panel from the ui jar; headless with a TeamBots
+     * side from the teambots jar, which hosts it (the sim jar alone has no TeamBots).
+     */
     public List<String> sim(Path simSummary) {
-        List<String> cmd = javaJar(config.processes().headless() ? "sim" : "ui", List.of());
+        List<String> cmd;
+        if (config.processes().headless() && !config.teamBotsSides().isEmpty()) {
+            cmd = javaJar("teambots", List.of());
+            int jar = cmd.indexOf("-jar");
+            cmd.set(jar, "-cp");
+            cmd.add(SIM_MAIN);
+        } else {
+            cmd = javaJar(config.processes().headless() ? "sim" : "ui", List.of());
+        }
         cmd.addAll(simArgs(simSummary));
         return cmd;
     }
@@ -65,8 +77,11 @@ public final class MatchCommands {
         add(cmd, "--seed", Long.toString(config.game().seed()));
         add(cmd, "--minutes", minutes(config.game().minutes()));
         add(cmd, "--clock", config.game().clock().label());
-        add(cmd, "--west", config.west().kind().label());
-        add(cmd, "--east", config.east().kind().label());
+        add(cmd, "--west", simTeam(config.west()));
+        add(cmd, "--east", simTeam(config.east()));
+        if (!config.teamBotsSides().isEmpty() && config.game().teamPath() != null) {
+            add(cmd, "--team-path", absolutePath(config.game().teamPath()));
+        }
 
         add(cmd, "--bind", HOST);
         add(cmd, "--vision-port", Integer.toString(ports.vision()));
@@ -155,6 +170,22 @@ public final class MatchCommands {
             add(cmd, "--faults", config.network().faults());
             add(cmd, "--faults-seed", Long.toString(config.network().faultsSeed()));
         }
+    }
+
+    /** A side as the simulator takes it: a TeamBots team by name (the simulator hosts it), else its kind. */
+    private static String simTeam(SideSetup side) {
+        return side.isTeamBots() ? side.label() : side.kind().label();
+    }
+
+    /** Every entry of a path list made absolute, as a child process may run elsewhere. */
+    static String absolutePath(String pathList) {
+        List<String> out = new ArrayList<>();
+        for (String part : pathList.split(java.io.File.pathSeparator)) {
+            if (!part.isBlank()) {
+                out.add(Path.of(part).toAbsolutePath().normalize().toString());
+            }
+        }
+        return String.join(java.io.File.pathSeparator, out);
     }
 
     /** Whole minutes print as integers ("5"), parts as decimals ("0.5"). */

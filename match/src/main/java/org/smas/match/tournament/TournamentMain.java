@@ -82,7 +82,7 @@ public final class TournamentMain implements Callable<Integer> {
     String east;
 
     @Option(names = "--team-path", paramLabel = "PATH[:PATH...]", description = "class folders and jars of a "
-            + "TeamBots opponent (--west/--east teambots:CLASS; --engine inproc)")
+            + "TeamBots opponent (--west/--east teambots:CLASS; either engine)")
     String teamPath;
 
     @Option(names = "--side", paramLabel = "west|east", description = "the side of the team under test (--compare's "

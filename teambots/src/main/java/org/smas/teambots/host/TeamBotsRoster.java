@@ -3,7 +3,6 @@ package org.smas.teambots.host;
 import java.util.ArrayList;
 import java.util.EnumMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import java.util.function.Consumer;
 import org.smas.protocol.ObjectIds;
@@ -47,9 +46,8 @@ public final class TeamBotsRoster implements Roster {
             if (setup.team(e.getKey()) != TeamKind.REMOTE) {
                 throw new IllegalArgumentException("the setup must name the TeamBots side " + e.getKey() + " remote");
             }
-            String prefix = e.getKey().name().toLowerCase(Locale.ROOT) + ": ";
-            Consumer<String> lines = line -> console.accept(prefix + line);
-            sides.add(e.getValue().newSide(e.getKey(), setup.seed(), setup.tickMs(), lines));
+            sides.add(e.getValue().newSide(e.getKey(), setup.seed(), setup.tickMs(),
+                    TeamBotsHost.sideConsole(e.getKey(), console)));
         }
         return new TeamBotsRoster(base, sides.toArray(TeamBotsSide[]::new));
     }

@@ -10,8 +10,8 @@ import org.smas.sim.play.Pilot;
 import org.smas.sim.play.RobotCommand;
 
 /**
- * A TeamBots team driving one side's five robots in a match: one control-system instance per robot, all from
- * the side's own class loader. Lifecycle as the TeamBots runner: {@code configure()} on every robot in id order,
+ * A TeamBots team driving one side's five robots in a match (or some of them: an RCS plays one), one
+ * control-system instance per robot played, all from the side's own class loader. Lifecycle as the TeamBots runner: {@code configure()} on every robot in id order,
  * then {@code trialInit()}, both before the first step (so the first frame's goal vectors are valid); then one
  * {@code takeStep()} per robot per tick; {@link #finish()} calls {@code trialEnd()} and {@code quit()}.
  *
@@ -22,6 +22,7 @@ public final class TeamBotsSide {
     private final Side side;
     private final FieldView view = new FieldView();
     private final HostedRobot[] robots = new HostedRobot[ObjectIds.TEAM_SIZE];
+    /** By player index; {@code null} for a robot this side does not play (another JVM plays it). */
     private final ControlSystemS[] controls;
     private final long[] failures = new long[ObjectIds.TEAM_SIZE];
     private final Consumer<String> console;
@@ -36,7 +37,10 @@ public final class TeamBotsSide {
         SplittableRandom seeds = new SplittableRandom(seed);
         for (int i = 0; i < robots.length; i++) {
             robots[i] = new HostedRobot(ObjectIds.firstId(side) + i, view, messages, tickMs);
-            controls[i].init(robots[i], seeds.nextLong());
+            long robotSeed = seeds.nextLong(); // drawn for every robot: a robot's seed is the same however many play
+            if (controls[i] != null) {
+                controls[i].init(robots[i], robotSeed);
+            }
         }
     }
 
@@ -65,8 +69,9 @@ public final class TeamBotsSide {
     }
 
     private int index(int robotId) {
-        if (!ObjectIds.isRobot(robotId) || ObjectIds.sideOf(robotId) != side) {
-            throw new IllegalArgumentException("robot " + robotId + " does not play " + side);
+        if (!ObjectIds.isRobot(robotId) || ObjectIds.sideOf(robotId) != side
+                || controls[robotId - ObjectIds.firstId(side)] == null) {
+            throw new IllegalArgumentException("robot " + robotId + " does not play " + side + " here");
         }
         return robotId - ObjectIds.firstId(side);
     }
@@ -75,12 +80,8 @@ public final class TeamBotsSide {
         view.update(frame);
         if (!started) {
             started = true;
-            for (int k = 0; k < controls.length; k++) {
-                guarded(k, "configure", controls[k]::configure);
-            }
-            for (int k = 0; k < controls.length; k++) {
-                guarded(k, "trialInit", controls[k]::trialInit);
-            }
+            onEveryRobot("configure", ControlSystemS::configure);
+            onEveryRobot("trialInit", ControlSystemS::trialInit);
         }
         robots[i].beginStep();
         return guarded(i, "takeStep", controls[i]::takeStep) ? robots[i].command() : null;
@@ -92,11 +93,17 @@ public final class TeamBotsSide {
             return;
         }
         finished = true;
+        onEveryRobot("trialEnd", ControlSystemS::trialEnd);
+        onEveryRobot("quit", ControlSystemS::quit);
+    }
+
+    /** One lifecycle call on every robot played here, in id order. */
+    private void onEveryRobot(String what, java.util.function.Consumer<ControlSystemS> call) {
         for (int k = 0; k < controls.length; k++) {
-            guarded(k, "trialEnd", controls[k]::trialEnd);
-        }
-        for (int k = 0; k < controls.length; k++) {
-            guarded(k, "quit", controls[k]::quit);
+            ControlSystemS c = controls[k];
+            if (c != null) {
+                guarded(k, what, () -> call.accept(c));
+            }
         }
     }
 

@@ -76,12 +76,32 @@ public final class TeamBotsTeam {
      * drawn from a stream of {@code matchSeed}, its console lines to {@code console}.
      */
     public TeamBotsSide newSide(Side side, long matchSeed, int tickMs, Consumer<String> console) throws TeamRefused {
+        int[] all = new int[ObjectIds.TEAM_SIZE];
+        for (int i = 0; i < all.length; i++) {
+            all[i] = ObjectIds.firstId(side) + i;
+        }
+        return newRobots(side, all, matchSeed, tickMs, console);
+    }
+
+    /**
+     * Likewise for some of the side's robots only ({@code robotIds}; an RCS plays one): the robots not played get
+     * no control system. Each robot's {@code init} seed is the one it gets in the whole side; the team's
+     * {@code Math.random()} stream is the side's when all five play here, else one of its own for these robots
+     * (salted with the first robot's id), since the five-robot stream interleaves every robot's draws.
+     */
+    public TeamBotsSide newRobots(Side side, int[] robotIds, long matchSeed, int tickMs, Consumer<String> console)
+            throws TeamRefused {
         SideLoader loader = new SideLoader(path, "teambots-" + side.name().toLowerCase(java.util.Locale.ROOT));
         long seed = new SplittableRandom(matchSeed ^ SIDE_SALT[side.ordinal()]).nextLong();
-        configureRuntime(loader, seed, ConsoleLines.to(console));
+        long streamSeed = robotIds.length == ObjectIds.TEAM_SIZE ? seed
+                : new SplittableRandom(seed ^ robotIds[0]).nextLong();
+        configureRuntime(loader, streamSeed, ConsoleLines.to(console));
         ControlSystemS[] controls = new ControlSystemS[ObjectIds.TEAM_SIZE];
-        for (int i = 0; i < controls.length; i++) {
-            controls[i] = create(loader);
+        for (int id : robotIds) {
+            if (!ObjectIds.isRobot(id) || ObjectIds.sideOf(id) != side) {
+                throw new IllegalArgumentException("robot " + id + " does not play " + side);
+            }
+            controls[id - ObjectIds.firstId(side)] = create(loader);
         }
         return new TeamBotsSide(side, controls, tickMs, seed, console);
     }

@@ -1,0 +1,17 @@
+package org.smas.rcs.hosted;
+
+import org.smas.protocol.VisionFrame;
+import org.smas.rcs.behaviour.Command;
+
+/**
+ * Robots of a team written outside SMAS (a TeamBots team), played in this JVM: one side's five robots in the
+ * simulator, or the one robot of an RCS. Called from one thread, on the frames of the running game only.
+ */
+public interface HostedRobots {
+
+    /** Robot {@code robotId}'s command for {@code frame}; {@code null} keeps its previous command. */
+    Command decide(int robotId, VisionFrame frame);
+
+    /** The final whistle: the team's end-of-trial calls, once; releases what the team was loaded from. */
+    void finish();
+}
