@@ -56,6 +56,11 @@ final class DecisionLoop {
         this.executor = executor != null ? executor : new DefaultEventExecutor(new DefaultThreadFactory(threadName, true));
     }
 
+    /** Plays the robot with a hosted team's brain (before the first permit): {@link RobotDecider#hostBrain}. */
+    void hostBrain(java.util.function.IntFunction<org.smas.rcs.hosted.HostedRobots> host) {
+        decider.hostBrain(host);
+    }
+
     void stop() {
         running = false;
         if (ownExecutor) {

@@ -104,9 +104,22 @@ final class RobotControl implements AutoCloseable {
      */
     public static RobotControl start(RcsConfig config, FuzzyRules rules, VisionMulticast multicast, int robotId)
             throws IOException {
+        return start(config, rules, multicast, robotId, null);
+    }
+
+    /**
+     * Likewise, the robot played by a hosted team's brain ({@code --brain teambots:CLASS}) when {@code host} is
+     * given: it hosts the team's robot of the permit's id.
+     */
+    public static RobotControl start(RcsConfig config, FuzzyRules rules, VisionMulticast multicast, int robotId,
+                                     java.util.function.IntFunction<org.smas.rcs.hosted.HostedRobots> host)
+            throws IOException {
         Objects.requireNonNull(config, "config");
         Objects.requireNonNull(rules, "rules");
         RobotControl rcs = new RobotControl(config, rules, multicast);
+        if (host != null) {
+            rcs.loop.hostBrain(host);
+        }
         rcs.coach.wantId(robotId);
         rcs.coach.start();
         return rcs;

@@ -2,6 +2,7 @@ package org.smas.rcs;
 
 import java.util.Objects;
 import java.util.function.IntConsumer;
+import java.util.function.IntFunction;
 import java.util.function.LongSupplier;
 import org.smas.protocol.ActionOp;
 import org.smas.protocol.CoachInstruction;
@@ -13,6 +14,7 @@ import org.smas.rcs.behaviour.Command;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.rcs.behaviour.PlayerBrain;
 import org.smas.rcs.behaviour.TeamStyle;
+import org.smas.rcs.hosted.HostedRobots;
 
 /**
  * When a robot decides, free of threads and sockets: it takes frames, coach instructions and permit changes
@@ -44,6 +46,8 @@ public final class RobotDecider {
     private final LongSupplier nanoClock;
 
     private PlayerBrain brain;
+    /** The robot's brain when a hosted team plays it ({@code --brain teambots:CLASS}), else {@code null}. */
+    private HostedPlayer hosted;
     private CoordinationMode mode = CoordinationMode.SYNCHRONIZED;
     private boolean coachUp;
     private VisionFrame pending;
@@ -67,8 +71,20 @@ public final class RobotDecider {
         this.nanoClock = Objects.requireNonNull(nanoClock);
     }
 
+    /**
+     * Plays the permit's robot with a hosted team's brain instead of ours (before the first permit): it decides
+     * every frame of the running game at once and reads no instruction.
+     */
+    public void hostBrain(IntFunction<HostedRobots> host) {
+        hosted = new HostedPlayer(host);
+    }
+
     /** The coach granted (or re-granted) the permit for this robot. */
     public void onPermit(int robotId, CoordinationMode permitMode) {
+        if (hosted != null) {
+            hosted.onPermit(robotId);
+            return;
+        }
         if (brain == null || brain.robotId() != robotId) {
             brain = new PlayerBrain(robotId, TeamStyle.SMAS, rules);
         }
@@ -105,6 +121,10 @@ public final class RobotDecider {
      */
     public void onFrame(VisionFrame frame, boolean newerQueued) {
         stats.frameSeen();
+        if (hosted != null) {
+            hostedFrame(frame, newerQueued);
+            return;
+        }
         if (brain == null) {
             stats.frameSkipped();
             return;
@@ -137,6 +157,9 @@ public final class RobotDecider {
 
     public void onInstruction(CoachInstruction instruction) {
         stats.instructionReceived();
+        if (hosted != null) {
+            return; // a hosted team follows no coach
+        }
         if (brain != null) {
             brain.instruct(instruction);
         }
@@ -169,7 +192,41 @@ public final class RobotDecider {
 
     /** The robot this decides for, or 0 before the permit. */
     public int robotId() {
+        if (hosted != null) {
+            return hosted.robotId();
+        }
         return brain == null ? 0 : brain.robotId();
+    }
+
+    /** A hosted brain steps on the running game's frames; at the end it sends its last command and finishes. */
+    private void hostedFrame(VisionFrame frame, boolean newerQueued) {
+        if (hosted.robotId() == 0 || (frame.state() != GameState.RUNNING && frame.state() != GameState.ENDED)) {
+            stats.frameSkipped();
+            return;
+        }
+        if (frame.state() == GameState.ENDED) {
+            send(frame, hosted.last(), 0, 0);
+            hosted.finish();
+            if (!ended) {
+                ended = true;
+                onEnded.accept(hosted.robotId());
+            }
+            return;
+        }
+        if (newerQueued) {
+            stats.frameSkipped();
+            return;
+        }
+        long t0 = nanoClock.getAsLong();
+        Command c = hosted.step(frame);
+        send(frame, c, (nanoClock.getAsLong() - t0) / 1000, 0);
+    }
+
+    private void send(VisionFrame frame, Command c, long micros, int passTo) {
+        stats.recordDecision(micros);
+        sink.send(new RobotAction(frame.tag(), robotId(), c.heading(), c.speed(),
+                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros, passTo));
+        stats.actionSent();
     }
 
     private void decidePending() {
@@ -182,10 +239,7 @@ public final class RobotDecider {
         long t0 = nanoClock.getAsLong();
         Command c = brain.decide(frame);
         long micros = (nanoClock.getAsLong() - t0) / 1000;
-        stats.recordDecision(micros);
-        sink.send(new RobotAction(frame.tag(), brain.robotId(), c.heading(), c.speed(),
-                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros, c.kick() ? brain.passKickTo() : 0));
-        stats.actionSent();
+        send(frame, c, micros, c.kick() ? brain.passKickTo() : 0);
         stats.playCounters(brain.passOrders(), brain.passesKicked(), brain.catches());
         if (!ended && frame.state() == GameState.ENDED) {
             ended = true;
