@@ -51,6 +51,20 @@ class EnginesAgreeSystemTest {
         assertEnginesAgree(base, dir);
     }
 
+    /**
+     * A TeamBots team against the coached team: the simulator process hosts it as the in-process engine does, with
+     * the side's {@code Math.random()} stream drawn from the match seed (FastBreak draws its lanes from it).
+     */
+    @ParameterizedTest(name = "seed {0}, coached west, {1} east")
+    @CsvSource({"13, teambots:smasteams.FastBreak"})
+    void aTeamBotsOpponentWritesTheSameLogOnBoth(long seed, String east, TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        MatchConfig base = MatchConfig.lockstep(seed, MINUTES, dir)
+                .with(b -> b.east(SideSetup.parse(east, CoordinationMode.SYNCHRONIZED))
+                        .teamPath(TeamBotsRcsSystemTest.TEAMS.toString()));
+        assertEnginesAgree(base, dir);
+    }
+
     /** Secure by default: the launcher's fresh team secret signs every frame and action, and changes nothing else. */
     @ParameterizedTest(name = "seed {0}, fresh team secret")
     @CsvSource({"4"})

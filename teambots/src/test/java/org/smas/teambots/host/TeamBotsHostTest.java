@@ -1,0 +1,149 @@
+package org.smas.teambots.host;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.IntFunction;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.Side;
+import org.smas.rcs.hosted.HostedRobots;
+import org.smas.rcs.hosted.TeamHost;
+import org.smas.sim.Simulator;
+import org.smas.sim.play.Match;
+import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Pilot;
+import org.smas.sim.play.RelayedPilot;
+import org.smas.sim.play.RobotCommand;
+import org.smas.sim.play.Roster;
+import org.smas.sim.play.TeamKind;
+import org.smas.sim.record.LogHeader;
+import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.team.HostedTeams;
+import org.smas.sim.team.TeamRoster;
+import org.smas.teambots.OldTeamClasses;
+import org.smas.teambots.Teams;
+
+/**
+ * The TeamBots host the simulator process and the RCS find by {@code ServiceLoader}: the whole side hosted in the
+ * simulator plays the in-process engine's match, and five robots each hosted alone (as five RCS JVMs host them)
+ * play it too unless the team draws random numbers, whose stream is then per robot.
+ */
+class TeamBotsHostTest {
+    private static final String PATH = Teams.FOLDER.toString();
+
+    @TempDir
+    Path dir;
+
+    @Test
+    void theSimulatorAndTheRcsFindTheTeamBotsHost() {
+        TeamHost host = TeamHost.of(TeamHost.Spec.parse("teambots:" + Teams.MAN_MARKING));
+        assertThat(host).isInstanceOf(TeamBotsHost.class);
+        assertThat(TeamHost.Spec.parse("coached:--pass-policy=design")).isNull();
+        assertThat(TeamHost.Spec.parse("dmod")).isNull();
+        assertThatThrownBy(() -> TeamHost.of(TeamHost.Spec.parse("rcss:Team"))).hasMessageContaining("no host for rcss");
+    }
+
+    @Test
+    void aTeamNeedingAMissingMemberIsRefusedByName() throws Exception {
+        OldTeamClasses.write(dir, "NeedsOctant", true);
+        TeamHost host = new TeamBotsHost();
+        assertThatThrownBy(() -> host.check("NeedsOctant", dir.toString()))
+                .hasMessageContaining("method EDU.gatech.cc.is.util.Vec2.octant()I (used by NeedsOctant)")
+                .hasMessageContaining("refused before kick-off");
+        assertThatThrownBy(() -> host.check("NoSuchTeam", PATH)).hasMessageContaining("NoSuchTeam");
+        assertThatThrownBy(() -> host.check(Teams.MAN_MARKING, null)).hasMessageContaining("--team-path");
+        assertThatThrownBy(() -> host.check(Teams.MAN_MARKING, dir.resolve("none").toString()))
+                .hasMessageContaining("--team-path");
+    }
+
+    @Test
+    void theSideHostedInTheSimulatorPlaysTheInProcessMatch() throws Exception {
+        MatchSetup setup = setup(3);
+        Path inproc = dir.resolve("inproc.log");
+        play(setup, TeamBotsRoster.of(setup, TeamRoster.of(setup, null),
+                java.util.Map.of(Side.EAST, Teams.own(Teams.FAST_BREAK)), line -> { }), inproc);
+        HostedTeams hosted = HostedTeams.of("dmod", "teambots:" + Teams.FAST_BREAK, PATH);
+        hosted.check();
+        Path sim = dir.resolve("sim.log");
+        play(setup, hosted.over(setup, TeamRoster.of(setup, null)), sim);
+        hosted.finish();
+        assertThat(Files.readAllBytes(sim)).isEqualTo(Files.readAllBytes(inproc));
+    }
+
+    @Test
+    void fiveRobotsHostedOneByOnePlayTheHostedMatchWithoutRandomness() throws Exception {
+        MatchSetup setup = setup(4);
+        Path whole = dir.resolve("whole.log");
+        play(setup, HostedTeams.of("dmod", "teambots:" + Teams.MAN_MARKING, PATH).over(setup,
+                TeamRoster.of(setup, null)), whole);
+        Path apart = dir.resolve("apart.log");
+        play(setup, robotByRobot(setup, Teams.MAN_MARKING), apart);
+        assertThat(Files.readAllBytes(apart)).isEqualTo(Files.readAllBytes(whole));
+    }
+
+    @Test
+    void robotsHostedOneByOneDrawTheirOwnRandomNumbersReproducibly() throws Exception {
+        MatchSetup setup = setup(4);
+        Path whole = dir.resolve("whole.log");
+        play(setup, HostedTeams.of("dmod", "teambots:" + Teams.FAST_BREAK, PATH).over(setup,
+                TeamRoster.of(setup, null)), whole);
+        Path a = dir.resolve("a.log");
+        Path b = dir.resolve("b.log");
+        play(setup, robotByRobot(setup, Teams.FAST_BREAK), a);
+        play(setup, robotByRobot(setup, Teams.FAST_BREAK), b);
+        assertThat(Files.readAllBytes(a)).isEqualTo(Files.readAllBytes(b));
+        assertThat(Files.readAllBytes(a)).isNotEqualTo(Files.readAllBytes(whole));
+    }
+
+    private static MatchSetup setup(long seed) {
+        return new MatchSetup(seed, 0.25, MatchSetup.DEFAULT_TICK_MS, TeamKind.DMOD, TeamKind.REMOTE, true);
+    }
+
+    /** East's robots each hosted alone, with a loader of its own, as five RCS JVMs host them. */
+    private static Roster robotByRobot(MatchSetup setup, String className) {
+        TeamHost host = new TeamBotsHost();
+        Roster base = TeamRoster.of(setup, null);
+        List<HostedRobots> robots = new ArrayList<>();
+        IntFunction<HostedRobots> one = id -> host.host(className, PATH, Side.EAST, new int[] {id}, setup.seed(),
+                setup.tickMs(), line -> { });
+        return new Roster() {
+            @Override
+            public Pilot apply(int id) {
+                if (ObjectIds.sideOf(id) != Side.EAST) {
+                    return base.apply(id);
+                }
+                HostedRobots r = one.apply(id);
+                robots.add(r);
+                return frame -> {
+                    var c = r.decide(id, frame);
+                    return c == null ? null : new RobotCommand(c.heading(), c.speed(), c.kick());
+                };
+            }
+
+            @Override
+            public RelayedPilot relayed(int id) {
+                return ObjectIds.sideOf(id) == Side.EAST ? null : base.relayed(id);
+            }
+        };
+    }
+
+    private static void play(MatchSetup setup, Roster roster, Path record) throws Exception {
+        Match match = new Match(setup, roster);
+        try (MatchRecorder rec = MatchRecorder.open(record, new ProtocolCodec(),
+                new LogHeader(setup, null, Simulator.version()))) {
+            while (!match.finished()) {
+                match.decide();
+                rec.recordTick(match);
+                match.advance();
+            }
+            rec.finish(match);
+        }
+    }
+}
