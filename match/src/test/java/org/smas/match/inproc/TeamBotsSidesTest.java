@@ -57,8 +57,10 @@ class TeamBotsSidesTest {
                 .hasMessageContaining("smasteams.NoSuchTeam").hasMessageContaining("refused before kick-off");
         MatchConfig noPath = missing.with(b -> b.teamPath(null));
         assertThatThrownBy(() -> MatchEngineKind.INPROC.check(noPath)).hasMessageContaining("--team-path");
-        MatchConfig ok = config("teambots:smasteams.FastBreak", "dmod", "p");
-        assertThatThrownBy(() -> MatchEngineKind.PROCESSES.check(ok)).hasMessageContaining("--engine inproc");
+        // the processes engine's simulator hosts the team: refused the same way, before any process starts
+        assertThatThrownBy(() -> MatchEngineKind.PROCESSES.check(missing)).hasMessageContaining("smasteams.NoSuchTeam")
+                .hasMessageContaining("refused before kick-off");
+        MatchEngineKind.PROCESSES.check(config("teambots:smasteams.FastBreak", "dmod", "p"));
         assertThatThrownBy(() -> SideSetup.parse("teambots:", CoordinationMode.SYNCHRONIZED))
                 .hasMessageContaining("teambots:CLASS");
         assertThatThrownBy(() -> SideSetup.parse("teambots:a b", CoordinationMode.SYNCHRONIZED))

@@ -16,7 +16,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 class MatchCommandsTest {
 
     private static Installation fakeInstall(Path root) throws Exception {
-        for (String m : List.of("sim", "ui", "coach", "rcs")) {
+        for (String m : List.of("sim", "ui", "coach", "rcs", "teambots")) {
             Path jar = root.resolve(m).resolve("target").resolve("smas-" + m + ".jar");
             Files.createDirectories(jar.getParent());
             Files.writeString(jar, "");
@@ -51,6 +51,22 @@ class MatchCommandsTest {
         assertThat(c.coachArgs()).containsSequence("--team", "east").containsSequence("--mode", "sequential")
                 .contains("--pass-policy=design");
         assertThat(cfg.coachedSide()).isEqualTo(org.smas.protocol.Side.EAST);
+    }
+
+    @Test
+    void aTeamBotsSideIsHostedByTheSimulatorFromTheTeambotsJar(@TempDir Path root) throws Exception {
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs"))
+                .with(b -> b.east(SideSetup.parse("teambots:smasteams.FastBreak", CoordinationMode.SYNCHRONIZED))
+                        .teamPath("teams:extra.jar"));
+        String sim = String.join(" ", new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002))
+                .sim(Path.of("/s.json")));
+        String here = Path.of("").toAbsolutePath().toString();
+        assertThat(sim).contains(" -cp " + root + "/teambots/target/smas-teambots.jar org.smas.sim.SimMain ",
+                "--west remote", "--east teambots:smasteams.FastBreak",
+                "--team-path " + here + "/teams:" + here + "/extra.jar").doesNotContain(" -jar ");
+        MatchConfig shown = cfg.with(b -> b.headless(false));
+        assertThat(String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
+                .sim(Path.of("/s.json")))).as("the panel's jar hosts it too").contains("/ui/target/smas-ui.jar ");
     }
 
     @Test
