@@ -11,9 +11,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 
 import java.util.function.IntFunction;
 import org.smas.protocol.Endpoint;
-import org.smas.protocol.ObjectIds;
 import org.smas.rcs.hosted.HostedRobots;
-import org.smas.rcs.hosted.TeamHost;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
@@ -30,9 +28,6 @@ import picocli.CommandLine.Spec;
         description = {"Robot control system: asks the coach for a control permit, subscribes to vision and plays one"
                 + " robot until the match ends. Decision-time statistics are printed on exit."})
 public final class RcsMain implements Callable<Integer> {
-
-    /** The simulator's tick: a hosted brain's {@code getTime()} is the frame's tick times this. */
-    private static final int HOSTED_TICK_MS = 25;
 
     @Spec
     private CommandLine.Model.CommandSpec spec;
@@ -88,21 +83,8 @@ public final class RcsMain implements Callable<Integer> {
                     + "reserved for its host for a while); 0 = any free robot (default).")
     private int robot;
 
-    @Option(names = "--brain", paramLabel = "teambots:CLASS",
-            description = "Play the robot with a TeamBots team's control system (from --team-path) instead of ours: it"
-                    + " gets its permit and plays under the secret like ours, decides every frame of the running game"
-                    + " at once and ignores the coach's instructions. One JVM per robot: the team's static fields and"
-                    + " messages stay within this robot.")
-    private String brain;
-
-    @Option(names = "--team-path", paramLabel = "PATH[:PATH...]",
-            description = "Folders and jars the --brain team loads its classes from.")
-    private String teamPath;
-
-    @Option(names = "--seed", paramLabel = "N", defaultValue = "1",
-            description = "With --brain: the match seed the team's Math.random() stream is drawn from, with the side"
-                    + " and the robot id (default: ${DEFAULT-VALUE}).")
-    private long seed;
+    @CommandLine.Mixin
+    private BrainOptions brainOptions = new BrainOptions();
 
     public static void main(String[] args) {
         System.exit(run(args));
@@ -125,7 +107,7 @@ public final class RcsMain implements Callable<Integer> {
         }
         // one thread serves the coach link, the vision port and the action port, and decides on it
         org.smas.transport.EventLoops.shareOneLoop();
-        IntFunction<HostedRobots> host = hostedBrain();
+        IntFunction<HostedRobots> host = brainOptions.host(spec.commandLine());
         RobotControl rcs = RobotControl.start(config, rules, multicast(), robot, host);
         AtomicBoolean printed = new AtomicBoolean();
         PrintStream out = System.out;
@@ -156,29 +138,6 @@ public final class RcsMain implements Callable<Integer> {
             out.printf("%s: frames refused (not from the vision endpoint) %d; under the secret %s%n", rcs.label(),
                     rcs.framesRefused(), rcs.framesRefusedByCause());
             out.flush();
-        }
-    }
-
-    /**
-     * The {@code --brain} team, checked before anything starts (a refused team exits 2 naming what it misses), as
-     * the host of the permit's robot; {@code null} for our own brain.
-     */
-    private IntFunction<HostedRobots> hostedBrain() {
-        if (brain == null) {
-            return null;
-        }
-        try {
-            TeamHost.Spec team = TeamHost.Spec.parse(brain);
-            if (team == null) {
-                throw new IllegalArgumentException("a brain is KIND:CLASS, e.g. teambots:CLASS, not '" + brain + "'");
-            }
-            TeamHost host = TeamHost.of(team);
-            host.check(team.className(), teamPath);
-            PrintStream console = System.out;
-            return id -> host.host(team.className(), teamPath, ObjectIds.sideOf(id), new int[] {id}, seed,
-                    HOSTED_TICK_MS, line -> console.println("team console " + line));
-        } catch (IllegalArgumentException e) {
-            throw new ParameterException(spec.commandLine(), "--brain: " + e.getMessage());
         }
     }
 

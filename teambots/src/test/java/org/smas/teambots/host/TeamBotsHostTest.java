@@ -79,27 +79,28 @@ class TeamBotsHostTest {
 
     @Test
     void fiveRobotsHostedOneByOnePlayTheHostedMatchWithoutRandomness() throws Exception {
-        MatchSetup setup = setup(4);
-        Path whole = dir.resolve("whole.log");
-        play(setup, HostedTeams.of("dmod", "teambots:" + Teams.MAN_MARKING, PATH).over(setup,
-                TeamRoster.of(setup, null)), whole);
-        Path apart = dir.resolve("apart.log");
-        play(setup, robotByRobot(setup, Teams.MAN_MARKING), apart);
-        assertThat(Files.readAllBytes(apart)).isEqualTo(Files.readAllBytes(whole));
+        byte[][] logs = wholeSideThenRobotByRobotTwice(Teams.MAN_MARKING);
+        assertThat(logs[1]).isEqualTo(logs[0]);
     }
 
     @Test
     void robotsHostedOneByOneDrawTheirOwnRandomNumbersReproducibly() throws Exception {
+        byte[][] logs = wholeSideThenRobotByRobotTwice(Teams.FAST_BREAK);
+        assertThat(logs[2]).isEqualTo(logs[1]);
+        assertThat(logs[1]).isNotEqualTo(logs[0]);
+    }
+
+    /** The records of the same match with east hosted whole in the simulator, then robot by robot, twice. */
+    private byte[][] wholeSideThenRobotByRobotTwice(String className) throws Exception {
         MatchSetup setup = setup(4);
         Path whole = dir.resolve("whole.log");
-        play(setup, HostedTeams.of("dmod", "teambots:" + Teams.FAST_BREAK, PATH).over(setup,
-                TeamRoster.of(setup, null)), whole);
+        play(setup, HostedTeams.of("dmod", "teambots:" + className, PATH).over(setup, TeamRoster.of(setup, null)),
+                whole);
         Path a = dir.resolve("a.log");
         Path b = dir.resolve("b.log");
-        play(setup, robotByRobot(setup, Teams.FAST_BREAK), a);
-        play(setup, robotByRobot(setup, Teams.FAST_BREAK), b);
-        assertThat(Files.readAllBytes(a)).isEqualTo(Files.readAllBytes(b));
-        assertThat(Files.readAllBytes(a)).isNotEqualTo(Files.readAllBytes(whole));
+        play(setup, robotByRobot(setup, className), a);
+        play(setup, robotByRobot(setup, className), b);
+        return new byte[][] {Files.readAllBytes(whole), Files.readAllBytes(a), Files.readAllBytes(b)};
     }
 
     private static MatchSetup setup(long seed) {
