@@ -13,6 +13,7 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.protocol.Side;
 import org.smas.sim.play.MatchSetup;
 import org.smas.sim.play.Roster;
+import org.smas.teambots.host.TeamBotsHost;
 import org.smas.teambots.host.TeamBotsRoster;
 import org.smas.teambots.host.TeamBotsSide;
 import org.smas.teambots.host.TeamBotsTeam;
@@ -45,14 +46,9 @@ public final class TeamBotsSides {
      * @throws IllegalArgumentException naming the team and every missing name
      */
     public static void check(MatchConfig config) {
-        if (config.game().teamPath() == null) {
-            throw new IllegalArgumentException("a TeamBots team (" + config.side(config.teamBotsSides().get(0)).label()
-                    + ") needs --team-path PATH[:PATH...]");
-        }
-        try (TeamPath path = TeamPath.parse(config.game().teamPath())) {
-            load(config, path);
-        } catch (IOException e) {
-            throw new IllegalArgumentException("--team-path " + config.game().teamPath() + ": " + e.getMessage());
+        TeamBotsHost host = new TeamBotsHost();
+        for (Side s : config.teamBotsSides()) {
+            host.check(config.side(s).teamBots(), config.game().teamPath());
         }
     }
 
@@ -68,7 +64,7 @@ public final class TeamBotsSides {
             return new TeamBotsSides(path, TeamBotsRoster.of(setup, base, load(config, path), console::add), console);
         } catch (TeamRefused | RuntimeException e) {
             closeQuietly(path);
-            throw e instanceof TeamRefused r ? refused(r) : (RuntimeException) e;
+            throw e instanceof TeamRefused r ? TeamBotsHost.refused(r) : (RuntimeException) e;
         }
     }
 
@@ -78,14 +74,10 @@ public final class TeamBotsSides {
             try {
                 teams.put(s, TeamBotsTeam.load(path, config.side(s).teamBots()));
             } catch (TeamRefused e) {
-                throw refused(e);
+                throw TeamBotsHost.refused(e);
             }
         }
         return teams;
-    }
-
-    private static IllegalArgumentException refused(TeamRefused e) {
-        return new IllegalArgumentException(e.getMessage() + " (refused before kick-off)");
     }
 
     Roster roster() {

@@ -78,7 +78,7 @@ public final class TeamBotsHost implements TeamHost {
     }
 
     /** The refusal as every command reports it. */
-    static IllegalArgumentException refused(TeamRefused e) {
+    public static IllegalArgumentException refused(TeamRefused e) {
         return new IllegalArgumentException(e.getMessage() + " (refused before kick-off)");
     }
 
