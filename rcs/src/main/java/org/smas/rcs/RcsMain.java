@@ -9,7 +9,9 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.atomic.AtomicBoolean;
 
+import java.util.function.IntFunction;
 import org.smas.protocol.Endpoint;
+import org.smas.rcs.hosted.HostedRobots;
 import org.smas.rcs.behaviour.FuzzyRules;
 import org.smas.transport.fault.FaultSpec;
 import picocli.CommandLine;
@@ -81,6 +83,9 @@ public final class RcsMain implements Callable<Integer> {
                     + "reserved for its host for a while); 0 = any free robot (default).")
     private int robot;
 
+    @CommandLine.Mixin
+    private BrainOptions brainOptions = new BrainOptions();
+
     public static void main(String[] args) {
         System.exit(run(args));
     }
@@ -102,7 +107,8 @@ public final class RcsMain implements Callable<Integer> {
         }
         // one thread serves the coach link, the vision port and the action port, and decides on it
         org.smas.transport.EventLoops.shareOneLoop();
-        RobotControl rcs = RobotControl.start(config, rules, multicast(), robot);
+        IntFunction<HostedRobots> host = brainOptions.host(spec.commandLine());
+        RobotControl rcs = RobotControl.start(config, rules, multicast(), robot, host);
         AtomicBoolean printed = new AtomicBoolean();
         PrintStream out = System.out;
         Thread hook = new Thread(() -> {
