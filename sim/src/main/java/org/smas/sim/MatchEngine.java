@@ -26,8 +26,8 @@ import org.smas.sim.net.ActionIntake;
 import org.smas.sim.net.FramePublisher;
 import org.smas.sim.net.FrameTimes;
 import org.smas.sim.net.InstructionIntake;
-import org.smas.sim.plan.CoachPlan;
-import org.smas.sim.plan.PlanTracker;
+import org.smas.sim.plan.TeamPlans;
+import org.smas.protocol.Side;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.sim.series.SituationSeries;
 import org.smas.sim.stats.LatencyStats;
@@ -65,13 +65,16 @@ public final class MatchEngine implements AutoCloseable {
     /** Robot id → the receiver its applied kick passes to (0: none), for the record's pass labels. */
     private final java.util.function.IntUnaryOperator passLabels;
     private volatile PassTracker passes;
-    private final InstructionIntake instructions;
-    private final PlanTracker plan = new PlanTracker();
+    /** Each side's coach's copies (two coached teams each have their own), drained west first. */
+    private final InstructionIntake westCopies;
+    private final InstructionIntake eastCopies;
+    private final TeamPlans plan = new TeamPlans();
     /** The copies that go on the record with the tick being played (match thread). */
     private final List<CoachInstruction> recordedCopies = new ArrayList<>();
     /** The tick the copies being taken belong to, and the one sink that takes them (no lambda per tick). */
     private long copyTick;
-    private final InstructionIntake.Sink takeCopy = this::takeCopy;
+    private final InstructionIntake.Sink takeWestCopy = (c, frameTick) -> takeCopy(Side.WEST, c, frameTick);
+    private final InstructionIntake.Sink takeEastCopy = (c, frameTick) -> takeCopy(Side.EAST, c, frameTick);
     private final MatchListeners listeners = new MatchListeners();
     private final AtomicReference<GameState> state = new AtomicReference<>(GameState.WAITING);
     private final CountDownLatch ended = new CountDownLatch(1);
@@ -107,8 +110,10 @@ public final class MatchEngine implements AutoCloseable {
                 latency);
         this.intake.onAction(this::wake);
         this.passLabels = intake::passTo;
-        this.instructions = new InstructionIntake(frameTimes);
-        this.instructions.onCopy(this::wake);
+        this.westCopies = new InstructionIntake(frameTimes);
+        this.eastCopies = new InstructionIntake(frameTimes);
+        this.westCopies.onCopy(this::wake);
+        this.eastCopies.onCopy(this::wake);
         this.passes = newPassTracker();
         this.pacer = new TickPacer(settings, remoteIds.length > 0, state::get, this::allAnswered, counters);
         this.snapshot = buildSnapshot(GameState.WAITING);
@@ -152,9 +157,14 @@ public final class MatchEngine implements AutoCloseable {
         return intake;
     }
 
-    /** Where the coach's instruction copies go (the action port routes them here). */
+    /** Where the copies of the west coach, or of a match's one coach, go (the action port routes them here). */
     public InstructionIntake instructions() {
-        return instructions;
+        return westCopies;
+    }
+
+    /** Where the copies of {@code side}'s coach go when two coached teams meet (one coach: either will do). */
+    public InstructionIntake instructions(Side side) {
+        return side == Side.EAST ? eastCopies : westCopies;
     }
 
     public void addListener(MatchListener l) {
@@ -363,11 +373,12 @@ public final class MatchEngine implements AutoCloseable {
     private void takeCopies() {
         recordedCopies.clear();
         copyTick = match.tick();
-        instructions.drain(takeCopy);
+        westCopies.drain(takeWestCopy);
+        eastCopies.drain(takeEastCopy);
     }
 
-    private void takeCopy(CoachInstruction c, long frameTick) {
-        plan.apply(c, copyTick);
+    private void takeCopy(Side side, CoachInstruction c, long frameTick) {
+        plan.apply(side, c, copyTick);
         if (frameTick >= 0 && !c.saysNothing()) { // an empty lockstep answer decides nothing: not worth a line
             recordedCopies.add(new CoachInstruction(copyTick, frameTick, c.team(), c.players(), c.spots()));
         }
@@ -402,7 +413,7 @@ public final class MatchEngine implements AutoCloseable {
     }
 
     private boolean allAnswered() {
-        if (!instructions.answered(frameTag)) {
+        if (!westCopies.answered(frameTag) || !eastCopies.answered(frameTag)) {
             return false;
         }
         for (int id : remoteIds) {
@@ -417,7 +428,8 @@ public final class MatchEngine implements AutoCloseable {
         long tag = ++frameTag;
         VisionFrame out = FrameBuilder.forSending(frame, tag, -1, st);
         frameTimes.sent(tag, System.nanoTime());
-        instructions.frameSent(tag, match.tick(), st == GameState.RUNNING);
+        westCopies.frameSent(tag, match.tick(), st == GameState.RUNNING);
+        eastCopies.frameSent(tag, match.tick(), st == GameState.RUNNING);
         vision.publish(out);
         counters.frameSent();
     }

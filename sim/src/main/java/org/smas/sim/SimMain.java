@@ -135,6 +135,24 @@ public final class SimMain implements Callable<Integer> {
     @Option(names = "--secret-file", paramLabel = "FILE", description = "read the team secret from the first line of FILE")
     Path secretFile;
 
+    @Option(names = "--east-vision-port", paramLabel = "PORT",
+            description = "two coached teams: the east team's own UDP port for vision subscriptions (with "
+                    + "--east-action-port; the first ports then serve the west team only)")
+    Integer eastVisionPort;
+
+    @Option(names = "--east-action-port", paramLabel = "PORT",
+            description = "two coached teams: the east team's own UDP port for its robots' actions and its coach's "
+                    + "instruction copies")
+    Integer eastActionPort;
+
+    @Option(names = "--east-secret", paramLabel = "TEXT",
+            description = "two coached teams: the east team's secret (its frames, actions and copies; --secret is "
+                    + "then the west team's)")
+    String eastSecret;
+
+    @Option(names = "--east-secret-file", paramLabel = "FILE", description = "read the east team's secret from FILE")
+    Path eastSecretFile;
+
     private final Supplier<Optional<MatchWindow>> windows;
 
     /** The headless simulator: without {@code --headless} it says where the panel is and runs headless. */
@@ -166,7 +184,7 @@ public final class SimMain implements Callable<Integer> {
             config = config();
             series = series();
             network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs,
-                    TeamSecret.fromOptions(secret, secretFile));
+                    TeamSecret.fromOptions(secret, secretFile), eastTeam(config));
         } catch (IllegalArgumentException e) {
             System.err.println("smas sim: " + e.getMessage());
             return 2;
@@ -230,8 +248,38 @@ public final class SimMain implements Callable<Integer> {
         } catch (CommandLine.ParameterException e) {
             throw new IllegalArgumentException("sim: " + e.getMessage(), e);
         }
-        return new Parsed(m.config(), new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
+        SimConfig config = m.config();
+        m.eastTeam(config); // the ports' checks; the secrets are the processes' own
+        return new Parsed(config, new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
                 m.series());
+    }
+
+    /** The east team's own ports and secret, or {@code null} when it has none (one set of ports). */
+    private NetworkSettings.EastTeam eastTeam(SimConfig config) {
+        if (eastVisionPort == null && eastActionPort == null) {
+            if (eastSecret != null || eastSecretFile != null) {
+                throw new IllegalArgumentException("--east-secret and --east-secret-file need the east team's own "
+                        + "ports (--east-vision-port, --east-action-port)");
+            }
+            return null;
+        }
+        if (eastVisionPort == null || eastActionPort == null) {
+            throw new IllegalArgumentException("give the east team both its ports: --east-vision-port and "
+                    + "--east-action-port");
+        }
+        if (config.game().west() != TeamKind.REMOTE || config.game().east() != TeamKind.REMOTE) {
+            throw new IllegalArgumentException("the east team's own ports are for two coached teams (--west coached "
+                    + "--east coached)");
+        }
+        java.util.Set<Integer> ports = new java.util.HashSet<>(java.util.List.of(visionPort, actionPort));
+        for (int p : new int[] {eastVisionPort, eastActionPort}) {
+            if (p < 0 || p > 65535 || (p != 0 && !ports.add(p))) {
+                throw new IllegalArgumentException("--east-vision-port and --east-action-port must be free ports "
+                        + "0..65535, apart from each other and from --vision-port and --action-port; got " + p);
+            }
+        }
+        return new NetworkSettings.EastTeam(eastVisionPort, eastActionPort,
+                TeamSecret.fromOptions(eastSecret, eastSecretFile));
     }
 
     /**

@@ -2,37 +2,30 @@ package org.smas.sim;
 
 import java.io.IOException;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicBoolean;
-import java.util.concurrent.atomic.AtomicReference;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
 import org.smas.auth.Session;
-import org.smas.auth.SessionSigner;
-import org.smas.protocol.InstructionCopy;
+import org.smas.protocol.ObjectIds;
 import org.smas.protocol.ProtocolCodec;
+import org.smas.protocol.Side;
 import org.smas.sim.net.AuthenticatedIntake;
 import org.smas.sim.net.ControlGuard;
-import org.smas.sim.net.CopyGate;
-import org.smas.sim.net.FaultyVisionPublisher;
-import org.smas.sim.net.VisionPublisher;
+import org.smas.sim.net.FramePublisher;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.report.FaultReport;
 import org.smas.report.ReportJson;
 import org.smas.sim.stats.SimReports;
+import org.smas.sim.play.TeamKind;
 import org.smas.sim.team.TeamRoster;
-import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
-import org.smas.transport.UdpTransport;
-import org.smas.transport.fault.FaultInjector;
-import org.smas.transport.fault.FaultSpec;
-import org.smas.transport.fault.FaultStats;
-import org.smas.transport.fault.FaultyMessageHandler;
-import org.smas.transport.fault.FaultyUdpSender;
+import org.smas.vision.Subscriber;
 import org.smas.vision.VisionOptions;
-import org.smas.vision.VisionSystem;
 
 /**
  * A simulator process put together from a {@link SimConfig}: the engine with its teams, the vision system, the
@@ -41,32 +34,21 @@ import org.smas.vision.VisionSystem;
  */
 public final class Simulator implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Simulator.class);
-    /** Without a secret: silence after which another source may send the coach's copies (a restarted coach). */
-    private static final long COACH_HOLD_MS = 2000;
-
     private final SimConfig config;
     private final MatchEngine engine;
-    private final VisionSystem vision;
-    private final UdpTransport actions;
+    /** The ports of the match's first team (or its only one), and the east team's when two coached teams meet. */
+    private final TeamPorts first;
+    private final TeamPorts east;
     private final NetworkSettings network;
-    private final FaultyVisionPublisher faultyPublisher;
-    private final FaultInjector actionFaults;
     private final AtomicBoolean closed = new AtomicBoolean();
-    /** Checks signed actions under a team secret, or {@code null}. */
-    private final AuthenticatedIntake authGate;
     private boolean summaryWritten;
 
-    private Simulator(SimConfig config, MatchEngine engine, VisionSystem vision, UdpTransport actions,
-                      NetworkSettings network, FaultyVisionPublisher faultyPublisher,
-                      FaultInjector actionFaults, AuthenticatedIntake authGate) {
-        this.authGate = authGate;
+    private Simulator(SimConfig config, MatchEngine engine, TeamPorts first, TeamPorts east, NetworkSettings network) {
         this.config = config;
         this.engine = engine;
-        this.vision = vision;
-        this.actions = actions;
+        this.first = first;
+        this.east = east;
         this.network = network;
-        this.faultyPublisher = faultyPublisher;
-        this.actionFaults = actionFaults;
     }
 
     /** Opens sockets and the log; the match does not run yet. No faults, permit holders guarded. */
@@ -74,7 +56,10 @@ public final class Simulator implements AutoCloseable {
         return open(config, NetworkSettings.defaults());
     }
 
-    /** Opens sockets and the log with these network settings; the match does not run yet. */
+    /**
+     * Opens sockets and the log with these network settings; the match does not run yet. With the east team's own
+     * ports ({@link NetworkSettings#eastTeam()}) the first ports serve the west team only, the others the east team.
+     */
     public static Simulator open(SimConfig config, NetworkSettings network) throws IOException {
         EngineSettings settings = config.engineSettings();
         MatchEngine engine = new MatchEngine(settings, TeamRoster.of(settings.setup(), config.game().fclDir()));
@@ -83,46 +68,33 @@ public final class Simulator implements AutoCloseable {
             vo = vo.withExtraTarget(config.extraTarget(), config.networkInterface());
         }
         // under a team secret every run is a session of its own: nothing signed for an earlier run verifies
+        NetworkSettings.EastTeam split = network.eastTeam();
         Session session = network.secret() == null ? null : Session.fresh();
-        if (session != null) {
-            vo = vo.withSessions(new SessionSigner(network.secret(), session));
-        }
-        VisionSystem vision = VisionSystem.start(vo);
-        UdpTransport actions;
-        FaultyVisionPublisher faultyPublisher = null;
-        FaultInjector actionFaults = null;
-        FaultSpec faults = network.faults();
-        // the action port hands over to the fault layer, once it exists, without re-binding
-        AuthenticatedIntake authGate = network.secret() == null ? null
-                : new AuthenticatedIntake(engine.intake(), network.secret(), session);
-        MessageHandler intake = authGate != null ? authGate : engine.intake();
-        AtomicReference<MessageHandler> actionTarget = new AtomicReference<>(intake);
-        // the coach's instruction copies share the action port; only the coach's are taken (CopyGate)
-        engine.instructions().guardWith(new CopyGate(network.secret(), session, COACH_HOLD_MS, System::nanoTime));
-        try {
-            actions = UdpTransport.bind(config.sockets().bind(), config.sockets().actionPort(), (m, sender) -> {
-                if (m instanceof InstructionCopy) {
-                    engine.instructions().onMessage(m, sender);
-                } else {
-                    actionTarget.get().onMessage(m, sender);
-                }
-            });
-            if (!faults.isNone()) {
-                actionFaults = new FaultInjector(faults,
-                        FaultSpec.streamSeed(network.faultsSeed(), FaultSpec.ACTIONS_STREAM), actions.executor());
-                actionTarget.set(new FaultyMessageHandler(intake, actionFaults));
-                // frames leave from the vision socket: subscribers take frames only from the vision endpoint
-                faultyPublisher = new FaultyVisionPublisher(vision, FaultyUdpSender.over(vision.transport(), faults,
-                        FaultSpec.streamSeed(network.faultsSeed(), FaultSpec.VISION_STREAM)));
-                LOG.info("injecting faults {} (seed {}) into vision frames and robot actions", faults,
-                        network.faultsSeed());
+        // one coach: its copies go to its side's intake; two: each team's port feeds its own
+        Side firstSide = split == null && config.game().west() != TeamKind.REMOTE ? Side.EAST : Side.WEST;
+        TeamPorts first = TeamPorts.open(engine, vo, config.sockets().bind(), config.sockets().actionPort(),
+                network.secret(), session, network, split == null ? null : Simulator::west,
+                engine.instructions(firstSide), "");
+        TeamPorts east = null;
+        if (split != null) {
+            try {
+                east = TeamPorts.open(engine, VisionOptions.defaults().withBind(config.sockets().bind(),
+                        split.visionPort()), config.sockets().bind(), split.actionPort(), split.secret(), session,
+                        network, id -> !west(id), engine.instructions(Side.EAST), "east-");
+            } catch (IOException | RuntimeException e) {
+                first.close();
+                throw e;
             }
-        } catch (IOException | RuntimeException e) {
-            vision.close();
-            throw e;
+            LOG.info("the east team has its own ports: vision UDP {}, actions UDP {}", east.vision().localAddress(),
+                    east.actions().localAddress());
         }
-        if (authGate == null) {
-            engine.intake().guardWith(new ControlGuard(vision::subscribers, network.controlHoldMs(),
+        if (!network.faults().isNone()) {
+            LOG.info("injecting faults {} (seed {}) into vision frames and robot actions", network.faults(),
+                    network.faultsSeed());
+        }
+        if (network.secret() == null) {
+            TeamPorts other = east;
+            engine.intake().guardWith(new ControlGuard(() -> subscribers(first, other), network.controlHoldMs(),
                     NetworkSettings.SUBSCRIBER_LIVE_MS, System::nanoTime));
             LOG.info("robot actions are unauthenticated (no team secret): the permit holder is told by its "
                     + "address and port only; use --secret or --secret-file on a shared network");
@@ -130,13 +102,27 @@ public final class Simulator implements AutoCloseable {
             LOG.info("robot actions must be signed under the team secret (per-permit keys of session {}, MAC and "
                     + "counter)", session);
         }
-        engine.publishTo(faultyPublisher != null ? faultyPublisher : new VisionPublisher(vision));
+        engine.publishTo(east == null ? first.publisher() : FramePublisher.both(first.publisher(), east.publisher()));
         if (config.outputs().record() != null) {
             LogHeader header = new LogHeader(settings.setup(),
                     config.game().fclDir() == null ? null : config.game().fclDir().toAbsolutePath().toString(), version());
             engine.recordTo(MatchRecorder.open(config.outputs().record(), new ProtocolCodec(), header));
         }
-        return new Simulator(config, engine, vision, actions, network, faultyPublisher, actionFaults, authGate);
+        return new Simulator(config, engine, first, east, network);
+    }
+
+    private static boolean west(int robotId) {
+        return ObjectIds.isRobot(robotId) && ObjectIds.sideOf(robotId) == Side.WEST;
+    }
+
+    /** Every team's vision subscribers, the first team's first (the guard takes the oldest per robot). */
+    private static List<Subscriber> subscribers(TeamPorts first, TeamPorts east) {
+        if (east == null) {
+            return first.vision().subscribers();
+        }
+        List<Subscriber> all = new ArrayList<>(first.vision().subscribers());
+        all.addAll(east.vision().subscribers());
+        return all;
     }
 
     /** The build's version (from a resource the build writes, so a jar and a class folder say the same). */
@@ -156,9 +142,9 @@ public final class Simulator implements AutoCloseable {
         return "dev";
     }
 
-    /** The signed-action gate under a team secret, or {@code null} without one. */
+    /** The signed-action gate under a team secret, or {@code null} without one (the first team's ports). */
     public AuthenticatedIntake authGate() {
-        return authGate;
+        return first.authGate();
     }
 
     public MatchEngine engine() {
@@ -166,23 +152,28 @@ public final class Simulator implements AutoCloseable {
     }
 
     public int visionPort() {
-        return vision.localPort();
+        return first.vision().localPort();
     }
 
     /** Counters of the action port (malformed and refused datagrams among them). */
     public TransportStats actionTraffic() {
-        return actions.stats();
+        return first.actionTraffic();
     }
 
     public int actionPort() {
-        return actions.localPort();
+        return first.actions().localPort();
+    }
+
+    /** The east team's own vision and action ports when two coached teams meet, else {@code null}. */
+    public int[] eastPorts() {
+        return east == null ? null : new int[] {east.vision().localPort(), east.actions().localPort()};
     }
 
     /** Runs the match on the calling thread until it ends, then writes the summary. */
     public void runToEnd() {
         LOG.info("match: {} vs {}, {} min, seed {}, {} clock; vision UDP {}, actions UDP {}",
                 config.game().west().label(), config.game().east().label(), config.game().minutes(), config.game().seed(), config.game().clock().label(),
-                vision.localAddress(), actions.localAddress());
+                first.vision().localAddress(), first.actions().localAddress());
         engine.run();
         writeSummary();
     }
@@ -202,8 +193,12 @@ public final class Simulator implements AutoCloseable {
     /** Datagrams refused by the action and vision ports, by cause (each is also logged with its source). */
     public Map<String, Object> rejectedInput() {
         Map<String, Object> m = new LinkedHashMap<>();
-        m.put("action_port", dropCounts(actions.stats()));
-        m.put("vision_port", dropCounts(vision.stats().transport()));
+        m.put("action_port", dropCounts(first.actionTraffic()));
+        m.put("vision_port", dropCounts(first.vision().stats().transport()));
+        if (east != null) {
+            m.put("east_action_port", dropCounts(east.actionTraffic()));
+            m.put("east_vision_port", dropCounts(east.vision().stats().transport()));
+        }
         return m;
     }
 
@@ -225,21 +220,18 @@ public final class Simulator implements AutoCloseable {
         m.put("refused_not_subscriber", g == null ? 0 : g.refusedNotSubscriber());
         m.put("refused_held_by_other_source", g == null ? 0 : g.refusedHeldByOther());
         m.put("claims_refused", g == null ? 0 : g.claimsRefused());
-        if (authGate != null) {
-            m.put("authenticated", authGate.counters());
-            // subscriptions not signed for this session: frames only, no robot, no start
-            m.put("subscriptions_unauthenticated", vision.unauthenticatedSubscriptions());
-            m.put("subscriptions_bad_auth", vision.badSubscriptions());
+        m.putAll(first.refusals());
+        if (east != null) {
+            m.put("east_team", east.refusals());
         }
-        m.put("instruction_copies_refused", engine.instructions().gate().refusedCounts());
         return m;
     }
 
     /** What the fault layer did, when on. */
     public FaultReport faults() {
         return new FaultReport(network.faults().toString(), network.faultsSeed(),
-                faultyPublisher == null ? FaultStats.ZERO : faultyPublisher.faultStats(),
-                actionFaults == null ? FaultStats.ZERO : actionFaults.stats(), null);
+                east == null ? first.frameFaults() : first.frameFaults().plus(east.frameFaults()),
+                east == null ? first.actionFaults() : first.actionFaults().plus(east.actionFaults()), null);
     }
 
     /** Ends the match, waits for the log to complete, writes the summary (once), closes the sockets. */
@@ -255,7 +247,9 @@ public final class Simulator implements AutoCloseable {
             Thread.currentThread().interrupt();
         }
         writeSummary();
-        actions.close();
-        vision.close();
+        first.close();
+        if (east != null) {
+            east.close();
+        }
     }
 }

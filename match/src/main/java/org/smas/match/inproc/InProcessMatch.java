@@ -38,6 +38,7 @@ import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
 import org.smas.sim.SimMain;
 import org.smas.sim.Simulator;
+import org.smas.sim.net.FramePublisher;
 import org.smas.sim.play.Roster;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
@@ -84,8 +85,8 @@ public final class InProcessMatch {
     public static SimMain.Parsed checkOptions(MatchConfig config) {
         MatchCommands commands = new MatchCommands(null, config, NO_PORTS);
         SimMain.Parsed sim = SimMain.configOf(commands.simArgs(config.outputs().logDir().resolve("sim-summary.json")));
-        if (config.coachedSide() != null) {
-            CoachMain.configOf(commands.coachArgs());
+        for (Side side : config.coachedSides()) {
+            CoachMain.configOf(commands.coachArgs(side));
         }
         return sim;
     }
@@ -113,17 +114,19 @@ public final class InProcessMatch {
     public static final class Session {
         private final MatchConfig config;
         private final MatchEngine engine;
-        private final Team team;
+        /** The coached teams, west first (none, one or two). */
+        private final List<Team> teams;
         private final LinkFaults faults;
         private final TeamBotsSides teamBots;
         private final long t0 = System.nanoTime();
         private double wall;
         private double cpuSeconds;
 
-        private Session(MatchConfig config, MatchEngine engine, Team team, LinkFaults faults, TeamBotsSides teamBots) {
+        private Session(MatchConfig config, MatchEngine engine, List<Team> teams, LinkFaults faults,
+                        TeamBotsSides teamBots) {
             this.config = config;
             this.engine = engine;
-            this.team = team;
+            this.teams = teams;
             this.faults = faults;
             this.teamBots = teamBots;
         }
@@ -159,12 +162,19 @@ public final class InProcessMatch {
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
-            Team team = config.coachedSide() != null ? Team.coached(config, commands) : null;
-            if (team != null) {
+            List<Team> teams = new java.util.ArrayList<>();
+            FramePublisher frames = null;
+            for (Side side : config.coachedSides()) {
+                Team team = Team.coached(config, commands, side);
                 team.links.injectFaults(faults);
                 team.links.connectSimulator(engine.intake());
-                team.links.copyInstructionsTo(engine.instructions());
-                engine.publishTo(team.links);
+                // each coach's copies go to its side's intake, as each team's coach sends them to its own port
+                team.links.copyInstructionsTo(engine.instructions(side));
+                frames = frames == null ? team.links : FramePublisher.both(frames, team.links);
+                teams.add(team);
+            }
+            if (frames != null) {
+                engine.publishTo(frames);
             }
             if (simConfig.outputs().record() != null) {
                 LogHeader header = new LogHeader(settings.setup(),
@@ -172,7 +182,7 @@ public final class InProcessMatch {
                         Simulator.version());
                 engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
-            return new Session(config, engine, team, faults, teamBots);
+            return new Session(config, engine, List.copyOf(teams), faults, teamBots);
         }
 
         public MatchEngine engine() {
@@ -199,7 +209,8 @@ public final class InProcessMatch {
                 teamBots.finish(config.outputs().logDir());
             }
             SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
-            CoachReport coach = team == null ? null : team.stats().report();
+            // with two coached teams the summary has the west coach's report (as the processes engine's)
+            CoachReport coach = teams.isEmpty() ? null : teams.get(0).stats().report();
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing
             MatchReport report = MatchReport.of(config, sim, coach, wall).playedInProcess(cpuSeconds);
             if (config.outputs().summary() != null) {
@@ -237,8 +248,8 @@ public final class InProcessMatch {
             });
         }
 
-        static Team coached(MatchConfig config, MatchCommands commands) {
-            CoachConfig coachConfig = CoachMain.configOf(commands.coachArgs());
+        static Team coached(MatchConfig config, MatchCommands commands, Side side) {
+            CoachConfig coachConfig = CoachMain.configOf(commands.coachArgs(side));
             Team t = new Team(coachConfig);
             FuzzyRules rules = config.game().fclDir() == null ? FuzzyRules.bundled() : FuzzyRules.fromDirectory(config.game().fclDir());
             long answerTimeout = Duration.ofMillis(config.waits().answerTimeoutMs() == null
@@ -248,7 +259,8 @@ public final class InProcessMatch {
                 int robotId = first + i; // the permit desk hands out the free ids in order
                 t.robotStats[i] = new DecisionStats();
                 RobotDecider robot = new RobotDecider(rules,
-                        t.links.actionsFrom(InetSocketAddress.createUnresolved("rcs-" + (i + 1), 1)), t.robotStats[i],
+                        t.links.actionsFrom(InetSocketAddress.createUnresolved(
+                                commands.processName(side, "rcs-" + (i + 1)), 1)), t.robotStats[i],
                         answerTimeout, id -> { }, System::nanoTime);
                 robot.onPermit(robotId, coachConfig.mode());
                 robot.onCoachConnected(true);

@@ -14,6 +14,9 @@ public final class MatchCommands {
     private final MatchConfig config;
     private final MatchPorts ports;
     private final Path secretFile;
+    /** The east team's own ports and secret file when two coached teams meet (else unused). */
+    private final MatchPorts eastPorts;
+    private final Path eastSecretFile;
 
     /** {@code install} may be null when only the options are wanted ({@link #simArgs} and the like). */
     public MatchCommands(Installation install, MatchConfig config, MatchPorts ports) {
@@ -22,10 +25,34 @@ public final class MatchCommands {
 
     /** Every process reads the team secret from {@code secretFile} (null: unauthenticated). */
     public MatchCommands(Installation install, MatchConfig config, MatchPorts ports, Path secretFile) {
+        this(install, config, ports, secretFile, config.coachedSides().size() == 2 ? ports.eastTeam() : null,
+                secretFile);
+    }
+
+    /**
+     * Two coached teams: the west team's processes use {@code ports} and {@code secretFile}, the east team's
+     * {@code eastPorts} and {@code eastSecretFile}; the simulator serves each team on its own ports.
+     */
+    public MatchCommands(Installation install, MatchConfig config, MatchPorts ports, Path secretFile,
+                         MatchPorts eastPorts, Path eastSecretFile) {
         this.install = install;
         this.config = config;
         this.ports = ports;
         this.secretFile = secretFile;
+        this.eastPorts = eastPorts;
+        this.eastSecretFile = eastSecretFile;
+    }
+
+    private boolean twoTeams() {
+        return config.coachedSides().size() == 2;
+    }
+
+    private MatchPorts portsOf(Side side) {
+        return twoTeams() && side == Side.EAST ? eastPorts : ports;
+    }
+
+    private Path secretOf(Side side) {
+        return twoTeams() && side == Side.EAST ? eastSecretFile : secretFile;
     }
 
     private List<String> javaJar(String module, List<String> extraOpts) {
@@ -88,46 +115,73 @@ public final class MatchCommands {
             add(cmd, "--scenarios", config.game().situations().toAbsolutePath().toString());
         }
         addFaults(cmd);
-        addSecret(cmd);
+        addSecret(cmd, secretFile);
+        if (twoTeams()) {
+            add(cmd, "--east-vision-port", Integer.toString(eastPorts.vision()));
+            add(cmd, "--east-action-port", Integer.toString(eastPorts.action()));
+            if (eastSecretFile != null) {
+                add(cmd, "--east-secret-file", eastSecretFile.toString());
+            }
+        }
         return cmd;
     }
 
     /** The coach writes its report to {@code report} when it stops. */
     public List<String> coach(Path report) {
+        return coach(config.coachedSide(), report);
+    }
+
+    /** The coach of {@code side}'s coached team; it writes its report to {@code report} when it stops. */
+    public List<String> coach(Side side, Path report) {
         List<String> cmd = javaJar("coach", List.of());
-        cmd.addAll(coachArgs());
+        cmd.addAll(coachArgs(side));
         add(cmd, "--report", report.toString());
         return cmd;
     }
 
     /** The options of the coach of the coached side (what follows its jar on the command line). */
     public List<String> coachArgs() {
+        return coachArgs(config.coachedSide());
+    }
+
+    /** The options of the coach of {@code side}'s coached team. */
+    public List<String> coachArgs(Side side) {
         List<String> cmd = new ArrayList<>();
-        add(cmd, "--port", Integer.toString(ports.coach()));
+        MatchPorts p = portsOf(side);
+        add(cmd, "--port", Integer.toString(p.coach()));
         add(cmd, "--bind", HOST);
-        add(cmd, "--vision", HOST + ":" + ports.vision());
-        add(cmd, "--sim", HOST + ":" + ports.action());
-        Side side = config.coachedSide();
+        add(cmd, "--vision", HOST + ":" + p.vision());
+        add(cmd, "--sim", HOST + ":" + p.action());
         SideSetup team = config.side(side);
         add(cmd, "--team", side.name().toLowerCase(Locale.ROOT));
         add(cmd, "--mode", team.mode().label());
         addFaults(cmd);
-        addSecret(cmd);
+        addSecret(cmd, secretOf(side));
         cmd.addAll(team.coachArgs());
         return cmd;
     }
 
     public List<String> rcs(int number) {
+        return rcs(config.coachedSide(), number);
+    }
+
+    /** RCS number {@code number} of {@code side}'s coached team. */
+    public List<String> rcs(Side side, int number) {
         List<String> cmd = javaJar("rcs", config.processes().rcsJavaOpts());
-        cmd.addAll(rcsArgs(number));
+        cmd.addAll(rcsArgs(side, number));
         return cmd;
     }
 
     /** The options of RCS number {@code number} (what follows its jar on the command line). */
     public List<String> rcsArgs(int number) {
+        return rcsArgs(config.coachedSide(), number);
+    }
+
+    /** The options of RCS number {@code number} of {@code side}'s coached team. */
+    public List<String> rcsArgs(Side side, int number) {
         List<String> cmd = new ArrayList<>();
-        add(cmd, "--coach", HOST + ":" + ports.coach());
-        add(cmd, "--name", "rcs-" + number);
+        add(cmd, "--coach", HOST + ":" + portsOf(side).coach());
+        add(cmd, "--name", processName(side, "rcs-" + number));
         add(cmd, "--bind", HOST);
         if (config.waits().answerTimeoutMs() != null) {
             add(cmd, "--answer-timeout-ms", config.waits().answerTimeoutMs().toString());
@@ -135,13 +189,21 @@ public final class MatchCommands {
         if (config.game().fclDir() != null) {
             add(cmd, "--fcl-dir", config.game().fclDir().toAbsolutePath().toString());
         }
-        addSecret(cmd);
+        addSecret(cmd, secretOf(side));
         return cmd;
     }
 
-    private void addSecret(List<String> cmd) {
-        if (secretFile != null) {
-            add(cmd, "--secret-file", secretFile.toString());
+    /**
+     * A process's name: as given, or with {@code -east} for the east team's when two coached teams meet
+     * ({@code rcs-3-east}, {@code coach-east}).
+     */
+    public String processName(Side side, String name) {
+        return twoTeams() && side == Side.EAST ? name + "-east" : name;
+    }
+
+    private static void addSecret(List<String> cmd, Path file) {
+        if (file != null) {
+            add(cmd, "--secret-file", file.toString());
         }
     }
 

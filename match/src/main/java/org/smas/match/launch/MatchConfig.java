@@ -14,8 +14,8 @@ import org.smas.sim.play.TeamKind;
  * Everything one local match needs, in groups: the game, who plays each side, how long the processes wait,
  * the network, the outputs and how the processes run. {@link #with} and {@link Builder} make changed copies.
  *
- * @param west the west team; {@code east} the east team. Either may be the coached team (a coach and five RCSs),
- *             not yet both at once
+ * @param west the west team; {@code east} the east team. Either may be a coached team (a coach and five RCSs),
+ *             or both (two coaches, ten RCSs)
  */
 public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits, Network network, Outputs outputs,
                           Processes processes) {
@@ -87,12 +87,6 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         }
     }
 
-    public MatchConfig {
-        if (west.coached() && east.coached()) {
-            throw new IllegalArgumentException("two coached teams in one match are not supported yet: one side must "
-                    + "be baseline, dmod or a TeamBots team");
-        }
-    }
 
     /**
      * A lockstep wait for the robots' answers this long only ends when a process hangs; shorter waits (the
@@ -131,9 +125,17 @@ public record MatchConfig(Game game, SideSetup west, SideSetup east, Waits waits
         return west.coached();
     }
 
-    /** The side a coach and five RCS processes play, or {@code null} when both sides are built-in teams. */
+    /**
+     * The side a coach and five RCS processes play (west when both sides are coached), or {@code null} when neither
+     * is.
+     */
     public Side coachedSide() {
         return west.coached() ? Side.WEST : east.coached() ? Side.EAST : null;
+    }
+
+    /** The sides with a coached team: none, one, or both (west first). */
+    public List<Side> coachedSides() {
+        return java.util.Arrays.stream(Side.values()).filter(s -> side(s).coached()).toList();
     }
 
     /** The coached team's setup, or {@code null} when both sides are built-in teams. */

@@ -12,12 +12,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
+import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
+import org.smas.protocol.Side;
 
 /**
  * Plays one local match: the simulator, then the coach once the simulator's ports are bound, then five
@@ -51,11 +53,21 @@ public final class MatchLauncher {
         Path logDir = config.outputs().logDir().toAbsolutePath();
         Files.createDirectories(logDir);
         MatchPorts ports = MatchPorts.from(config.network().basePort());
-        MatchCommands commands = new MatchCommands(install, config, ports, config.network().secret().resolve(logDir));
+        Path secretFile = config.network().secret().resolve(logDir);
+        List<Side> coached = config.coachedSides();
+        // two coached teams: the east team's processes get their own ports and (by default) their own secret
+        MatchPorts eastPorts = coached.size() < 2 ? ports : ports.eastTeam();
+        MatchCommands commands = new MatchCommands(install, config, ports, secretFile, eastPorts,
+                coached.size() < 2 ? secretFile : config.network().secret().resolveEast(logDir, secretFile));
         Path simSummary = logDir.resolve("sim-summary.json");
-        Path coachFile = logDir.resolve("coach-report.json");
+        Map<Side, Path> coachFiles = new EnumMap<>(Side.class);
+        for (Side side : coached) {
+            coachFiles.put(side, logDir.resolve(commands.processName(side, "coach") + "-report.json"));
+        }
         Files.deleteIfExists(simSummary);
-        Files.deleteIfExists(coachFile);
+        for (Path f : coachFiles.values()) {
+            Files.deleteIfExists(f);
+        }
         Path statusFile = logDir.resolve("sim-status.json");
         Files.deleteIfExists(statusFile);
         Files.deleteIfExists(logDir.resolve("commands.txt"));
@@ -65,21 +77,25 @@ public final class MatchLauncher {
         try (ProcessSupervisor sup = new ProcessSupervisor(logDir, config.outputs().echo() ? console : null, GRACE)) {
             ChildProcess sim = sup.start("sim", commands.sim(simSummary, statusFile), logDir.resolve("sim.log"));
             List<ChildProcess> rcs = new ArrayList<>();
-            ChildProcess coach = null;
-            if (config.coachedSide() != null) {
-                awaitReady(sup, "sim", () -> Ports.udpBound(ports.vision()) && Ports.udpBound(ports.action()));
-                coach = sup.start("coach", commands.coach(coachFile), logDir.resolve("coach.log"));
-                awaitReady(sup, "coach", () -> Ports.tcpListening(ports.coach()));
+            Map<Side, ChildProcess> coaches = new EnumMap<>(Side.class);
+            for (Side side : coached) {
+                MatchPorts p = side == Side.EAST ? eastPorts : ports;
+                awaitReady(sup, "sim", () -> Ports.udpBound(p.vision()) && Ports.udpBound(p.action()));
+                String coachName = commands.processName(side, "coach");
+                coaches.put(side, sup.start(coachName, commands.coach(side, coachFiles.get(side)),
+                        logDir.resolve(coachName + ".log")));
+                awaitReady(sup, coachName, () -> Ports.tcpListening(p.coach()));
                 for (int i = 1; i <= MatchConfig.ROBOTS; i++) {
-                    rcs.add(sup.start("rcs-" + i, commands.rcs(i), logDir.resolve("rcs-" + i + ".log")));
+                    String name = commands.processName(side, "rcs-" + i);
+                    rcs.add(sup.start(name, commands.rcs(side, i), logDir.resolve(name + ".log")));
                 }
             }
             awaitMatchEnd(sup, sim, Set.copyOf(rcs), deadline, config.processes().headless() ? null : simSummary, statusFile);
             showStatus(statusFile);
             double wall = (System.nanoTime() - t0) / 1e9;
             awaitRobotsExit(sup, rcs);
-            if (coach != null) {
-                sup.stop(List.of(coach));
+            if (!coaches.isEmpty()) {
+                sup.stop(List.copyOf(coaches.values()));
             }
             List<MatchResult.ProcessRecord> records = new ArrayList<>();
             for (ChildProcess c : sup.children()) {
@@ -87,8 +103,9 @@ public final class MatchLauncher {
                         c.forced()));
             }
             SimReport simReport = read("sim", simSummary, SimReport.class);
-            // a coach that was killed, or crashed, wrote no report
-            CoachReport coachReport = coach == null || !Files.isRegularFile(coachFile) ? null
+            // a coach that was killed, or crashed, wrote no report; with two coached teams the summary has the west's
+            Path coachFile = coached.isEmpty() ? null : coachFiles.get(coached.get(0));
+            CoachReport coachReport = coachFile == null || !Files.isRegularFile(coachFile) ? null
                     : read("coach", coachFile, CoachReport.class);
             Map<String, Integer> exits = new LinkedHashMap<>();
             for (MatchResult.ProcessRecord p : records) {

@@ -18,6 +18,8 @@ public record SecretSource(Kind kind, String text, Path file) {
 
     /** The secret file the launcher writes in the match's log folder. */
     public static final String KEY_FILE = "team.key";
+    /** The east team's own fresh secret when two coached teams meet. */
+    public static final String EAST_KEY_FILE = "team-east.key";
     /** Random bytes in a fresh secret: 256 bits, as the HMAC key length. */
     private static final int FRESH_BYTES = 32;
 
@@ -54,6 +56,19 @@ public record SecretSource(Kind kind, String text, Path file) {
      * {@code dir/team.key}, created readable and writable by the user alone.
      */
     public Path resolve(Path dir) throws IOException {
+        return resolve(dir, KEY_FILE);
+    }
+
+    /**
+     * The east team's secret file when two coached teams meet (docs/SECURITY.md, "Two coached teams"): a fresh
+     * secret of its own in {@code dir/team-east.key}, so neither team can sign for the other's robots; a given
+     * secret (text or file) is shared by both teams and none stays none: then {@code westFile}.
+     */
+    public Path resolveEast(Path dir, Path westFile) throws IOException {
+        return kind == Kind.FRESH ? resolve(dir, EAST_KEY_FILE) : westFile;
+    }
+
+    private Path resolve(Path dir, String keyFile) throws IOException {
         switch (kind) {
             case NONE:
                 return null;
@@ -61,7 +76,7 @@ public record SecretSource(Kind kind, String text, Path file) {
                 return file.toAbsolutePath();
             default:
                 String secret = kind == Kind.TEXT ? text.strip() : freshSecret();
-                Path key = dir.resolve(KEY_FILE).toAbsolutePath();
+                Path key = dir.resolve(keyFile).toAbsolutePath();
                 Files.deleteIfExists(key);
                 Files.createFile(key, PosixFilePermissions.asFileAttribute(PosixFilePermissions.fromString("rw-------")));
                 Files.writeString(key, secret + "\n", StandardCharsets.US_ASCII);

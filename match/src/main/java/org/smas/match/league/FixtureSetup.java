@@ -10,7 +10,7 @@ import org.smas.transport.fault.FaultSpec;
 
 /**
  * How a fixture becomes a match the engines can play today, in one place: a {@link MatchConfig} when each side
- * is coached, baseline or dmod (not both coached); a {@link MatchSetup} for
+ * is coached (either side or both), baseline or dmod; a {@link MatchSetup} for
  * {@link TeamBotsFixture} when a side is a TeamBots team and the other baseline, dmod or a TeamBots team (in this
  * JVM only). Everything else is refused by
  * {@link #refusal} until the match configuration takes any team on either side; this class is what changes
@@ -36,10 +36,7 @@ final class FixtureSetup {
             return engine == MatchEngineKind.INPROC ? null
                     : pair + "TeamBots teams play on --engine inproc only yet";
         }
-        if (w.kind().equals("coached") && e.kind().equals("coached")) {
-            return pair + "two coached teams cannot meet yet";
-        }
-        return null;
+        return null; // two coached teams meet too: two coaches, ten RCSs
     }
 
     /** The match configuration of a fixture without a TeamBots team (see {@link #refusal}). */

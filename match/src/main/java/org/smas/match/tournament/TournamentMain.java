@@ -43,8 +43,9 @@ import org.smas.match.launch.SideSetup;
                         + "a lockstep wait of wall time and the fates follow arrival order.",
                 "",
                 "--side east plays the team under test (--east, default coached, or --compare's two) east against "
-                        + "--west (default dmod): e.g. --side east --compare coached baseline. Two coached teams "
-                        + "cannot meet in one match yet.",
+                        + "--west (default dmod): e.g. --side east --compare coached baseline. The opponent may be "
+                        + "coached too (two coaches, ten RCSs): e.g. --compare coached coached:--formation=design "
+                        + "--east coached:--pass-policy=design.",
                 "",
                 "TEAM is coached, baseline or dmod, optionally followed by that side's own options (any of "
                         + "--mode, --fcl-dir, --faults, --faults-seed and the coach options below), which override "

@@ -13,7 +13,6 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.SideSetup;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Side;
-import org.smas.sim.play.TeamKind;
 
 /**
  * What a tournament plays: one team (or two, compared on the same seeds) on one side, west unless told, against
@@ -33,14 +32,7 @@ public record TournamentPlan(List<TeamSpec> teams, Side side, String opponent, d
         if (side == null) {
             throw new IllegalArgumentException("a tournament's teams need a side");
         }
-        String other = side == Side.WEST ? "east" : "west";
-        SideSetup against = SideSetup.parse(opponent, CoordinationMode.SYNCHRONIZED);
-        for (TeamSpec t : teams) {
-            if (against.coached() && t.west() == TeamKind.REMOTE) {
-                throw new IllegalArgumentException("--" + other + " " + opponent + ": two coached teams in one match "
-                        + "are not supported yet");
-            }
-        }
+        SideSetup.parse(opponent, CoordinationMode.SYNCHRONIZED); // a bad opponent fails here; a coached one may meet ours
         if (!(minutes > 0) || Double.isInfinite(minutes)) {
             throw new IllegalArgumentException("minutes must be positive, not " + minutes);
         }

@@ -13,4 +13,10 @@ package org.smas.transport.fault;
 public record FaultStats(long offered, long lost, long duplicated, long delayed, long reordered, long failed) {
 
     public static final FaultStats ZERO = new FaultStats(0, 0, 0, 0, 0, 0);
+
+    /** Both injectors' counts together (two teams' links). */
+    public FaultStats plus(FaultStats o) {
+        return new FaultStats(offered + o.offered, lost + o.lost, duplicated + o.duplicated, delayed + o.delayed,
+                reordered + o.reordered, failed + o.failed);
+    }
 }

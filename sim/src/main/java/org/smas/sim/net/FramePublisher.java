@@ -18,6 +18,35 @@ public interface FramePublisher {
         }
     };
 
+    /** Every frame to {@code a}, then to {@code b} (two teams' vision systems); subscribed robots of both. */
+    static FramePublisher both(FramePublisher a, FramePublisher b) {
+        return new FramePublisher() {
+            @Override
+            public void publish(VisionFrame frame) {
+                a.publish(frame);
+                b.publish(frame);
+            }
+
+            @Override
+            public void publishState(GameStateChange change) {
+                a.publishState(change);
+                b.publishState(change);
+            }
+
+            @Override
+            public Set<Integer> subscribedRobots() {
+                Set<Integer> ids = new java.util.HashSet<>(a.subscribedRobots());
+                ids.addAll(b.subscribedRobots());
+                return ids;
+            }
+
+            @Override
+            public long sendFailures() {
+                return a.sendFailures() + b.sendFailures();
+            }
+        };
+    }
+
     /** Sends a frame to every subscriber; never blocks. */
     void publish(VisionFrame frame);
 

@@ -25,7 +25,7 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.play.Goal;
 import org.smas.sim.play.MatchSetup;
 import org.smas.sim.plan.CoachPlan;
-import org.smas.sim.plan.PlanTracker;
+import org.smas.sim.plan.TeamPlans;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.world.World;
@@ -98,7 +98,7 @@ public final class RecordedMatch {
         byte[] states = new byte[capacity];
         int[] planAt = new int[capacity];
         List<CoachPlan> plans = new ArrayList<>(List.of(CoachPlan.NONE));
-        PlanTracker tracker = new PlanTracker();
+        TeamPlans tracker = new TeamPlans(); // two coaches' lines: each to its own side's plan
         int n = 0;
         MatchLogReader.TickLines tick;
         while ((tick = reader.next(World.ROBOTS)) != null) {

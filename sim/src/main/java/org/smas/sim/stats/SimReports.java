@@ -3,6 +3,7 @@ package org.smas.sim.stats;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
+import org.smas.protocol.Side;
 import org.smas.report.GoalRecord;
 import org.smas.report.InstructionCopies;
 import org.smas.report.Score;
@@ -32,7 +33,9 @@ public final class SimReports {
                 match.goals().stream()
                         .map(g -> new GoalRecord(g.tick(), g.side().name().toLowerCase(Locale.ROOT))).toList(),
                 engine.counters().framesSent(), engine.sendFailures(), intake.applied(), dropped,
-                new InstructionCopies(engine.instructions().accepted(), engine.instructions().unknownFrame()),
+                new InstructionCopies(
+                        engine.instructions(Side.WEST).accepted() + engine.instructions(Side.EAST).accepted(),
+                        engine.instructions(Side.WEST).unknownFrame() + engine.instructions(Side.EAST).unknownFrame()),
                 intake.clamped(), intake.failsafeStops(), engine.counters().lateOrMissing(),
                 engine.counters().lockstepTimeouts(), engine.counters().realtimeOverruns(), engine.latency().responseMs(), engine.latency().networkMs(),
                 engine.latency().decisionMs(), engine.passes().counts(), engine.passes().records(),

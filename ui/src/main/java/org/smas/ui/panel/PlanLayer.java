@@ -31,8 +31,7 @@ final class PlanLayer {
         for (SupportSpot spot : plan.spots()) {
             drawSpot(g, f, s.robot(spot.robotId()), spot);
         }
-        CoachPlan.PlannedPass pass = plan.pass();
-        if (pass != null) {
+        for (CoachPlan.PlannedPass pass : plan.passes()) { // one per coach when two coached teams meet
             RobotView from = s.robot(pass.passer());
             RobotView to = s.robot(pass.receiver());
             if (from != null && to != null) {
