@@ -30,6 +30,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 @ExtendWith(KeepLogsOnFailure.class)
 class EnginesAgreeSystemTest {
     static final double MINUTES = 0.5;
+    /** Twelve processes on a shared machine: a shorter match. */
+    static final double TWO_TEAMS_MINUTES = 0.25;
 
     @ParameterizedTest(name = "seed {0}, {1}")
     @CsvSource({"4, synchronized", "5, synchronized", "6, synchronized", "7, synchronized", "8, synchronized",
@@ -51,6 +53,35 @@ class EnginesAgreeSystemTest {
         assertEnginesAgree(base, dir);
     }
 
+    /**
+     * Coach against coach: two coaches, ten RCSs and one simulator, each team on its own ports and under its own
+     * fresh secret, write the in-process engine's log, with both coaches' instructions on it.
+     */
+    @ParameterizedTest(name = "seed {0}, coached west against coached:--pass-policy=design east")
+    @CsvSource({"13"})
+    @Timeout(value = 8, unit = TimeUnit.MINUTES)
+    void twoCoachedTeamsWriteTheSameLogOnBoth(long seed, TestInfo info) throws Exception {
+        Path dir = SystemLogs.fresh(info);
+        MatchConfig base = MatchConfig.lockstep(seed, TWO_TEAMS_MINUTES, dir).with(b -> b
+                .east(SideSetup.parse("coached:--pass-policy=design", CoordinationMode.SYNCHRONIZED))
+                .secret(SecretSource.fresh()));
+        byte[] log = assertEnginesAgree(base, dir);
+        String text = new String(log, java.nio.charset.StandardCharsets.US_ASCII);
+        assertThat(text.lines().filter(l -> l.startsWith("CH 2;") && l.contains(";ID 6 ")))
+                .as("the west coach's instructions").isNotEmpty();
+        assertThat(text.lines().filter(l -> l.startsWith("CH 2;") && l.contains(";ID 11 ")))
+                .as("the east coach's instructions").isNotEmpty();
+        Path logs = dir.resolve("processes");
+        Path west = logs.resolve(SecretSource.KEY_FILE);
+        Path east = logs.resolve(SecretSource.EAST_KEY_FILE);
+        assertThat(Files.readString(east).strip()).matches("[0-9a-f]{64}")
+                .as("each team its own secret").isNotEqualTo(Files.readString(west).strip());
+        String commands = Files.readString(logs.resolve("commands.txt"));
+        // the simulator reads both; each team's coach and five RCSs read their own team's
+        assertThat(commands.split(java.util.regex.Pattern.quote("--secret-file " + west), -1)).hasSize(8);
+        assertThat(commands.split(java.util.regex.Pattern.quote("-secret-file " + east), -1)).hasSize(8);
+    }
+
     /** Secure by default: the launcher's fresh team secret signs every frame and action, and changes nothing else. */
     @ParameterizedTest(name = "seed {0}, fresh team secret")
     @CsvSource({"4"})
@@ -67,7 +98,8 @@ class EnginesAgreeSystemTest {
                 .as("the simulator, the coach and the five RCSs read it: %s", commands).hasSize(8);
     }
 
-    private static void assertEnginesAgree(MatchConfig base, Path dir) throws Exception {
+    /** Plays {@code base} on both engines, checks that the logs agree byte for byte, returns the log. */
+    private static byte[] assertEnginesAgree(MatchConfig base, Path dir) throws Exception {
         MatchResult processes = SystemMatches.play(base.withLogDir(dir.resolve("processes"))
                 .withRecord(dir.resolve("processes.log")));
         SystemMatches.assertCleanLogs(processes);
@@ -85,8 +117,10 @@ class EnginesAgreeSystemTest {
         assertThat(inproc.summary().path("score")).isEqualTo(processes.summary().path("score"));
         assertThat(inproc.summary().path("actions_applied").asLong())
                 .isEqualTo(processes.summary().path("actions_applied").asLong())
-                .isEqualTo(Math.round(MINUTES * 60 * 40) * MatchConfig.ROBOTS);
+                .isEqualTo(Math.round(base.game().minutes() * 60 * 40) * MatchConfig.ROBOTS
+                        * base.coachedSides().size());
         assertThat(inproc.summary().path("late_or_missing_actions").asLong()).isZero();
+        return a;
     }
 
     /** The coach's instruction copies recorded ({@code CH 2} lines). */
