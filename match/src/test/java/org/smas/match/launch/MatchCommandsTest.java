@@ -2,6 +2,7 @@ package org.smas.match.launch;
 
 import org.junit.jupiter.api.Test;
 import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.sim.ClockMode;
 import org.smas.sim.play.TeamKind;
 import org.junit.jupiter.api.io.TempDir;
@@ -54,6 +55,38 @@ class MatchCommandsTest {
     }
 
     @Test
+    void twoCoachedTeamsEachHaveTheirOwnPortsAndSecret(@TempDir Path root) throws Exception {
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs"))
+                .with(b -> b.east(SideSetup.parse("coached:--formation=design", CoordinationMode.SYNCHRONIZED)));
+        MatchPorts west = new MatchPorts(5000, 5001, 5002);
+        assertThat(west.eastTeam()).isEqualTo(new MatchPorts(5003, 5004, 5005));
+        MatchCommands c = new MatchCommands(fakeInstall(root), cfg, west, Path.of("/w.key"), west.eastTeam(),
+                Path.of("/e.key"));
+        assertThat(cfg.coachedSides()).containsExactly(Side.WEST, Side.EAST);
+        assertThat(String.join(" ", c.sim(Path.of("/s.json")))).contains("--west remote", "--east remote",
+                "--vision-port 5001", "--action-port 5002", "--secret-file /w.key", "--east-vision-port 5004",
+                "--east-action-port 5005", "--east-secret-file /e.key");
+        assertThat(String.join(" ", c.coach(Side.WEST, Path.of("/c.json")))).contains("--port 5000",
+                "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002", "--team west", "--secret-file /w.key")
+                .doesNotContain("design");
+        assertThat(String.join(" ", c.coach(Side.EAST, Path.of("/c.json")))).contains("--port 5003",
+                "--vision 127.0.0.1:5004", "--sim 127.0.0.1:5005", "--team east", "--secret-file /e.key",
+                "--formation=design");
+        assertThat(String.join(" ", c.rcs(Side.WEST, 2))).contains("--coach 127.0.0.1:5000", "--name rcs-2 ",
+                "--secret-file /w.key");
+        assertThat(String.join(" ", c.rcs(Side.EAST, 2))).contains("--coach 127.0.0.1:5003", "--name rcs-2-east",
+                "--secret-file /e.key");
+        // a fresh secret: one of its own per team; a given one: shared
+        Path dir = Files.createDirectories(root.resolve("keys"));
+        Path westKey = SecretSource.fresh().resolve(dir);
+        Path eastKey = SecretSource.fresh().resolveEast(dir, westKey);
+        assertThat(eastKey.getFileName().toString()).isEqualTo(SecretSource.EAST_KEY_FILE);
+        assertThat(Files.readString(eastKey)).isNotEqualTo(Files.readString(westKey));
+        assertThat(SecretSource.file(westKey).resolveEast(dir, westKey)).isEqualTo(westKey);
+        assertThat(SecretSource.none().resolveEast(dir, null)).isNull();
+    }
+
+    @Test
     void onlyAMatchWithItsPanelStartsTheUiJar(@TempDir Path root) throws Exception {
         MatchConfig shown = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(b -> b.headless(false));
         String sim = String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
@@ -95,8 +128,6 @@ class MatchCommandsTest {
         assertThatThrownBy(() -> ClockMode.parse("fast")).hasMessageContaining("clock");
         assertThatThrownBy(() -> CoordinationMode.parse("chaotic")).hasMessageContaining("mode");
         assertThatThrownBy(() -> TeamKind.parse("martians")).hasMessageContaining("team");
-        assertThatThrownBy(() -> ok.with(b -> b.east(SideSetup.of(TeamKind.REMOTE))))
-                .hasMessageContaining("two coached teams");
         assertThatThrownBy(() -> SideSetup.builtIn(TeamKind.DMOD).withCoachArgs(List.of("--supporters", "2")))
                 .hasMessageContaining("coached team");
         assertThatThrownBy(() -> ok.withMinutes(0)).hasMessageContaining("minutes");

@@ -54,7 +54,8 @@ class FixtureSetupTest {
         assertThat(FixtureSetup.refusal(f(2, 3), in)).isNull();
         assertThat(FixtureSetup.refusal(f(3, 4), in)).isNull();
         assertThat(FixtureSetup.refusal(f(1, 0), in)).isNull();
-        assertThat(FixtureSetup.refusal(f(0, 0), in)).endsWith("two coached teams cannot meet yet");
+        assertThat(FixtureSetup.refusal(f(0, 0), in)).as("coach against coach").isNull();
+        assertThat(FixtureSetup.refusal(f(0, 0), MatchEngineKind.PROCESSES)).isNull();
         assertThat(FixtureSetup.refusal(f(0, 3), in)).endsWith("a TeamBots team cannot meet the coached team yet");
         assertThat(FixtureSetup.refusal(f(3, 5), in)).endsWith("a TeamBots team's opponent takes no options of its "
                 + "own yet");

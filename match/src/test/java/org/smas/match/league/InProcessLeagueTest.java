@@ -82,12 +82,15 @@ class InProcessLeagueTest {
     }
 
     @Test
+    void twoCoachedTeamsMeetOnBothSides() throws Exception {
+        assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--both-sides", "--seeds", "1",
+                "--minutes", "0.25", "--out", tmp.resolve("cc").toString()))).as(err.toString()).isZero();
+        List<String> csv = Files.readAllLines(tmp.resolve("cc/league.csv"));
+        assertThat(csv).hasSize(3);
+    }
+
+    @Test
     void aPairingTheEnginesCannotPlayYetIsRefusedNamingThePair() {
-        assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--out",
-                tmp.resolve("r").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8).trim())
-                .isEqualTo("smas league: coached (west) v coached --pass-policy=design (east): two coached teams "
-                        + "cannot meet yet");
         assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
                 "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): TeamBots "

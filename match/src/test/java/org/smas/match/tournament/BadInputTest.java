@@ -31,13 +31,26 @@ class BadInputTest {
     @ParameterizedTest
     @ValueSource(strings = {
         "--seeds 5-3", "--seeds 0", "--seeds x", "--shard 3/2", "--shard 0/4", "--shard 2",
-        "--west nobody", "--east coached", "--east remote", "--engine warp", "--jobs 0", "--minutes 0",
+        "--west nobody", "--east coached:--formation=sideways", "--engine warp", "--jobs 0", "--minutes 0",
         "--minutes -1", "--mode sideways", "--faults garbage=1", "--pass-policy nonsense", "--hysteresis lots",
         "--frobnicate", "--west baseline --hysteresis 3", "--coach-arg=--no-such-option",
         "--compare coached", "--west coached --compare coached baseline", "--timeout 0", "--timeout soon",
-        "--side up", "--side east --west coached", "--side east --east dmod --hysteresis 3", "--west teambots"})
+        "--side up", "--side east --west coached:--bogus=1", "--side east --east dmod --hysteresis 3", "--west teambots"})
     void isRefused(String args) {
         refused(args.split(" "));
+    }
+
+    @Test
+    void aCoachedOpponentMeetsTheCoachedTeam() {
+        FakeRunner runner = new FakeRunner();
+        TournamentTest.Run r = TournamentTest.run(runner, "--out", tmp.resolve("cc").toString(), "--seeds", "1-2",
+                "--east", "coached:--pass-policy=design");
+        assertThat(r.exit()).as(r.err()).isZero();
+        assertThat(runner.configs).hasSize(2).allSatisfy(c -> {
+            assertThat(c.coachedSides()).hasSize(2);
+            assertThat(c.east().coachArgs()).contains("--pass-policy=design");
+            assertThat(c.west().coachArgs()).doesNotContain("--pass-policy=design");
+        });
     }
 
     @Test
@@ -54,7 +67,7 @@ class BadInputTest {
     void theReasonIsNamed() {
         assertThat(refused("--seeds", "5-3").err()).contains("5-3 is empty");
         assertThat(refused("--shard", "3/2").err()).contains("shard 3/2 does not exist");
-        assertThat(refused("--east", "coached").err()).contains("two coached teams");
+        assertThat(refused("--east", "coached:--formation=sideways").err()).contains("sideways");
         assertThat(refused("--side", "north").err()).contains("--side must be west or east");
         assertThat(refused("--west", "martians").err()).contains("coached[:OPTIONS], baseline, dmod or teambots:CLASS");
         assertThat(refused("--side", "east", "--east", "coached", "--compare", "coached", "baseline").err())
