@@ -73,8 +73,9 @@ public final class MatchMain implements Callable<Integer> {
     @Option(names = "--west", paramLabel = "TEAM", description = "the west team: coached[:OPTIONS] (or remote: a "
             + "coach + five RCS processes; OPTIONS are coach options, e.g. coached:--pass-policy=design), baseline "
             + "(our behaviours inside the simulator, uncoached), dmod, or teambots:CLASS (a TeamBots team from "
-            + "--team-path; --engine inproc) (default coached). One side may be coached; --mode and the coach "
-            + "options below go to it")
+            + "--team-path; --engine inproc) (default coached). Both sides may be coached (two coaches, ten RCSs, "
+            + "each team on its own ports and secret); --mode and the coach options below go to every coached side, "
+            + "ahead of its own")
     String west = "coached";
 
     @Option(names = "--team-path", paramLabel = "PATH[:PATH...]", description = "class folders and jars of the "
