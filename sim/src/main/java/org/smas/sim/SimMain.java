@@ -137,7 +137,8 @@ public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--east-vision-port", paramLabel = "PORT",
             description = "two coached teams: the east team's own UDP port for vision subscriptions (with "
-                    + "--east-action-port; the first ports then serve the west team only)")
+                    + "--east-action-port; the first ports then serve the west team only). Two coaches need them: "
+                    + "one action port takes one coach's instruction copies")
     Integer eastVisionPort;
 
     @Option(names = "--east-action-port", paramLabel = "PORT",
