@@ -34,6 +34,7 @@ import org.smas.vision.VisionOptions;
  */
 public final class Simulator implements AutoCloseable {
     private static final Logger LOG = LoggerFactory.getLogger(Simulator.class);
+
     private final SimConfig config;
     private final MatchEngine engine;
     /** The ports of the match's first team (or its only one), and the east team's when two coached teams meet. */

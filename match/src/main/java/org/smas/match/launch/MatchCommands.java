@@ -86,8 +86,9 @@ public final class MatchCommands {
         if (config.processes().headless()) {
             cmd.add("--headless");
         } else {
-            // the panel shows the match, which starts by itself once the five robots see the world
-            add(cmd, "--start-when", Integer.toString(MatchConfig.ROBOTS));
+            // the panel shows the match, which starts by itself once the five robots (ten: two teams) see the world
+            int robots = MatchConfig.ROBOTS * Math.max(1, config.coachedSides().size());
+            add(cmd, "--start-when", Integer.toString(robots));
         }
         add(cmd, "--seed", Long.toString(config.game().seed()));
         add(cmd, "--minutes", minutes(config.game().minutes()));

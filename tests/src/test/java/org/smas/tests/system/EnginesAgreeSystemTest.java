@@ -59,12 +59,17 @@ class EnginesAgreeSystemTest {
      */
     @ParameterizedTest(name = "seed {0}, coached west against coached:--pass-policy=design east")
     @CsvSource({"13"})
-    @Timeout(value = 8, unit = TimeUnit.MINUTES)
+    @Timeout(value = 10, unit = TimeUnit.MINUTES)
     void twoCoachedTeamsWriteTheSameLogOnBoth(long seed, TestInfo info) throws Exception {
         Path dir = SystemLogs.fresh(info);
+        // twelve JVMs starting on a busy machine can starve a robot's heartbeat for seconds; an idle close would
+        // then make it win its permit anew while the match starts. The engines' agreement is what is tested here.
         MatchConfig base = MatchConfig.lockstep(seed, TWO_TEAMS_MINUTES, dir).with(b -> b
-                .east(SideSetup.parse("coached:--pass-policy=design", CoordinationMode.SYNCHRONIZED))
-                .secret(SecretSource.fresh()));
+                .west(SideSetup.parse("coached:--idle-ms=60000", CoordinationMode.SYNCHRONIZED))
+                .east(SideSetup.parse("coached --pass-policy=design --idle-ms=60000", CoordinationMode.SYNCHRONIZED))
+                .secret(SecretSource.fresh())
+                // twelve JVMs start before the first tick: on a busy machine that alone takes a minute or more
+                .matchTimeout(java.time.Duration.ofMinutes(6)));
         byte[] log = assertEnginesAgree(base, dir);
         String text = new String(log, java.nio.charset.StandardCharsets.US_ASCII);
         assertThat(text.lines().filter(l -> l.startsWith("CH 2;") && l.contains(";ID 6 ")))
