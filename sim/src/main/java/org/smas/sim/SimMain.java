@@ -149,6 +149,25 @@ public final class SimMain implements Callable<Integer> {
             + "take with smas rcs --secret-file PATH")
     boolean noSecret;
 
+    @Option(names = "--east-vision-port", paramLabel = "PORT",
+            description = "two coached teams: the east team's own UDP port for vision subscriptions (with "
+                    + "--east-action-port; the first ports then serve the west team only). Two coaches need them: "
+                    + "one action port takes one coach's instruction copies")
+    Integer eastVisionPort;
+
+    @Option(names = "--east-action-port", paramLabel = "PORT",
+            description = "two coached teams: the east team's own UDP port for its robots' actions and its coach's "
+                    + "instruction copies")
+    Integer eastActionPort;
+
+    @Option(names = "--east-secret", paramLabel = "TEXT",
+            description = "two coached teams: the east team's secret (its frames, actions and copies; --secret is "
+                    + "then the west team's)")
+    String eastSecret;
+
+    @Option(names = "--east-secret-file", paramLabel = "FILE", description = "read the east team's secret from FILE")
+    Path eastSecretFile;
+
     private final Supplier<Optional<MatchWindow>> windows;
 
     /** The headless simulator: without {@code --headless} it says where the panel is and runs headless. */
@@ -177,11 +196,13 @@ public final class SimMain implements Callable<Integer> {
         NetworkSettings network;
         SituationSeries series;
         SecretSource secretChoice;
+        NetworkSettings.EastTeam eastPorts;
         HostedTeams hosted;
         try {
             config = config();
             series = series();
             network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs);
+            eastPorts = eastTeam(config);
             secretChoice = SecretSource.fromOptions(secret, secretFile, noSecret, null);
             hosted = HostedTeams.of(west, east, teamPath);
             hosted.check();
@@ -197,12 +218,14 @@ public final class SimMain implements Callable<Integer> {
             }
         }
         // the session's secret is fixed at start: the panel's Coach button can only use what is made here
+        // (two coached teams get their secrets from the launcher: one of their own each)
         SecretSource secretSource = secretChoice != null ? secretChoice
-                : window != null ? SecretSource.fresh() : SecretSource.none();
+                : window != null && eastPorts == null ? SecretSource.fresh() : SecretSource.none();
         Path keyFile;
         try {
             keyFile = secretSource.resolveTemporary("smas-sim-");
-            network = network.withSecret(keyFile == null ? null : TeamSecret.fromFile(keyFile));
+            network = new NetworkSettings(network.faults(), network.faultsSeed(), network.controlHoldMs(),
+                    keyFile == null ? null : TeamSecret.fromFile(keyFile), eastPorts);
         } catch (IllegalArgumentException | java.io.IOException e) {
             System.err.println("smas sim: team secret: " + e.getMessage());
             return 2;
@@ -264,8 +287,38 @@ public final class SimMain implements Callable<Integer> {
         } catch (CommandLine.ParameterException e) {
             throw new IllegalArgumentException("sim: " + e.getMessage(), e);
         }
-        return new Parsed(m.config(), new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
+        SimConfig config = m.config();
+        m.eastTeam(config); // the ports' checks; the secrets are the processes' own
+        return new Parsed(config, new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
                 m.series());
+    }
+
+    /** The east team's own ports and secret, or {@code null} when it has none (one set of ports). */
+    private NetworkSettings.EastTeam eastTeam(SimConfig config) {
+        if (eastVisionPort == null && eastActionPort == null) {
+            if (eastSecret != null || eastSecretFile != null) {
+                throw new IllegalArgumentException("--east-secret and --east-secret-file need the east team's own "
+                        + "ports (--east-vision-port, --east-action-port)");
+            }
+            return null;
+        }
+        if (eastVisionPort == null || eastActionPort == null) {
+            throw new IllegalArgumentException("give the east team both its ports: --east-vision-port and "
+                    + "--east-action-port");
+        }
+        if (config.game().west() != TeamKind.REMOTE || config.game().east() != TeamKind.REMOTE) {
+            throw new IllegalArgumentException("the east team's own ports are for two coached teams (--west coached "
+                    + "--east coached)");
+        }
+        java.util.Set<Integer> ports = new java.util.HashSet<>(java.util.List.of(visionPort, actionPort));
+        for (int p : new int[] {eastVisionPort, eastActionPort}) {
+            if (p < 0 || p > 65535 || (p != 0 && !ports.add(p))) {
+                throw new IllegalArgumentException("--east-vision-port and --east-action-port must be free ports "
+                        + "0..65535, apart from each other and from --vision-port and --action-port; got " + p);
+            }
+        }
+        return new NetworkSettings.EastTeam(eastVisionPort, eastActionPort,
+                TeamSecret.fromOptions(eastSecret, eastSecretFile));
     }
 
     /**

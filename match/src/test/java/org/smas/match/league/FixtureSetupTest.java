@@ -57,9 +57,13 @@ class FixtureSetupTest {
         for (int[] ok : new int[][] {{0, 1}, {1, 2}, {5, 2}, {3, 1}, {2, 3}, {3, 4}, {1, 0}, {0, 3}, {4, 0}, {3, 5}}) {
             assertThat(FixtureSetup.refusal(f(ok[0], ok[1]), in, TEAMS)).as(f(ok[0], ok[1]).pair()).isNull();
         }
-        assertThat(FixtureSetup.refusal(f(0, 0), in, null)).startsWith(f(0, 0).pair() + ": two coached teams");
+        assertThat(FixtureSetup.refusal(f(0, 0), in, null)).as("coach against coach").isNull();
+        assertThat(FixtureSetup.refusal(f(0, 0), MatchEngineKind.PROCESSES, null)).isNull();
+        assertThat(FixtureSetup.refusal(f(3, 1), MatchEngineKind.PROCESSES, TEAMS)).as("hosted by the simulator")
+                .isNull();
         assertThat(FixtureSetup.refusal(f(6, 1), in, TEAMS)).startsWith(f(6, 1).pair() + ": ")
                 .contains("smasteams.NoSuchTeam");
+        assertThat(FixtureSetup.refusal(f(6, 1), MatchEngineKind.PROCESSES, TEAMS)).contains("smasteams.NoSuchTeam");
         assertThat(FixtureSetup.refusal(f(3, 1), in, null)).contains("needs --team-path");
         assertThat(FixtureSetup.refusal(f(0, 1), MatchEngineKind.PROCESSES, null)).isNull();
     }

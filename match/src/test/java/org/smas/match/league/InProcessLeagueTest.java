@@ -95,22 +95,23 @@ class InProcessLeagueTest {
     }
 
     @Test
-    void aPairingTheEnginesCannotPlayYetIsRefusedNamingThePair() {
-        assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--out",
-                tmp.resolve("r").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8).trim())
-                .startsWith("smas league: coached (west) v coached --pass-policy=design (east): two coached teams");
-        assertThat(run(List.of("--teams", "baseline", "teambots:smasteams.FastBreak", "--engine", "processes",
-                "--team-path", TEAMS.toString(), "--out", tmp.resolve("p").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8)).contains("teambots:smasteams.FastBreak (east): a TeamBots "
-                + "team (teambots:smasteams.FastBreak) plays on --engine inproc only");
+    void twoCoachedTeamsMeetOnBothSides() throws Exception {
+        assertThat(run(List.of("--teams", "coached", "coached:--pass-policy=design", "--both-sides", "--seeds", "1",
+                "--minutes", "0.25", "--out", tmp.resolve("cc").toString()))).as(err.toString()).isZero();
+        List<String> csv = Files.readAllLines(tmp.resolve("cc/league.csv"));
+        assertThat(csv).hasSize(3);
+    }
+
+    @Test
+    void aPairingTheEnginesCannotPlayIsRefusedNamingThePair() {
         assertThat(run(List.of("--teams", "dmod", "teambots:NoSuchTeam", "--team-path", TEAMS.toString(), "--out",
                 tmp.resolve("n").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8)).contains("NoSuchTeam");
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("dmod (west) v teambots:NoSuchTeam (east): ")
+                .contains("NoSuchTeam");
         assertThat(run(List.of("--teams", "dmod", "teambots:smasteams.FastBreak", "--out",
                 tmp.resolve("t").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("needs --team-path");
-        assertThat(tmp.resolve("r")).doesNotExist();
-        assertThat(tmp.resolve("p")).doesNotExist();
+        assertThat(tmp.resolve("n")).doesNotExist();
+        assertThat(tmp.resolve("t")).doesNotExist();
     }
 }
