@@ -1,5 +1,6 @@
 package org.smas.match.launch;
 
+import org.smas.auth.SecretSource;
 import org.junit.jupiter.api.Test;
 import org.smas.protocol.CoordinationMode;
 import org.smas.protocol.Side;
