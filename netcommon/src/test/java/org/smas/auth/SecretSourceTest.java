@@ -36,4 +36,26 @@ class SecretSourceTest {
         assertThatThrownBy(() -> SecretSource.text("short")).hasMessageContaining("at least 8");
         assertThatThrownBy(() -> SecretSource.file(tmp.resolve("missing"))).hasMessageContaining("cannot be read");
     }
+
+    @Test
+    void theThreeOptionsAreReadOnceAndNoOptionMeansWhatTheCommandSays() {
+        assertThat(SecretSource.fromOptions(null, null, false, SecretSource.fresh()).kind()).isEqualTo(SecretSource.Kind.FRESH);
+        assertThat(SecretSource.fromOptions(null, null, false, null)).isNull();
+        assertThat(SecretSource.fromOptions(null, null, true, SecretSource.fresh()).kind()).isEqualTo(SecretSource.Kind.NONE);
+        assertThat(SecretSource.fromOptions("our team key", null, false, null).kind()).isEqualTo(SecretSource.Kind.TEXT);
+        assertThatThrownBy(() -> SecretSource.fromOptions("our team key", tmp, false, null))
+                .hasMessageContaining("exclude each other");
+    }
+
+    @Test
+    void aTemporaryKeyFileIsInAFolderOnlyTheUserCanOpen() throws Exception {
+        Path key = SecretSource.fresh().resolveTemporary("smas-test-");
+        assertThat(Files.getPosixFilePermissions(key.getParent())).containsExactlyInAnyOrder(
+                PosixFilePermission.OWNER_READ, PosixFilePermission.OWNER_WRITE, PosixFilePermission.OWNER_EXECUTE);
+        assertThat(Files.getPosixFilePermissions(key)).containsExactlyInAnyOrder(PosixFilePermission.OWNER_READ,
+                PosixFilePermission.OWNER_WRITE);
+        assertThat(SecretSource.none().resolveTemporary("smas-test-")).isNull();
+        Files.delete(key);
+        Files.delete(key.getParent());
+    }
 }
