@@ -212,6 +212,20 @@ public final class MatchEngine implements AutoCloseable {
 
     // ---- reading (any thread) ----
 
+    /**
+     * How many of a side's robots are relayed from outside the simulator (robot control systems over the network):
+     * five for a remote side, none for a built-in team or a team the simulator hosts (a TeamBots team).
+     */
+    public int relayedRobots(org.smas.protocol.Side side) {
+        int n = 0;
+        for (int id : remoteIds) {
+            if (ObjectIds.sideOf(id) == side) {
+                n++;
+            }
+        }
+        return n;
+    }
+
     public GameState state() {
         return state.get();
     }

@@ -12,7 +12,6 @@ import org.smas.protocol.Side;
 import org.smas.sim.MatchEngine;
 import org.smas.sim.SimConfig;
 import org.smas.sim.Simulator;
-import org.smas.sim.play.TeamKind;
 import org.smas.transport.TransportStats;
 
 /**
@@ -48,7 +47,7 @@ record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint act
     public static PanelSetup of(Simulator sim, SimConfig config, int coachPort, Path keyFile) {
         String host = reachable(config.sockets().bind());
         return new PanelSetup(sim.engine(), config.sockets().bind(), new Endpoint(host, sim.visionPort()),
-                new Endpoint(host, sim.actionPort()), coachPort, coachedSide(config), config.outputs().record(),
+                new Endpoint(host, sim.actionPort()), coachPort, coachedSide(sim.engine()), config.outputs().record(),
                 sim::actionTraffic, keyFile);
     }
 
@@ -56,12 +55,13 @@ record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint act
     public static PanelSetup of(MatchEngine engine, SimConfig config, int coachPort) {
         String host = reachable(config.sockets().bind());
         return new PanelSetup(engine, config.sockets().bind(), new Endpoint(host, config.sockets().visionPort()),
-                new Endpoint(host, config.sockets().actionPort()), coachPort, coachedSide(config), config.outputs().record(), null,
+                new Endpoint(host, config.sockets().actionPort()), coachPort, coachedSide(engine), config.outputs().record(), null,
                 null);
     }
 
-    private static Side coachedSide(SimConfig config) {
-        return config.game().west() != TeamKind.REMOTE && config.game().east() == TeamKind.REMOTE ? Side.EAST : Side.WEST;
+    /** The side the Coach button coaches: the east only when its robots alone are relayed from outside. */
+    private static Side coachedSide(MatchEngine engine) {
+        return engine.relayedRobots(Side.WEST) == 0 && engine.relayedRobots(Side.EAST) > 0 ? Side.EAST : Side.WEST;
     }
 
     /** A wildcard bind address is reached on loopback from this machine. */
@@ -73,9 +73,12 @@ record PanelSetup(MatchEngine engine, String bind, Endpoint vision, Endpoint act
         return host.equals("0.0.0.0") || host.equals("::") || host.equals("[::]");
     }
 
-    /** Remote robots this coach waits for (five when its side is remote, none otherwise). */
+    /**
+     * Remote robots this coach waits for: five when its side's robots are relayed from outside, none for a built-in
+     * team or a team the simulator hosts itself (a TeamBots team).
+     */
     public int robotsNeeded() {
-        return engine.settings().setup().team(coachedSide) == TeamKind.REMOTE ? org.smas.protocol.ObjectIds.TEAM_SIZE : 0;
+        return engine.relayedRobots(coachedSide);
     }
 
     /** How robot control systems address the coach: the bind address, or a placeholder for a wildcard bind. */

@@ -73,6 +73,9 @@ class DisplayStringsViewTest {
         var settings = config.engineSettings();
         engine = new MatchEngine(settings, TeamBotsRoster.of(settings.setup(), TeamRoster.of(settings.setup(), null),
                 Map.of(Side.WEST, team(MAN_MARKING), Side.EAST, team(PACKED_DEFENCE)), line -> { }));
+        assertThat(PanelSetup.of(engine, config, 0).robotsNeeded()).as("hosted sides wait for no robots").isZero();
+        assertThat(PanelSetup.of(new MatchEngine(settings, TeamRoster.of(settings.setup(), null)), config, 0)
+                .robotsNeeded()).as("a remote side waits for its five").isEqualTo(ObjectIds.TEAM_SIZE);
         panel = new ControlPanel(0);
         panel.open(engine, config);
         Thread match = new Thread(engine::run, "test-match");
