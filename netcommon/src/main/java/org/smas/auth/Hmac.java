@@ -46,6 +46,34 @@ public final class Hmac {
         mac.update(b);
     }
 
+    /** Feeds a part's length prefix, {@code length} in decimal ASCII and {@code ':'}, without allocating. */
+    static void lengthPrefix(Mac mac, int length) {
+        int digits = 1;
+        for (int p = length; p >= 10; p /= 10) {
+            digits *= 10;
+        }
+        for (; digits > 0; digits /= 10) {
+            mac.update((byte) ('0' + length / digits % 10));
+        }
+        mac.update((byte) ':');
+    }
+
+    /**
+     * Constant-time: whether {@code hex} is exactly the first {@code bytes} bytes of {@code mac} as lower-case hex
+     * (what {@link #hex} writes), without building the expected text.
+     */
+    static boolean sameHex(byte[] mac, int bytes, String hex) {
+        if (hex == null || hex.length() != 2 * bytes) {
+            return false;
+        }
+        int diff = 0;
+        for (int i = 0; i < bytes; i++) {
+            diff |= hex.charAt(2 * i) ^ HEX[(mac[i] >> 4) & 0xF];
+            diff |= hex.charAt(2 * i + 1) ^ HEX[mac[i] & 0xF];
+        }
+        return diff == 0;
+    }
+
     /** The first {@code bytes} bytes of {@code mac} as lower-case hex. */
     static String hex(byte[] mac, int bytes) {
         char[] out = new char[bytes * 2];

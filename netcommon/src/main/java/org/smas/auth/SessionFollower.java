@@ -46,7 +46,18 @@ public final class SessionFollower {
         this.secret = secret;
     }
 
-    public synchronized Verdict verify(VisionFrame f) {
+    /** Checks a frame, its MAC over the frame encoded again (a frame whose bytes are not at hand). */
+    public Verdict verify(VisionFrame f) {
+        return verify(f, null, 0);
+    }
+
+    /**
+     * Checks a frame as it arrived: {@code text[0, length)} are the datagram's bytes, whose part before the
+     * {@code FA} piece is what the simulator signed, so the MAC is checked over them with no encoding; only when
+     * they do not verify (or are {@code null}) is the frame's canonical text tried too, so that a frame written
+     * otherwise (other white space or number spellings) verifies as before.
+     */
+    public synchronized Verdict verify(VisionFrame f, byte[] text, int length) {
         FrameAuth a = f.auth();
         if (a == null) {
             return Verdict.UNSIGNED;
@@ -54,8 +65,7 @@ public final class SessionFollower {
         boolean current = session != null && a.session() == session.start() && a.nonce().equals(session.nonce());
         Session named = current ? session : Session.of(a);
         Mac keyed = current ? mac : Hmac.keyed(named.frameKey(secret));
-        String expected = SessionSigner.frameMac(keyed, CODEC.encodeBytes(f.withAuth(null)));
-        if (!Hmac.sameHex(expected, a.mac())) {
+        if (!macVerifies(keyed, f, text, length)) {
             return Verdict.BAD_MAC;
         }
         if (!current) {
@@ -72,6 +82,16 @@ public final class SessionFollower {
         }
         lastTag = f.tag();
         return Verdict.ACCEPTED;
+    }
+
+    private static boolean macVerifies(Mac keyed, VisionFrame f, byte[] text, int length) {
+        String given = f.auth().mac();
+        int signed = text == null ? -1 : SignedFrameText.signedLength(text, length);
+        if (signed >= 0 && SessionSigner.frameMacIs(keyed, text, signed, given)) {
+            return true;
+        }
+        byte[] canonical = CODEC.encodeBytes(f.withAuth(null));
+        return SessionSigner.frameMacIs(keyed, canonical, canonical.length, given);
     }
 
     /** The session followed, or {@code null} before the first genuine frame. */

@@ -77,9 +77,17 @@ public final class SessionSigner {
 
     /** The truncated MAC of a frame text (the caller owns {@code mac}). */
     static String frameMac(Mac mac, byte[] plain) {
-        mac.update(Integer.toString(plain.length).getBytes(StandardCharsets.US_ASCII));
-        mac.update((byte) ':');
-        mac.update(plain);
-        return Hmac.hex(mac.doFinal(), ActionSigner.MAC_BYTES);
+        return Hmac.hex(fullFrameMac(mac, plain, plain.length), ActionSigner.MAC_BYTES);
+    }
+
+    /** Whether {@code hex} is the truncated MAC of the frame text {@code text[0, length)} (the caller owns {@code mac}). */
+    static boolean frameMacIs(Mac mac, byte[] text, int length, String hex) {
+        return Hmac.sameHex(fullFrameMac(mac, text, length), ActionSigner.MAC_BYTES, hex);
+    }
+
+    private static byte[] fullFrameMac(Mac mac, byte[] text, int length) {
+        Hmac.lengthPrefix(mac, length);
+        mac.update(text, 0, length);
+        return mac.doFinal();
     }
 }

@@ -1,26 +1,20 @@
 package org.smas.transport;
 
 import io.netty.buffer.ByteBuf;
-import org.smas.protocol.Message;
-import org.smas.protocol.ProtocolCodec;
-import org.smas.protocol.ProtocolException;
 
-/** Decodes a received buffer in place (the codec refuses non-ASCII bytes), and excerpts bad input for logs. */
+/** Copies a received buffer out for the codec (which refuses non-ASCII bytes), and excerpts bad input for logs. */
 final class AsciiText {
     private AsciiText() {
     }
 
-    /** Decodes the readable bytes of {@code buf}; {@code scratch} is used when the buffer has no array. */
-    static Message decode(ProtocolCodec codec, ByteBuf buf, byte[][] scratch) throws ProtocolException {
+    /** Copies the readable bytes of {@code buf} to {@code scratch[0]} (grown when too small); returns how many. */
+    static int copy(ByteBuf buf, byte[][] scratch) {
         int n = buf.readableBytes();
-        if (buf.hasArray()) {
-            return codec.decode(buf.array(), buf.arrayOffset() + buf.readerIndex(), n);
-        }
         if (scratch[0].length < n) {
             scratch[0] = new byte[Math.max(n, scratch[0].length * 2)];
         }
         buf.getBytes(buf.readerIndex(), scratch[0], 0, n);
-        return codec.decode(scratch[0], 0, n);
+        return n;
     }
 
     /** A short printable excerpt of bad input for a log line. */

@@ -3,30 +3,37 @@ package org.smas.transport;
 import io.netty.channel.ChannelHandlerContext;
 import io.netty.channel.SimpleChannelInboundHandler;
 
-/** Hands decoded datagrams to the application; an exception there is counted and logged, never fatal. */
-final class DatagramDispatcher extends SimpleChannelInboundHandler<AddressedMessage> {
+/**
+ * Hands decoded datagrams to the application (with their bytes to a {@link DatagramHandler}); an exception there is
+ * counted and logged, never fatal.
+ */
+final class DatagramDispatcher extends SimpleChannelInboundHandler<ReceivedDatagram> {
     private final MessageHandler handler;
     private final TransportCounters counters;
     private final DropLog errorLog;
 
     DatagramDispatcher(MessageHandler handler, TransportCounters counters, DropLog errorLog) {
-        super(AddressedMessage.class);
+        super(ReceivedDatagram.class);
         this.handler = handler;
         this.counters = counters;
         this.errorLog = errorLog;
     }
 
     @Override
-    protected void channelRead0(ChannelHandlerContext ctx, AddressedMessage msg) {
+    protected void channelRead0(ChannelHandlerContext ctx, ReceivedDatagram msg) {
         counters.received.increment();
         try {
-            handler.onMessage(msg.message(), msg.address());
+            if (handler instanceof DatagramHandler raw) {
+                raw.onDatagram(msg.message(), msg.sender(), msg.text(), msg.length());
+            } else {
+                handler.onMessage(msg.message(), msg.sender());
+            }
         } catch (RuntimeException | Error e) {
             if (e instanceof VirtualMachineError vme) {
                 throw vme;
             }
             counters.handlerErrors.increment();
-            errorLog.warn(msg.address(), "handler failed on message", () -> e.toString());
+            errorLog.warn(msg.sender(), "handler failed on message", () -> e.toString());
         }
     }
 

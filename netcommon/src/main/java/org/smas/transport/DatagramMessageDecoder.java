@@ -9,13 +9,16 @@ import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.ProtocolException;
 import org.smas.protocol.ProtocolException.Kind;
 
-/** One datagram → one {@link AddressedMessage}; anything else is counted, logged (rate-limited) and dropped. */
+/**
+ * One datagram → one {@link ReceivedDatagram} (the message, its sender and its bytes); anything else is counted,
+ * logged (rate-limited) and dropped.
+ */
 final class DatagramMessageDecoder extends MessageToMessageDecoder<DatagramPacket> {
     private final ProtocolCodec codec;
     private final int maxSize;
     private final TransportCounters counters;
     private final DropLog dropLog;
-    /** Copy target for direct buffers; used only on this channel's event loop. */
+    /** The datagram's bytes, handed on with its message; used only on this channel's event loop. */
     private final byte[][] scratch = {new byte[2048]};
 
     DatagramMessageDecoder(ProtocolCodec codec, int maxSize, TransportCounters counters, DropLog dropLog) {
@@ -33,8 +36,9 @@ final class DatagramMessageDecoder extends MessageToMessageDecoder<DatagramPacke
                 throw new ProtocolException(Kind.OVERSIZED, "datagram longer than " + maxSize + " bytes", 0,
                         maxSize + 1);
             }
-            Message m = AsciiText.decode(codec, packet.content(), scratch);
-            out.add(new AddressedMessage(m, packet.sender()));
+            int n = AsciiText.copy(packet.content(), scratch);
+            Message m = codec.decode(scratch[0], 0, n);
+            out.add(new ReceivedDatagram(m, packet.sender(), scratch[0], n));
         } catch (ProtocolException e) {
             counters.dropped(e.kind());
             dropLog.warn(packet.sender(), "dropped datagram",

@@ -1,12 +1,14 @@
 package org.smas.transport;
 
 import io.netty.bootstrap.Bootstrap;
+import io.netty.buffer.ByteBuf;
 import io.netty.buffer.Unpooled;
 import io.netty.channel.Channel;
 import io.netty.channel.ChannelFuture;
 import io.netty.channel.ChannelFutureListener;
 import io.netty.channel.ChannelInitializer;
 import io.netty.channel.ChannelOption;
+import io.netty.channel.EventLoop;
 import io.netty.channel.EventLoopGroup;
 import io.netty.channel.FixedRecvByteBufAllocator;
 import io.netty.channel.WriteBufferWaterMark;
@@ -142,6 +144,41 @@ public final class UdpTransport implements AutoCloseable {
         counters.sent.increment();
         channel.writeAndFlush(new DatagramPacket(Unpooled.wrappedBuffer(ascii), to)).addListener(sendListener);
         return true;
+    }
+
+    /**
+     * Queues the same encoded message for every one of {@code targets} in one go: one hand-over to the socket's
+     * thread and one flush (with epoll one {@code sendmmsg} call) instead of one each. The array must not change
+     * afterwards. Returns how many were queued (all, or none when the queue is full or the socket closed).
+     */
+    public int sendEncodedToAll(byte[] ascii, InetSocketAddress[] targets) {
+        if (targets.length == 0) {
+            return 0;
+        }
+        if (!channel.isActive() || !channel.isWritable()) {
+            counters.outboundDropped.add(targets.length);
+            return 0;
+        }
+        counters.sent.add(targets.length);
+        EventLoop loop = channel.eventLoop();
+        if (loop.inEventLoop()) {
+            writeAll(ascii, targets);
+        } else {
+            loop.execute(() -> writeAll(ascii, targets));
+        }
+        return targets.length;
+    }
+
+    private void writeAll(byte[] ascii, InetSocketAddress[] targets) {
+        ByteBuf bytes = Unpooled.wrappedBuffer(ascii);
+        try {
+            for (InetSocketAddress t : targets) {
+                channel.write(new DatagramPacket(bytes.retainedDuplicate(), t)).addListener(sendListener);
+            }
+        } finally {
+            bytes.release();
+        }
+        channel.flush();
     }
 
     public InetSocketAddress localAddress() {

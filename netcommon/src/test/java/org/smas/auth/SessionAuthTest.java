@@ -116,4 +116,39 @@ class SessionAuthTest {
         assertThat(new CopyVerifier(SECRET, FIRST).verify(copy)).isEqualTo(ActionVerifier.Verdict.NEW_PERMIT);
         assertThat(new CopyVerifier(SECRET, RESTARTED).verify(copy)).isEqualTo(ActionVerifier.Verdict.BAD_MAC);
     }
+
+    /** What a subscriber does with a datagram: decode it and check it with its bytes. */
+    private Verdict received(SessionFollower rcs, String wire) throws ProtocolException {
+        byte[] bytes = wire.getBytes(java.nio.charset.StandardCharsets.US_ASCII);
+        return rcs.verify((VisionFrame) codec.decode(wire), bytes, bytes.length);
+    }
+
+    private String signedWire(long tag) {
+        return new String(new SessionSigner(SECRET, FIRST).sign(codec.encodeBytes(frame(tag))),
+                java.nio.charset.StandardCharsets.US_ASCII);
+    }
+
+    @Test
+    void theMacIsCheckedOverTheBytesAsTheyArrived() throws ProtocolException {
+        SessionFollower rcs = new SessionFollower(SECRET);
+        assertThat(received(rcs, signedWire(1))).isEqualTo(Verdict.NEW_SESSION);
+        assertThat(received(rcs, signedWire(2) + "\n")).isEqualTo(Verdict.ACCEPTED);
+        assertThat(received(rcs, signedWire(2))).isEqualTo(Verdict.REPLAYED);
+        // an altered position, and an object added after the FA piece (outside the signed bytes)
+        assertThat(received(rcs, signedWire(3).replace("ID 6 1 -1.25", "ID 6 1 -1.35"))).isEqualTo(Verdict.BAD_MAC);
+        assertThat(received(rcs, signedWire(3) + "ID 7 1 0.5 0.5 0.0;")).isEqualTo(Verdict.BAD_MAC);
+        assertThat(received(rcs, signedWire(3))).isEqualTo(Verdict.ACCEPTED);
+    }
+
+    @Test
+    void aFrameWrittenOtherwiseStillVerifiesOverItsCanonicalText() throws ProtocolException {
+        SessionFollower rcs = new SessionFollower(SECRET);
+        // the signed canonical frame with extra white space and another spelling of a number
+        String spaced = signedWire(1).replace("ID 5 3 0.3 -0.1 0.0;", "ID 5 3  0.30 -0.1 0.0 ;");
+        assertThat(received(rcs, spaced)).isEqualTo(Verdict.NEW_SESSION);
+        assertThat(SignedFrameText.signedLength("CH 1;TAG 1;SCR 0 0;".getBytes(), 19)).isEqualTo(-1);
+        assertThat(SignedFrameText.signedLength("FA 1 2 3;".getBytes(), 9)).isEqualTo(-1);
+        byte[] tail = "CH 1;TAG 1;SCR 0 0; FA 1 2 3 ; ".getBytes();
+        assertThat(SignedFrameText.signedLength(tail, tail.length)).isEqualTo(20);
+    }
 }

@@ -59,6 +59,33 @@ class UdpTransportTest {
     }
 
     @Test
+    void oneEncodedMessageGoesToEveryTargetInOneGoWithItsBytesForADatagramHandler() throws Exception {
+        List<String> texts = new CopyOnWriteArrayList<>();
+        DatagramHandler raw = new DatagramHandler() {
+            @Override
+            public void onDatagram(Message m, InetSocketAddress s, byte[] text, int length) {
+                received.add(m);
+                texts.add(new String(text, 0, length, StandardCharsets.US_ASCII));
+            }
+
+            @Override
+            public void onMessage(Message m, InetSocketAddress s) {
+                throw new AssertionError("a datagram handler gets the bytes");
+            }
+        };
+        open(raw);
+        try (UdpTransport second = UdpTransport.bind("127.0.0.1", 0, raw)) {
+            byte[] bytes = "CH 7;TAG 3;HB;".getBytes(StandardCharsets.US_ASCII);
+            InetSocketAddress[] both = {target(), new InetSocketAddress("127.0.0.1", second.localPort())};
+            assertThat(sender.sendEncodedToAll(bytes, both)).isEqualTo(2);
+            await().atMost(Duration.ofSeconds(5)).until(() -> received.size() == 2);
+            assertThat(received).containsExactly(new Heartbeat(7, 3), new Heartbeat(7, 3));
+            assertThat(texts).containsExactly("CH 7;TAG 3;HB;", "CH 7;TAG 3;HB;");
+            assertThat(sender.stats().sent()).isEqualTo(2);
+        }
+    }
+
+    @Test
     void aFloodOfGarbageNeverStopsValidTraffic() throws Exception {
         open((m, s) -> received.add(m));
         SplittableRandom rnd = new SplittableRandom(3);

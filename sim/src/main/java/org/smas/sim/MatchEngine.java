@@ -77,6 +77,7 @@ public final class MatchEngine implements AutoCloseable {
     private final CountDownLatch ended = new CountDownLatch(1);
     private final MatchCounters counters = new MatchCounters();
     private final TickPacer pacer;
+    private final boolean lockstep;
 
     private volatile FramePublisher vision = FramePublisher.NONE;
     private volatile MatchRecorder recorder;
@@ -84,8 +85,9 @@ public final class MatchEngine implements AutoCloseable {
     private volatile Thread matchThread;
     private volatile long wallNanos;
 
+    /** Tag of the last frame sent: written by the match thread, read by the answers' thread too. */
+    private volatile long frameTag;
     // match thread only
-    private long frameTag;
     private Set<Integer> subscribed = Set.of();
     private GameState announcedState;
     private SituationSeries series;
@@ -105,12 +107,13 @@ public final class MatchEngine implements AutoCloseable {
         this.remoteIds = remote.stream().mapToInt(Integer::intValue).toArray();
         this.intake = new ActionIntake(setup::isRemote, settings.failsafeMillis(), System::nanoTime, frameTimes,
                 latency);
-        this.intake.onAction(this::wake);
+        this.intake.onAction(this::answerArrived);
         this.passLabels = intake::passTo;
         this.instructions = new InstructionIntake(frameTimes);
-        this.instructions.onCopy(this::wake);
+        this.instructions.onCopy(this::answerArrived);
         this.passes = newPassTracker();
         this.pacer = new TickPacer(settings, remoteIds.length > 0, state::get, this::allAnswered, counters);
+        this.lockstep = settings.clock() == ClockMode.LOCKSTEP;
         this.snapshot = buildSnapshot(GameState.WAITING);
     }
 
@@ -191,6 +194,17 @@ public final class MatchEngine implements AutoCloseable {
             wake();
         }
         return changed;
+    }
+
+    /**
+     * An action or a copy came in (transport thread). Only the lockstep wait is for answers, and it wakes the match
+     * thread once per tick, for the last answer to the frame, not for each: the answers of a tick all arrive on the
+     * action port's one thread, so the last one sees them all.
+     */
+    private void answerArrived() {
+        if (lockstep && allAnswered()) {
+            wake();
+        }
     }
 
     private void wake() {

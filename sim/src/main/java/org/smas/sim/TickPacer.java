@@ -7,8 +7,8 @@ import org.smas.protocol.GameState;
 
 /**
  * The match thread's clock (as MASON keeps its {@code Schedule} apart from the model): waits for the next tick,
- * the wall clock in real time, the remote robots' answers in lockstep. The engine wakes the thread when an
- * answer or a command arrives. Match thread only.
+ * the wall clock in real time, the remote robots' answers in lockstep. The engine wakes the thread when a
+ * command arrives and, in lockstep, when the last answer to the frame arrives (once per tick). Match thread only.
  */
 final class TickPacer {
     /** Realtime: after falling this many ticks behind, stop catching up and carry on from now. */

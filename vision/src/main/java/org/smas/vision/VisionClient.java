@@ -17,6 +17,7 @@ import org.smas.auth.SessionFollower;
 import org.smas.protocol.Message;
 import org.smas.protocol.VisionFrame;
 import org.smas.protocol.VisionSubscription;
+import org.smas.transport.DatagramHandler;
 import org.smas.transport.DropLog;
 import org.smas.transport.MessageHandler;
 import org.smas.transport.TransportStats;
@@ -67,7 +68,7 @@ public final class VisionClient implements AutoCloseable {
         if (options.multicastGroup() != null) {
             udpOptions = udpOptions.withMulticast(options.multicastGroup(), options.networkInterface());
         }
-        this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), this::onMessage, udpOptions);
+        this.udp = UdpTransport.bind(options.bindHost(), options.bindPort(), new Datagrams(), udpOptions);
         if (options.multicastGroup() == null) {
             subscribe(true, false);
             long checkMs = Math.max(1, options.retry().toMillis() / RENEW_CHECKS_PER_RETRY);
@@ -120,7 +121,20 @@ public final class VisionClient implements AutoCloseable {
         udp.send(follower == null || !signed ? s : follower.sign(s), options.vision());
     }
 
-    private void onMessage(Message m, InetSocketAddress sender) {
+    /** The socket's handler: frames come with their bytes, over which their MAC is checked as they arrived. */
+    private final class Datagrams implements DatagramHandler {
+        @Override
+        public void onDatagram(Message message, InetSocketAddress sender, byte[] text, int length) {
+            received(message, sender, text, length);
+        }
+
+        @Override
+        public void onMessage(Message message, InetSocketAddress sender) {
+            received(message, sender, null, 0);
+        }
+    }
+
+    private void received(Message m, InetSocketAddress sender, byte[] text, int length) {
         InetSocketAddress source = options.vision();
         if (source != null && !fromVision(source, sender)) {
             notFromVision.increment();
@@ -128,7 +142,7 @@ public final class VisionClient implements AutoCloseable {
                     () -> "not from the vision endpoint " + source + " this client subscribed to");
             return;
         }
-        if (follower != null && !authentic(m, sender)) {
+        if (follower != null && !authentic(m, sender, text, length)) {
             return;
         }
         if (m instanceof VisionFrame f) {
@@ -151,12 +165,13 @@ public final class VisionClient implements AutoCloseable {
      * Under a team secret: whether a datagram is a frame signed for the simulator's latest session; anything else is
      * dropped, frames counted by cause and logged at most once per sender every 10 s (other messages — game state
      * changes, which frames repeat — are not signed and are ignored). A new session is subscribed to at once, signed.
+     * The MAC is checked over the datagram's bytes ({@code text}, valid during the call), not the frame encoded again.
      */
-    private boolean authentic(Message m, InetSocketAddress sender) {
+    private boolean authentic(Message m, InetSocketAddress sender, byte[] text, int length) {
         if (!(m instanceof VisionFrame f)) {
             return false;
         }
-        SessionFollower.Verdict v = follower.verify(f);
+        SessionFollower.Verdict v = follower.verify(f, text, length);
         if (v == SessionFollower.Verdict.NEW_SESSION) {
             Session s = follower.session();
             onSession.accept(s);

@@ -103,9 +103,10 @@ public final class VisionSystem implements AutoCloseable {
         if (sessions != null && m instanceof VisionFrame) {
             bytes = sessions.sign(bytes); // one MAC per frame, the same bytes for every subscriber
         }
-        for (InetSocketAddress t : targets) {
-            send(bytes, t);
-        }
+        // all subscribers in one hand-over to the socket's thread (the array is replaced, never changed)
+        int queued = udp.sendEncodedToAll(bytes, targets);
+        datagramsSent.add(queued);
+        sendFailures.add(targets.length - queued);
         if (extra != null) {
             send(bytes, extra);
         }
