@@ -55,8 +55,11 @@ public final class AuthBench {
         }
         double[] cpu = FrameAuthBenchmark.cpuNanosPerFrame(JmhRun.isQuick(args) ? 5 : 10, 20_000);
         System.out.printf("Thread CPU time (best of the rounds):%n");
-        System.out.printf("  %-26s %8.1f ns/frame (once, for all subscribers)%n  %-26s %8.1f ns/frame (at each "
-                + "subscriber)%n  %-26s %8.1f ns/frame%n", "sign (simulator)", cpu[0], "verify (each subscriber)",
-                cpu[1], "codec encode + decode", cpu[2]);
+        System.out.printf("  %-34s %8.1f ns/frame (once, for all subscribers)%n", "sign (simulator)", cpu[0]);
+        System.out.printf("  %-34s %8.1f ns/frame (at each subscriber)%n", "verify over the received bytes", cpu[1]);
+        System.out.printf("  %-34s %8.1f ns/frame (the way before)%n", "verify re-encoding the frame", cpu[2]);
+        System.out.printf("  %-34s %8.1f ns/frame%n", "codec encode + decode", cpu[3]);
+        System.out.printf("Per tick with N subscribers: sign + N x verify, e.g. N = 6 (coach, five RCSs): %.1f ns%n",
+                cpu[0] + 6 * cpu[1]);
     }
 }

@@ -105,7 +105,8 @@ public final class MatchMain implements Callable<Integer> {
     @Option(names = "--echo", description = "also print every process's output, prefixed with its name")
     boolean echo;
 
-    @Option(names = "--java-opts", paramLabel = "OPTS", description = "JVM options for every process, e.g. \"-Xmx256m\"")
+    @Option(names = "--java-opts", paramLabel = "OPTS", description = "JVM options for every process, e.g. \"-Xmx256m\"; they come after "
+            + "the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC, which an option on the same subject replaces")
     String javaOpts = "";
 
     @Option(names = "--rcs-java-opts", paramLabel = "OPTS", description = "extra JVM options for the RCS processes")

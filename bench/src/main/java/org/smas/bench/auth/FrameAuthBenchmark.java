@@ -24,9 +24,9 @@ import org.smas.protocol.VisionFrame;
 
 /**
  * The frame path's cost of authentication: the simulator signs each frame once (one HMAC over its encoded bytes,
- * whatever the number of subscribers: they all get the same bytes), and every subscriber verifies it (re-encoding
- * the decoded frame to its canonical text and one HMAC). For comparison the encode and the decode that every frame
- * costs anyway.
+ * whatever the number of subscribers: they all get the same bytes), and every subscriber verifies it: one HMAC over
+ * the datagram's bytes before its {@code FA} piece, as they arrived (or, as before, re-encoding the decoded frame to
+ * its canonical text and one HMAC). For comparison the encode and the decode that every frame costs anyway.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
@@ -75,6 +75,13 @@ public class FrameAuthBenchmark {
         bh.consume(follower.verify(signer.sign(frame(++tag))));
     }
 
+    /** A subscriber: verify one freshly signed frame over its bytes as received (sign + verify; subtract {@link #sign}). */
+    @Benchmark
+    public void signAndVerifyBytes(Blackhole bh) throws ProtocolException {
+        byte[] wire = signer.sign(codec.encodeBytes(frame(++tag)));
+        bh.consume(follower.verify((VisionFrame) codec.decode(wire, 0, wire.length), wire, wire.length));
+    }
+
     /** Encode + decode of an unsigned frame: the frame path's codec cost without a secret. */
     @Benchmark
     public void codecUnsigned(Blackhole bh) throws ProtocolException {
@@ -83,47 +90,55 @@ public class FrameAuthBenchmark {
     }
 
     /**
-     * Best-of-{@code rounds} thread CPU time per frame of signing (simulator, once per frame), verifying (each
-     * subscriber) and encode + decode of the unsigned frame, over {@code n} frames per round.
+     * Best-of-{@code rounds} thread CPU time per frame of: signing (simulator, once per frame); verifying at each
+     * subscriber over the received bytes (what a {@code VisionClient} does); verifying by re-encoding the decoded
+     * frame (the way before); encode + decode of the unsigned frame; over {@code n} frames per round.
      */
     public static double[] cpuNanosPerFrame(int rounds, int n) {
         java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
         FrameAuthBenchmark b = new FrameAuthBenchmark();
         b.setUp();
-        double[] best = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
+        SessionFollower again = new SessionFollower(SECRET);
+        double[] best = {Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE, Double.MAX_VALUE};
         VisionFrame[] frames = new VisionFrame[n];
         byte[][] encoded = new byte[n][];
+        byte[][] wire = new byte[n][];
+        VisionFrame[] received = new VisionFrame[n];
         long sink = 0;
-        for (int r = 0; r < rounds; r++) {
-            for (int i = 0; i < n; i++) {
-                frames[i] = frame(++b.tag);
-                encoded[i] = b.codec.encodeBytes(frames[i]);
-            }
-            long t0 = mx.getCurrentThreadCpuTime();
-            for (int i = 0; i < n; i++) {
-                sink += b.signer.sign(encoded[i]).length;
-            }
-            long t1 = mx.getCurrentThreadCpuTime();
-            VisionFrame[] signed = new VisionFrame[n];
-            for (int i = 0; i < n; i++) {
-                signed[i] = b.signer.sign(frames[i]);
-            }
-            long t2 = mx.getCurrentThreadCpuTime();
-            for (int i = 0; i < n; i++) {
-                sink += b.follower.verify(signed[i]).ordinal();
-            }
-            long t3 = mx.getCurrentThreadCpuTime();
-            for (int i = 0; i < n; i++) {
-                try {
-                    sink += b.codec.decode(b.codec.encode(frames[i])).tag();
-                } catch (ProtocolException e) {
-                    throw new IllegalStateException(e);
+        try {
+            for (int r = 0; r < rounds; r++) {
+                for (int i = 0; i < n; i++) {
+                    frames[i] = frame(++b.tag);
+                    encoded[i] = b.codec.encodeBytes(frames[i]);
                 }
+                long t0 = mx.getCurrentThreadCpuTime();
+                for (int i = 0; i < n; i++) {
+                    wire[i] = b.signer.sign(encoded[i]);
+                }
+                long t1 = mx.getCurrentThreadCpuTime();
+                for (int i = 0; i < n; i++) {
+                    received[i] = (VisionFrame) b.codec.decode(wire[i], 0, wire[i].length);
+                }
+                long t2 = mx.getCurrentThreadCpuTime();
+                for (int i = 0; i < n; i++) {
+                    sink += b.follower.verify(received[i], wire[i], wire[i].length).ordinal();
+                }
+                long t3 = mx.getCurrentThreadCpuTime();
+                for (int i = 0; i < n; i++) {
+                    sink += again.verify(received[i]).ordinal();
+                }
+                long t4 = mx.getCurrentThreadCpuTime();
+                for (int i = 0; i < n; i++) {
+                    sink += b.codec.decode(b.codec.encode(frames[i])).tag();
+                }
+                long t5 = mx.getCurrentThreadCpuTime();
+                best[0] = Math.min(best[0], (t1 - t0) / (double) n);
+                best[1] = Math.min(best[1], (t3 - t2) / (double) n);
+                best[2] = Math.min(best[2], (t4 - t3) / (double) n);
+                best[3] = Math.min(best[3], (t5 - t4) / (double) n);
             }
-            long t4 = mx.getCurrentThreadCpuTime();
-            best[0] = Math.min(best[0], (t1 - t0) / (double) n);
-            best[1] = Math.min(best[1], (t3 - t2) / (double) n);
-            best[2] = Math.min(best[2], (t4 - t3) / (double) n);
+        } catch (ProtocolException e) {
+            throw new IllegalStateException(e);
         }
         if (sink == 42) {
             System.out.print("");

@@ -31,8 +31,10 @@ public final class MatchCommands {
     private List<String> javaJar(String module, List<String> extraOpts) {
         List<String> cmd = new ArrayList<>();
         cmd.add(install.java().toString());
-        cmd.addAll(config.processes().javaOpts());
-        cmd.addAll(extraOpts);
+        List<String> userOpts = new ArrayList<>(config.processes().javaOpts());
+        userOpts.addAll(extraOpts);
+        cmd.addAll(JvmDefaults.notOverriddenBy(userOpts));
+        cmd.addAll(userOpts);
         cmd.add("-Dsmas.root=" + install.root());
         cmd.add("-jar");
         cmd.add(install.jar(module).toString());

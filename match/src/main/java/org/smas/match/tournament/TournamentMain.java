@@ -129,7 +129,8 @@ public final class TournamentMain implements Callable<Integer> {
     Long timeoutSeconds;
 
     @Option(names = "--java-opts", paramLabel = "OPTS", description = "processes engine: JVM options for every "
-            + "process, e.g. \"-Xmx256m\"")
+            + "process, e.g. \"-Xmx256m\" (after the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC, which an "
+            + "option on the same subject replaces)")
     String javaOpts = "";
 
     @Option(names = "--rcs-java-opts", paramLabel = "OPTS", description = "processes engine: extra JVM options for "

@@ -33,7 +33,8 @@ class MatchCommandsTest {
         String coach = String.join(" ", c.coach(Path.of("/c.json")));
         String rcs = String.join(" ", c.rcs(3));
 
-        assertThat(sim).startsWith("/jdk/bin/java -Dsmas.root=" + root + " -jar " + root + "/sim/target/smas-sim.jar")
+        assertThat(sim).startsWith("/jdk/bin/java -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Dsmas.root=" + root
+                        + " -jar " + root + "/sim/target/smas-sim.jar")
                 .contains("--headless", "--seed 42", "--minutes 0.5", "--clock lockstep", "--west remote",
                         "--east dmod", "--vision-port 5001", "--action-port 5002", "--summary /s.json");
         assertThat(coach).contains("--port 5000", "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002",
@@ -100,5 +101,16 @@ class MatchCommandsTest {
         assertThatThrownBy(() -> SideSetup.builtIn(TeamKind.DMOD).withCoachArgs(List.of("--supporters", "2")))
                 .hasMessageContaining("coached team");
         assertThatThrownBy(() -> ok.withMinutes(0)).hasMessageContaining("minutes");
+    }
+
+    @Test
+    void theLocalJvmDefaultsGiveWayToTheUsersOptionsOnTheSameSubject(@TempDir Path root) throws Exception {
+        MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(
+                b -> b.javaOpts(List.of("-XX:+UseG1GC")).rcsJavaOpts(List.of("-XX:TieredStopAtLevel=4")));
+        MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
+        assertThat(c.sim(Path.of("/s.json"))).contains("-XX:TieredStopAtLevel=1", "-XX:+UseG1GC")
+                .doesNotContain("-XX:+UseSerialGC");
+        assertThat(c.rcs(1)).contains("-XX:TieredStopAtLevel=4", "-XX:+UseG1GC")
+                .doesNotContain("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC");
     }
 }
