@@ -16,6 +16,7 @@ import io.netty.channel.socket.DatagramChannel;
 import io.netty.channel.socket.DatagramPacket;
 import java.io.IOException;
 import java.net.InetSocketAddress;
+import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.ScheduledExecutorService;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -159,13 +160,18 @@ public final class UdpTransport implements AutoCloseable {
             counters.outboundDropped.add(targets.length);
             return 0;
         }
-        counters.sent.add(targets.length);
         EventLoop loop = channel.eventLoop();
         if (loop.inEventLoop()) {
             writeAll(ascii, targets);
         } else {
-            loop.execute(() -> writeAll(ascii, targets));
+            try {
+                loop.execute(() -> writeAll(ascii, targets));
+            } catch (RejectedExecutionException e) { // the socket is closing
+                counters.outboundDropped.add(targets.length);
+                return 0;
+            }
         }
+        counters.sent.add(targets.length);
         return targets.length;
     }
 
