@@ -5,8 +5,10 @@ import org.smas.protocol.Side;
 
 /**
  * Kick-off formation (DESIGN.md §3.2): positions of the east team by player
- * number, the west team negates x; the receiving team pulls players 1 and 3 back. Robots face the other goal,
- * the ball lies still at the centre.
+ * number; the west team stands at the same places turned through the centre (x → −x and y → −y, decided: the
+ * design negates x only, which put each west player on the other wing of its team frame than its east
+ * counterpart). The receiving team pulls players 1 and 3 back. Robots face the other goal, the ball lies still
+ * at the centre.
  */
 final class KickOff {
     /** East kick-off positions by player number 0..4 (x, y). */
@@ -24,7 +26,7 @@ final class KickOff {
             Side side = ObjectIds.sideOf(id);
             double[] p = (side == kicking ? KICKING : RECEIVING)[ObjectIds.playerNumber(id)];
             double sign = side == Side.EAST ? 1 : -1;
-            world.placeRobot(i, sign * p[0], p[1], side == Side.WEST ? 0 : Math.PI);
+            world.placeRobot(i, sign * p[0], sign * p[1], side == Side.WEST ? 0 : Math.PI);
         }
         world.placeBall(0, 0);
     }

@@ -36,9 +36,9 @@ public final class Referee {
         restartClocks();
     }
 
-    /** Sets up the opening kick-off: west kicks off first. */
+    /** Sets up the opening kick-off: a toss from the seeded stream decides who kicks off first (decided: not always west). */
     public void openMatch(World world) {
-        KickOff.place(world, Side.WEST);
+        KickOff.place(world, world.toss());
         restartClocks();
     }
 

@@ -4,6 +4,7 @@ import java.util.SplittableRandom;
 import org.smas.geom.Angles;
 import org.smas.geom.Field;
 import org.smas.protocol.ObjectIds;
+import org.smas.protocol.Side;
 
 /**
  * The bodies of a match and how they move in one fixed step: ten SocSmall robots and a GolfBall on the
@@ -44,6 +45,9 @@ public final class World {
     private final double[] wantHeading = new double[ROBOTS];
     private final double[] wantSpeed = new double[ROBOTS];
     private final boolean[] wantKick = new boolean[ROBOTS];
+    /** The step's order of the robots: nearest the ball first (see {@link #orderByBall()}). */
+    private final int[] order = new int[ROBOTS];
+    private final double[] orderKey = new double[ROBOTS];
 
     private double ballX;
     private double ballY;
@@ -101,6 +105,11 @@ public final class World {
         ballVy = 0;
     }
 
+    /** A fair coin from the seeded stream: the side that kicks off first. */
+    public Side toss() {
+        return noise.nextBoolean() ? Side.WEST : Side.EAST;
+    }
+
     /** Sets the ball's velocity (m/s). */
     public void setBallVelocity(double vx, double vy) {
         ballVx = vx;
@@ -116,13 +125,35 @@ public final class World {
         kickedBy = 0;
         double startX = ballX;
         double startY = ballY;
+        orderByBall();
         moveBall(dt);
-        for (int i = 0; i < ROBOTS; i++) {
-            moveRobot(i, dt);
+        for (int k = 0; k < ROBOTS; k++) {
+            moveRobot(order[k], dt);
         }
         double dx = ballX - startX;
         double dy = ballY - startY;
         ballTravel = Math.sqrt(dx * dx + dy * dy);
+    }
+
+    /**
+     * Orders the robots by their distance to the ball before the step, nearest first (ties by index). Every scan
+     * of the step follows this order, and a distance is the same in the mirrored world.
+     */
+    private void orderByBall() {
+        for (int i = 0; i < ROBOTS; i++) {
+            double dx = x[i] - ballX;
+            double dy = y[i] - ballY;
+            double d = dx * dx + dy * dy;
+            int k = i;
+            // insertion sort: stable, no allocation
+            while (k > 0 && orderKey[k - 1] > d) {
+                orderKey[k] = orderKey[k - 1];
+                order[k] = order[k - 1];
+                k--;
+            }
+            orderKey[k] = d;
+            order[k] = i;
+        }
     }
 
     private void moveBall(double dt) {
@@ -207,7 +238,8 @@ public final class World {
 
     /** Another robot than {@code blocker} the ball also touches (within the pinch margin), or −1. */
     private int pincher(int blocker) {
-        for (int k = 0; k < ROBOTS; k++) {
+        for (int n = 0; n < ROBOTS; n++) {
+            int k = order[n];
             if (k != blocker) {
                 double dx = ballX - x[k];
                 double dy = ballY - y[k];
@@ -221,7 +253,8 @@ public final class World {
 
     /** Index of a robot the ball at (nx, ny) moving along (ux, uy) runs into, or −1. */
     private int robotHit(double nx, double ny, double ux, double uy) {
-        for (int j = 0; j < ROBOTS; j++) {
+        for (int n = 0; n < ROBOTS; n++) {
+            int j = order[n];
             double dx = nx - x[j];
             double dy = ny - y[j];
             if (dx * dx + dy * dy < CONTACT2 && ux * (ballX - x[j]) + uy * (ballY - y[j]) < 0) {
@@ -306,7 +339,8 @@ public final class World {
 
     /** Index of the first robot the centre (nx, ny) would come too close to, {@link #CORNER}, or {@link #NOBODY}. */
     private int blocker(int i, double nx, double ny) {
-        for (int j = 0; j < ROBOTS; j++) {
+        for (int n = 0; n < ROBOTS; n++) {
+            int j = order[n];
             if (j != i) {
                 double dx = nx - x[j];
                 double dy = ny - y[j];
