@@ -6,8 +6,10 @@ import org.junit.jupiter.api.Test;
 import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.SeenObject;
+import org.smas.protocol.Side;
 import org.smas.protocol.VisionFrame;
 import org.smas.sim.testing.ChaserRoster;
+import org.smas.sim.world.World;
 
 class MatchDeterminismTest {
 
@@ -49,9 +51,25 @@ class MatchDeterminismTest {
         assertThat(f.object(15).x()).isEqualTo(1.2);
         assertThat(f.object(15).heading()).isEqualTo(Math.PI);
         assertThat(f.object(6).x()).isEqualTo(-0.5);
-        // west kicks off: its driver (player 3 = id 8) stands next to the ball, east's (id 13) stands back
-        assertThat(f.object(8).x()).isEqualTo(-0.15);
-        assertThat(f.object(13).x()).isEqualTo(0.5);
-        assertThat(f.object(13).y()).isEqualTo(-0.25);
+    }
+
+    @Test
+    void theSeedTossesWhoKicksOffAndTheFormationsAreEachOthersMirrorImage() {
+        boolean[] seen = new boolean[2];
+        for (long seed = 1; seed <= 20; seed++) {
+            MatchSetup setup = MatchSetup.of(seed, 1, TeamKind.BASELINE, TeamKind.DMOD);
+            VisionFrame f = new Match(setup, new ChaserRoster(setup)).frame();
+            Side kicking = new World(seed).toss();
+            seen[kicking.ordinal()] = true;
+            // the kicking team's driver (player 3: ids 8 and 13) stands next to the ball, the other's stands back
+            int driver = kicking == Side.WEST ? 8 : 13;
+            int receiver = kicking == Side.WEST ? 13 : 8;
+            double sign = kicking == Side.WEST ? 1 : -1;
+            assertThat(f.object(driver).x()).isEqualTo(sign * -0.15);
+            assertThat(f.object(driver).y()).isEqualTo(0.0);
+            assertThat(f.object(receiver).x()).isEqualTo(sign * 0.5);
+            assertThat(f.object(receiver).y()).isEqualTo(sign * -0.25);
+        }
+        assertThat(seen).as("both sides kick off on some of the seeds").containsOnly(true);
     }
 }

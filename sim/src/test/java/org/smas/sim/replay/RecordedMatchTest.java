@@ -20,6 +20,7 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.play.Goal;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.testing.LogFixtures;
+import org.smas.sim.world.World;
 
 /** A log recorded by playing a real match headless, read back tick by tick. */
 class RecordedMatchTest {
@@ -50,9 +51,11 @@ class RecordedMatchTest {
             assertSame(m.snapshot(t), played.at(t));
         }
         assertSame(m.snapshot(m.lastTick()), played.at(m.lastTick()));
-        // kick-off: the positions before the first step
+        // kick-off, tossed from the seed: the positions before the first step; west's player 1 (id 6) stands
+        // on the axis when west kicks off and back at y = −0.25 when it receives
         assertThat(m.ballX(0)).isZero();
-        assertThat(m.robot(0, 6)).containsExactly(-0.5, 0.0, 0.0);
+        double westPlayer1Y = new World(SEED).toss() == Side.WEST ? 0.0 : -0.25;
+        assertThat(m.robot(0, 6)).containsExactly(-0.5, westPlayer1Y, 0.0);
         assertThat(m.state(0)).isEqualTo(GameState.RUNNING);
         assertThat(m.state(m.lastTick())).isEqualTo(GameState.ENDED);
         assertThat(m.seconds(m.lastTick())).isEqualTo(30.0);
