@@ -37,8 +37,8 @@ import org.smas.sim.testing.LogFixtures;
 @Tag("system")
 class ReplayViewerTest {
     private static final Path SHOTS = Path.of("target", "replay-screenshots");
-    /** Seed 2 plays 2-0 in one minute, the second goal two ticks before the end. */
-    private static final long SEED = 2;
+    /** Seed 268 plays 2-0 in one minute, the second goal three ticks before the end. */
+    private static final long SEED = 268;
 
     private static Path log;
     private static List<Goal> goals;
@@ -47,7 +47,7 @@ class ReplayViewerTest {
     @BeforeAll
     static void recordAMatch() throws IOException {
         Files.createDirectories(SHOTS);
-        LogFixtures.Played played = LogFixtures.play(SHOTS.resolve("replay-seed2.log"), SEED, 1);
+        LogFixtures.Played played = LogFixtures.play(SHOTS.resolve("replay-seed268.log"), SEED, 1);
         log = played.log();
         goals = played.engine().match().goals();
     }
@@ -77,7 +77,7 @@ class ReplayViewerTest {
         ReplayFrame f = viewer.frame();
 
         // opened at kick-off, paused; the title names the file, the seed and the teams
-        assertThat(onEdt(f::getTitle)).contains("replay-seed2.log", "seed 2", "baseline vs dmod");
+        assertThat(onEdt(f::getTitle)).contains("replay-seed268.log", "seed 268", "baseline vs dmod");
         assertThat(onEdt(f::clockText)).isEqualTo("0:00.0 / 1:00.0");
         assertThat(onEdt(f::tickText)).isEqualTo("tick 0 / 2400");
         assertThat(onEdt(f::scoreText)).isEqualTo("West 0 : 0 East");
@@ -176,7 +176,7 @@ class ReplayViewerTest {
         assertThat(onEdt(() -> f.field().shown().time().tick())).isEqualTo(onEdt(() -> f.player().tick()));
         String tip = onEdt(() -> f.slider().getToolTipText(new java.awt.event.MouseEvent(f.slider(),
                 java.awt.event.MouseEvent.MOUSE_MOVED, 0, 0, xGoal, y, 0, false)));
-        assertThat(tip).isEqualTo("0:19.5 west scores: 1-0 (tick " + goals.get(0).tick() + ")");
+        assertThat(tip).isEqualTo("0:13.8 west scores: 1-0 (tick " + goals.get(0).tick() + ")");
 
         // a moment with the robots around the ball, for the screenshot
         onEdt(() -> {
