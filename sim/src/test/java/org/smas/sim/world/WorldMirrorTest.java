@@ -24,14 +24,7 @@ class WorldMirrorTest {
     /** A scrum round the ball, with random commands held for {@link #STEPS} steps. */
     @Property(tries = 300)
     void aMirroredWorldStepsToTheMirroredWorld(@ForAll long seed) {
-        Scene scene = Scene.scrum(new SplittableRandom(seed));
-        World world = scene.build(seed, false);
-        World turned = scene.build(seed, true);
-        for (int step = 0; step < STEPS; step++) {
-            world.step(WorldFixtures.DT);
-            turned.step(WorldFixtures.DT);
-            assertMirrored(world, turned, step);
-        }
+        stepSideBySide(Scene.scrum(new SplittableRandom(seed)), seed);
     }
 
     @Test
@@ -41,13 +34,7 @@ class WorldMirrorTest {
         scene.ball(0.3, 0.1, 0, 0);
         scene.robot(0, 0.15, 0.1, 0, 0, 1);
         scene.robot(7, 0.3 + 0.1, 0.1 + 0.2, 0, -Math.PI / 2, 1);
-        World world = scene.build(3, false);
-        World turned = scene.build(3, true);
-        for (int step = 0; step < STEPS; step++) {
-            world.step(WorldFixtures.DT);
-            turned.step(WorldFixtures.DT);
-            assertMirrored(world, turned, step);
-        }
+        stepSideBySide(scene, 3);
     }
 
     @Test
@@ -78,6 +65,17 @@ class WorldMirrorTest {
             }
         }
         assertThat(westFirst).isBetween(80, 120);
+    }
+
+    /** Steps the scene and its mirror image with the same seed, checking after every step. */
+    private static void stepSideBySide(Scene scene, long seed) {
+        World world = scene.build(seed, false);
+        World turned = scene.build(seed, true);
+        for (int step = 0; step < STEPS; step++) {
+            world.step(WorldFixtures.DT);
+            turned.step(WorldFixtures.DT);
+            assertMirrored(world, turned, step);
+        }
     }
 
     private static void assertMirrored(World world, World turned, int step) {

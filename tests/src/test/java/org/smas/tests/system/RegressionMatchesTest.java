@@ -40,9 +40,9 @@ class RegressionMatchesTest {
     private static final boolean RERECORD = Boolean.getBoolean("smas.rerecord");
 
     /**
-     * Seeds 1–3 with the coach's defaults (seed 3 holds a completed pass); seeds 13 and 144 with the design's pass
-     * rule, so the records hold more passes (seed 13: one completed and one kick blocked at once, a short one; seed
-     * 144: one intercepted, two short ones, and a goal) and the coach's pass orders.
+     * Seeds 1–3 with the coach's defaults (seed 1 holds a completed pass, seeds 2 and 3 a goal each); seeds 13 and
+     * 144 with the design's pass rule, so the records hold more of the coach's pass orders (seed 13: seven, one
+     * kicked, reaching another teammate than the receiver; seed 144: five, none kicked).
      */
     @ParameterizedTest(name = "seed {0} {1}")
     @CsvSource({"1,", "2,", "3,", "13,design", "144,design"})
