@@ -25,18 +25,23 @@ final class Goalie {
     /** A clearance kick must point at least this far away from straight back at our goal. */
     private static final double CLEAR_TOLERANCE = Math.PI / 4;
 
+    /** A ball this close to our end line (its centre's x) can only be pushed along it, not cleared from behind. */
+    static final double ON_LINE_X = -Field.HALF_LENGTH + 2.5 * Field.BALL_RADIUS;
+
     private final BallControl ballControl;
     private final ObstacleAvoidance avoidance;
+    private final boolean blocksLine;
 
-    Goalie(BallControl ballControl, ObstacleAvoidance avoidance) {
+    Goalie(BallControl ballControl, ObstacleAvoidance avoidance, TeamStyle style) {
         this.ballControl = ballControl;
         this.avoidance = avoidance;
+        this.blocksLine = style.followsCoach();
     }
 
     void act(WorldView w, Move out) {
         Vec2 me = w.me();
         Vec2 ball = w.ballAbs();
-        if (ball.x() < me.x()) {
+        if (ball.x() < me.x() && !(blocksLine && onLineBesideGoal(ball))) {
             clear(w, out);
             return;
         }
@@ -54,6 +59,15 @@ final class Goalie {
         double heading = StrictMath.atan2(Math.signum(dy), -PRESS);
         // facing the wrong way, turn on the spot first: moving while turning would carry me past the post
         out.set(heading, StrictMath.cos(Angles.difference(heading, w.heading())), false);
+    }
+
+    /**
+     * A ball against our end line beside the goal mouth: no robot gets behind it to clear it, and an attacker
+     * pushes it along the line into the goal (how most of FastBreak's goals were scored). The goalie keeps its
+     * post instead, where the ball runs into it.
+     */
+    static boolean onLineBesideGoal(Vec2 ball) {
+        return ball.x() < ON_LINE_X && Math.abs(ball.y()) > GUARD_Y;
     }
 
     /** Where to stand: level with the ball, or where a ball rolling at our goal crosses the goal line. */

@@ -59,7 +59,7 @@ public final class PlayerBrain {
         PassAngleControl passAngle = new PassAngleControl(rules.passAngle());
         BallControl ballControl = new BallControl(avoidance);
         this.driveBall = new DriveBall(ballControl, style);
-        this.goalie = new Goalie(ballControl, avoidance);
+        this.goalie = new Goalie(ballControl, avoidance, style);
         this.backup = new Backup(driveBall, avoidance);
         this.offside = new Offside(avoidance);
         this.center = new Center(driveBall, avoidance);
