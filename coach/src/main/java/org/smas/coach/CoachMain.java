@@ -114,10 +114,11 @@ public final class CoachMain implements Callable<Integer> {
                     + "${DEFAULT-VALUE})")
     int supporters = CoachConfig.DEFAULT_SUPPORTERS;
 
-    @Option(names = "--formation", paramLabel = "design|sweeper|forward", converter = FormationConverter.class,
+    @Option(names = "--formation", paramLabel = "design|sweeper|forward|adaptive", converter = FormationConverter.class,
             description = "the standing roles: design = goalie, backup, offside, drive ball, center by player "
                     + "number; sweeper = the same with player 1 as sweeper, goal-side of the ball; forward = the "
-                    + "sweeper formation with player 4 as forward, just ahead of the ball (default forward)")
+                    + "sweeper formation with player 4 as forward, just ahead of the ball; adaptive = forward, and "
+                    + "design while the opponents mark man to man (default adaptive)")
     Formation formation = Formation.DEFAULT;
 
     @Option(names = "--faults", paramLabel = "SPEC", converter = FaultSpecConverter.class,

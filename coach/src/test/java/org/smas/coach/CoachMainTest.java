@@ -46,7 +46,7 @@ class CoachMainTest {
             "--pass-margin|NaN|pass margin must be",
             "--pass-line-up|91|pass line-up must be 0.0..90.0 degrees",
             "--pass-line-up|-1|pass line-up must be",
-            "--formation|diamond|formation must be design, sweeper or forward"})
+            "--formation|diamond|formation must be design, sweeper, forward or adaptive"})
     void badValuesFailWithExitCode2AndSayWhy(String option, String value, String message) {
         assertThat(run(option, value)).isEqualTo(2);
         assertThat(err.toString()).contains(message);
@@ -85,7 +85,7 @@ class CoachMainTest {
     void formationDefaultsToTheForwardAndDesignKeepsTheDesignsBackup() {
         CoachMain main = new CoachMain();
         new CommandLine(main).parseArgs();
-        assertThat(main.config().roles().formation()).isEqualTo(Formation.FORWARD);
+        assertThat(main.config().roles().formation()).isEqualTo(Formation.ADAPTIVE);
         CoachMain sweeper = new CoachMain();
         new CommandLine(sweeper).parseArgs("--formation", "sweeper");
         assertThat(sweeper.config().roles().formation()).isEqualTo(Formation.SWEEPER);

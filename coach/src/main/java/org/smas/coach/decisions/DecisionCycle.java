@@ -5,6 +5,8 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntPredicate;
 import org.smas.coach.CoachConfig;
+import org.smas.coach.formation.Formation;
+import org.smas.coach.formation.MarkingWatch;
 import org.smas.coach.passes.ActivePass;
 import org.smas.coach.passes.PassPlanner;
 import org.smas.coach.passes.PassRules;
@@ -41,6 +43,7 @@ public final class DecisionCycle {
     private final RoleRefresh refresh;
     private final ActivePass pass;
     private final SupportPlay support;
+    private final MarkingWatch marking = new MarkingWatch();
     private final CoordinationMode mode;
     private final AtomicInteger newcomers = new AtomicInteger();
     private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
@@ -116,6 +119,9 @@ public final class DecisionCycle {
                 choose(swap.oldGoalie());
             }
         }
+        if (running && roles.formation().adapts()) {
+            adaptFormation();
+        }
         if (pass.isActive() && (!running || pass.isOver(world, n, permitted))) {
             team = endPass(n);
         }
@@ -166,6 +172,19 @@ public final class DecisionCycle {
             team = teamStrategy();
         }
         return collect(n, permitted, team, swap, planned);
+    }
+
+    /** An adapting formation follows the opponents' marking: its players hear their new roles. */
+    private void adaptFormation() {
+        int goalie = roles.goalie();
+        marking.update(world, goalie < 0 ? -1 : world.ourSlot(goalie));
+        Formation wanted = marking.marking() ? roles.formation().againstMarking() : roles.formation();
+        if (wanted != roles.playing()) {
+            int changed = roles.play(wanted);
+            for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+                chosen[s] |= (changed & (1 << s)) != 0;
+            }
+        }
     }
 
     private void markSupporters() {
@@ -244,6 +263,7 @@ public final class DecisionCycle {
         pass.reset();
         support.reset();
         roles.reset();
+        marking.reset();
         refresh.reset();
         newcomers.set((1 << ObjectIds.TEAM_SIZE) - 1);
     }

@@ -23,10 +23,18 @@ public enum Formation {
      * +0.95, −0.04 and +0.75 on three other ranges; the driver finds the blocker with a pass about once a match
      * (docs/COACHING.md).
      */
-    FORWARD(Strategy.SWEEPER, Strategy.FORWARD);
+    FORWARD(Strategy.SWEEPER, Strategy.FORWARD),
+    /**
+     * The forward formation, switched to the design's roles while the opponents mark our players man to man
+     * ({@link MarkingWatch}): marked, the forward and the sweeper only stand beside their markers. Measured against
+     * the ManMarking TeamBots team (seeds 30001–30100, 10 min): 64 wins in 100 with the design's roles, 38 with the
+     * forward formation; against FastBreak, DMod and PackedDefence the forward formation is the better one
+     * (docs/COACHING.md).
+     */
+    ADAPTIVE(Strategy.SWEEPER, Strategy.FORWARD);
 
     /** The formation a coach plays unless told otherwise. */
-    public static final Formation DEFAULT = FORWARD;
+    public static final Formation DEFAULT = ADAPTIVE;
 
     private final int player1;
     private final int player4;
@@ -45,13 +53,34 @@ public enum Formation {
         };
     }
 
+    /** Player 1's role (the design's backup, or the sweeper). */
+    public int player1() {
+        return player1;
+    }
+
+    /** Player 4's role (the design's center, or the forward). */
+    public int player4() {
+        return player4;
+    }
+
+    /** Whether the coach changes the roles with the opponents' play ({@link #ADAPTIVE}). */
+    public boolean adapts() {
+        return this == ADAPTIVE;
+    }
+
+    /** What an adapting formation plays against man-marking opponents. */
+    public Formation againstMarking() {
+        return adapts() ? DESIGN : this;
+    }
+
     public static Formation parse(String s) {
         return switch (s.toLowerCase(Locale.ROOT)) {
             case "design" -> DESIGN;
             case "sweeper" -> SWEEPER;
             case "forward" -> FORWARD;
+            case "adaptive" -> ADAPTIVE;
             default -> throw new IllegalArgumentException(
-                    "formation must be design, sweeper or forward, not '" + s + "'");
+                    "formation must be design, sweeper, forward or adaptive, not '" + s + "'");
         };
     }
 }

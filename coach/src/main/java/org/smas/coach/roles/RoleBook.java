@@ -18,6 +18,8 @@ public final class RoleBook {
 
     private final int firstId;
     private final Formation formation;
+    /** The formation played now: the configured one, or what an adapting one plays against man-marking. */
+    private Formation playing;
     private final int[] role = new int[ObjectIds.TEAM_SIZE];
     private final int[] object = new int[ObjectIds.TEAM_SIZE];
 
@@ -34,10 +36,40 @@ public final class RoleBook {
 
     /** Every player back to its initial role in the formation (id mod 5). */
     public void reset() {
+        playing = formation;
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             role[s] = formation.initialRole(firstId + s);
             object[s] = 0;
         }
+    }
+
+    /** The formation the coach started from (its {@code --formation}). */
+    public Formation formation() {
+        return formation;
+    }
+
+    /** The formation played now. */
+    public Formation playing() {
+        return playing;
+    }
+
+    /**
+     * Plays {@code next} from now on: the players holding the current formation's player-1 and player-4 roles take
+     * {@code next}'s (whoever holds them after goalie swaps). Returns a bit per slot whose role changed.
+     */
+    public int play(Formation next) {
+        Objects.requireNonNull(next, "next");
+        int changed = 0;
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int r = role[s];
+            int now = r == playing.player1() ? next.player1() : r == playing.player4() ? next.player4() : r;
+            if (now != r) {
+                role[s] = now;
+                changed |= 1 << s;
+            }
+        }
+        playing = next;
+        return changed;
     }
 
     private int slot(int robotId) {

@@ -42,9 +42,10 @@ public final class CoachOptions {
             + "have the ball, 0..3 (0 = no support play)")
     String supporters;
 
-    @Option(names = "--formation", paramLabel = "design|sweeper|forward", description = "coach: the standing roles "
-            + "(the coach's default: forward, player 1 sweeper goal-side of the ball and player 4 forward just ahead "
-            + "of it; sweeper = the sweeper with the design's center; design = the design's backup and center)")
+    @Option(names = "--formation", paramLabel = "design|sweeper|forward|adaptive", description = "coach: the "
+            + "standing roles (the coach's default: adaptive, which plays forward — player 1 sweeper goal-side of the "
+            + "ball and player 4 forward just ahead of it — and design while the opponents mark man to man; sweeper = "
+            + "the sweeper with the design's center; design = the design's backup and center)")
     String formation;
 
     @Option(names = "--coach-arg", paramLabel = "ARG", description = "any other coach option, one word per use "

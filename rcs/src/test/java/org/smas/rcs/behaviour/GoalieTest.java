@@ -56,6 +56,28 @@ class GoalieTest {
         assertThat(c.speed()).isPositive();
     }
 
+    /**
+     * A ball against our end line beside the goal: our goalie keeps its post, where a ball pushed along the line
+     * runs into it, instead of walking round the ball to clear it (and knocking it in); DMod's goalie still clears.
+     */
+    @Test
+    void keepsItsPostAgainstABallOnTheEndLineBesideTheGoal() {
+        double ballX = -Field.HALF_LENGTH + Field.BALL_RADIUS + 0.01;
+        assertThat(Goalie.onLineBesideGoal(new org.smas.geom.Vec2(ballX, -0.4))).isTrue();
+        assertThat(Goalie.onLineBesideGoal(new org.smas.geom.Vec2(ballX, -0.2))).as("in the mouth: clear").isFalse();
+        PlayerBrain ours = new PlayerBrain(10, TeamStyle.SMAS, FuzzyRules.bundled());
+        Kinematics robot = new Kinematics(-1.30, -0.1, Math.PI / 2);
+        for (int tick = 0; tick < 80; tick++) {
+            robot.step(ours.decide(Scene.of().ball(ballX, -0.4).tick(tick)
+                    .robot(10, robot.x, robot.y, robot.heading).frame()));
+        }
+        assertThat(robot.x).isLessThan(-1.29);
+        assertThat(robot.y).isBetween(-Goalie.GUARD_Y - Goalie.STOP, -Goalie.GUARD_Y + Goalie.STOP);
+        PlayerBrain dmod = new PlayerBrain(15, TeamStyle.DMOD, FuzzyRules.bundled());
+        Command clear = dmod.decide(Scene.of().ball(-ballX, 0.4).robot(15, 1.30, 0.1, 3 * Math.PI / 2).frame());
+        assertThat(clear.speed()).as("DMod's goalie goes round the ball to clear it").isPositive();
+    }
+
     @Test
     void eastGoalieGuardsTheEastGoal() {
         PlayerBrain goalie = new PlayerBrain(15, TeamStyle.DMOD, FuzzyRules.bundled());
