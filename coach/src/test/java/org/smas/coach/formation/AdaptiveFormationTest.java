@@ -48,24 +48,17 @@ class AdaptiveFormationTest {
         assertThat(watch.marking()).isTrue();
     }
 
+    /** Opponents on our side of our players, or keeping their distance, mark nobody. */
     @Test
-    void opponentsBehindOurPlayersAreNoMarkers() {
-        MarkingWatch watch = new MarkingWatch();
-        WorldModel behind = world(-0.15);
-        for (int k = 0; k < 2 * MarkingWatch.FIRST_FRAMES; k++) {
-            watch.update(behind, 4);
+    void opponentsBehindOurPlayersOrFarFromThemAreNoMarkers() {
+        for (double gap : new double[] {-0.15, 0.4}) {
+            MarkingWatch watch = new MarkingWatch();
+            WorldModel w = world(gap);
+            for (int k = 0; k < 2 * MarkingWatch.FIRST_FRAMES; k++) {
+                watch.update(w, 4);
+            }
+            assertThat(watch.marking()).as("opponents %.2f goal-side", gap).isFalse();
         }
-        assertThat(watch.marking()).isFalse();
-    }
-
-    @Test
-    void opponentsKeepingTheirDistanceAreNoMarkers() {
-        MarkingWatch watch = new MarkingWatch();
-        WorldModel loose = world(0.4);
-        for (int k = 0; k < 2 * MarkingWatch.FIRST_FRAMES; k++) {
-            watch.update(loose, 4);
-        }
-        assertThat(watch.marking()).isFalse();
     }
 
     @Test
