@@ -159,7 +159,8 @@ class DecisionCycleTest {
             cycle.welcome(9);
             Decision d = cycle.onFrame(Frames.frame().tag(1), ALL);
             int player1 = f == Formation.DESIGN ? Strategy.BACKUP : Strategy.SWEEPER;
-            int player4 = f == Formation.FORWARD ? Strategy.FORWARD : Strategy.CENTER;
+            // the adaptive formation starts as the forward one
+            int player4 = f == Formation.FORWARD || f == Formation.ADAPTIVE ? Strategy.FORWARD : Strategy.CENTER;
             assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, player1, 0));
             assertThat(d.forRobot(9)).isEqualTo(new PlayerInstruction(9, player4, 0));
             assertThat(cycle.roles().role(6)).isEqualTo(player1);
