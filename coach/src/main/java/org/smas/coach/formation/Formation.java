@@ -28,7 +28,7 @@ public enum Formation {
      * The forward formation, switched to the design's roles while the opponents mark our players man to man
      * ({@link MarkingWatch}): marked, the forward and the sweeper only stand beside their markers. Measured against
      * the ManMarking TeamBots team (seeds 30001–30100, 10 min): 64 wins in 100 with the design's roles, 38 with the
-     * forward formation; against FastBreak, DMod and PackedDefence the forward formation is the better one
+     * forward formation; against FastBreak and DMod the forward formation is the better one
      * (docs/COACHING.md).
      */
     ADAPTIVE(Strategy.SWEEPER, Strategy.FORWARD);
