@@ -258,6 +258,7 @@ final class MessageReader {
         in.endPiece();
         long decision = -1;
         int passTo = 0;
+        String label = null;
         ActionAuth auth = null;
         while (in.nextPiece()) {
             Piece p = in.prefix();
@@ -269,13 +270,16 @@ final class MessageReader {
             } else if (p == Piece.PS && passTo == 0) {
                 passTo = robotId("receiver id");
                 in.endPiece();
-            } else if (p == Piece.DT || p == Piece.PS) {
+            } else if (p == Piece.DS && label == null) {
+                label = DisplayText.unescape(in.readRest(), in);
+                in.endPiece();
+            } else if (p == Piece.DT || p == Piece.PS || p == Piece.DS) {
                 throw in.error("piece " + p.word() + " appears twice");
             } else {
                 skip();
             }
         }
-        return new RobotAction(tag, id, steer, speed, op, decision, passTo, auth);
+        return new RobotAction(tag, id, steer, speed, op, decision, passTo, label, auth);
     }
 
     /** The remaining pieces, of which only an {@code AU} is read (others are skipped); its value or {@code null}. */

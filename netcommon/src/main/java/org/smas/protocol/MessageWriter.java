@@ -134,6 +134,11 @@ final class MessageWriter {
             robot(a.passTo());
             out.append("PS ").append(a.passTo()).append(';');
         }
+        if (a.displayString() != null) {
+            out.append("DS");
+            DisplayText.escape(a.displayString(), out);
+            out.append(';');
+        }
         auth(a.auth(), out);
     }
 

@@ -2,7 +2,7 @@ package org.smas.protocol;
 
 /** The prefix words of pieces this codec knows (docs/PROTOCOL.md lists what each carries). */
 enum Piece {
-    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, SP, HB, AU, AN, AP, AC, AK, IC, FA;
+    CH, TAG, SCR, GM, TK, ID, GS, FR, DT, PS, PQ, NM, SEC, PG, VS, SIM, PD, SUB, UNSUB, SP, HB, AU, AN, AP, AC, AK, IC, FA, DS;
 
     private final String word = name();
 
@@ -24,7 +24,7 @@ enum Piece {
                     case 'T' -> c1 == 'K' ? TK : null;
                     case 'I' -> c1 == 'D' ? ID : c1 == 'C' ? IC : null;
                     case 'F' -> c1 == 'R' ? FR : c1 == 'A' ? FA : null;
-                    case 'D' -> c1 == 'T' ? DT : null;
+                    case 'D' -> c1 == 'T' ? DT : c1 == 'S' ? DS : null;
                     case 'P' -> c1 == 'Q' ? PQ : c1 == 'G' ? PG : c1 == 'D' ? PD : c1 == 'S' ? PS : null;
                     case 'S' -> c1 == 'P' ? SP : null;
                     case 'N' -> c1 == 'M' ? NM : null;

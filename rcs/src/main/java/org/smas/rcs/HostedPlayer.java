@@ -17,6 +17,8 @@ final class HostedPlayer {
     private HostedRobots robots;
     private int robotId;
     private Command last;
+    /** Whether the robot has shown a label: from then on every action says which (none included). */
+    private boolean labelled;
     private boolean finished;
 
     /** @param host hosts the team's robot with the given id (its side follows from the id) */
@@ -33,6 +35,7 @@ final class HostedPlayer {
         robots = host.apply(id);
         robotId = id;
         finished = false;
+        labelled = false;
         // what the simulator holds for a remote robot until its first command: standing, facing the other goal
         last = Command.stop(ObjectIds.sideOf(id).attackSign() > 0 ? 0 : Math.PI);
     }
@@ -49,6 +52,18 @@ final class HostedPlayer {
             last = c;
         }
         return last;
+    }
+
+    /**
+     * The label to send with the robot's action: the one it shows after its last step, {@code ""} for none, or
+     * {@code null} while it never showed one (its actions then carry no label, as those of our own brains). Sent
+     * with every action rather than on changes, so a lost datagram delays a label by one frame at most.
+     */
+    String displayString() {
+        String s = robots.displayString(robotId);
+        s = s == null ? "" : s;
+        labelled |= !s.isEmpty();
+        return labelled ? s : null;
     }
 
     /** The command last sent. */

@@ -205,7 +205,7 @@ public final class RobotDecider {
             return;
         }
         if (frame.state() == GameState.ENDED) {
-            send(frame, hosted.last(), 0, 0);
+            send(frame, hosted.last(), 0, 0, hosted.displayString());
             hosted.finish();
             if (!ended) {
                 ended = true;
@@ -219,13 +219,13 @@ public final class RobotDecider {
         }
         long t0 = nanoClock.getAsLong();
         Command c = hosted.step(frame);
-        send(frame, c, (nanoClock.getAsLong() - t0) / 1000, 0);
+        send(frame, c, (nanoClock.getAsLong() - t0) / 1000, 0, hosted.displayString());
     }
 
-    private void send(VisionFrame frame, Command c, long micros, int passTo) {
+    private void send(VisionFrame frame, Command c, long micros, int passTo, String displayString) {
         stats.recordDecision(micros);
         sink.send(new RobotAction(frame.tag(), robotId(), c.heading(), c.speed(),
-                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros, passTo));
+                c.kick() ? ActionOp.MOVE_AND_KICK : ActionOp.MOVE, micros, passTo, displayString, null));
         stats.actionSent();
     }
 
@@ -239,7 +239,7 @@ public final class RobotDecider {
         long t0 = nanoClock.getAsLong();
         Command c = brain.decide(frame);
         long micros = (nanoClock.getAsLong() - t0) / 1000;
-        send(frame, c, micros, c.kick() ? brain.passKickTo() : 0);
+        send(frame, c, micros, c.kick() ? brain.passKickTo() : 0, null);
         stats.playCounters(brain.passOrders(), brain.passesKicked(), brain.catches());
         if (!ended && frame.state() == GameState.ENDED) {
             ended = true;

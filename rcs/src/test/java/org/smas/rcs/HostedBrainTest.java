@@ -22,12 +22,19 @@ class HostedBrainTest {
     private final AtomicInteger steps = new AtomicInteger();
     private final AtomicInteger finished = new AtomicInteger();
     private final AtomicInteger ended = new AtomicInteger();
+    /** The label the team shows as of its last step ({@code null}: none set yet, as TeamBots' "blank"). */
+    private String label;
     /** Steps 1, 2, 4, … turn to 1.0 rad; step 3 throws (the host answers null): the previous command stands. */
     private final HostedRobots team = new HostedRobots() {
         @Override
         public Command decide(int robotId, VisionFrame frame) {
             int n = steps.incrementAndGet();
             return n == 3 ? null : new Command(1.0, 0.1 * n, n == 2);
+        }
+
+        @Override
+        public String displayString(int robotId) {
+            return label;
         }
 
         @Override
@@ -82,5 +89,20 @@ class HostedBrainTest {
         assertThat(ended).hasValue(1);
         assertThat(sent).extracting(RobotAction::speed).containsExactly(0.1, 0.1, 0.1);
         assertThat(hostedFor).containsExactly(7);
+    }
+
+    @Test
+    void everyActionCarriesTheLabelOnceTheRobotHasShownOne() {
+        RobotDecider d = decider();
+        d.onPermit(9, CoordinationMode.SYNCHRONIZED);
+        d.onFrame(frame(1, GameState.RUNNING), false);
+        label = "ball";
+        d.onFrame(frame(2, GameState.RUNNING), false);
+        d.onFrame(frame(3, GameState.RUNNING), false);
+        label = null;
+        d.onFrame(frame(4, GameState.RUNNING), false);
+        d.onFrame(frame(5, GameState.ENDED), false);
+        assertThat(sent).extracting(RobotAction::displayString).as("none, then the label while it stands, then none")
+                .containsExactly(null, "ball", "ball", "", "");
     }
 }

@@ -343,6 +343,7 @@ public final class MatchEngine implements AutoCloseable {
             }
             RelayedPilot relay = roster.relayed(id);
             relay.set(intake.next(id, relay.current()));
+            relay.show(intake.displayString(id));
         }
         match.decide();
         takeCopies();

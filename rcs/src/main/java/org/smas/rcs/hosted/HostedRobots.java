@@ -12,6 +12,14 @@ public interface HostedRobots {
     /** Robot {@code robotId}'s command for {@code frame}; {@code null} keeps its previous command. */
     Command decide(int robotId, VisionFrame frame);
 
+    /**
+     * The label robot {@code robotId}'s team shows under it as of its last decision (TeamBots'
+     * {@code setDisplayString}), cleaned as the simulator shows it; {@code null} or {@code ""} for none.
+     */
+    default String displayString(int robotId) {
+        return null;
+    }
+
     /** The final whistle: the team's end-of-trial calls, once; releases what the team was loaded from. */
     void finish();
 }

@@ -14,6 +14,7 @@ import org.smas.protocol.CodedAction;
 import org.smas.protocol.Message;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.RobotAction;
+import org.smas.sim.play.DisplayString;
 import org.smas.sim.play.RobotCommand;
 import org.smas.sim.stats.LatencyStats;
 import org.smas.transport.MessageHandler;
@@ -35,7 +36,7 @@ public final class ActionIntake implements MessageHandler {
 
     /** An accepted action waiting to be applied: the long form ({@code code} −1) or a short code. */
     private record Pending(long seq, long tag, int code, double steer, double speed, boolean kick, long receivedNanos,
-                           int passTo) {
+                           int passTo, String displayString) {
     }
 
     private final IntPredicate isRemote;
@@ -55,6 +56,8 @@ public final class ActionIntake implements MessageHandler {
     private final boolean[] failsafe = new boolean[SLOTS];
     /** Receiver of the pass kick in the command {@link #next} gave each robot last, else 0 (match thread). */
     private final int[] appliedPassTo = new int[SLOTS];
+    /** The label each robot shows as of the last {@link #next}: the latest one its applied actions carried. */
+    private final String[] displayString = new String[SLOTS];
     private final AtomicLong seq = new AtomicLong();
     private final Map<DropReason, LongAdder> dropped = new EnumMap<>(DropReason.class);
     private final LongAdder applied = new LongAdder();
@@ -125,7 +128,7 @@ public final class ActionIntake implements MessageHandler {
                 speed = speed < 0 ? 0 : 1;
             }
             accept(a.robotId(), a.tag(), LONG_FORM, a.steer(), speed, a.kick(), now, a.decisionMicros(),
-                    a.kick() ? a.passTo() : 0);
+                    a.kick() ? a.passTo() : 0, a.displayString());
         } else if (m instanceof CodedAction c) {
             if (!admissible(c.robotId()) || !permitted(c.robotId(), sender)) {
                 return;
@@ -134,7 +137,7 @@ public final class ActionIntake implements MessageHandler {
                 drop(DropReason.BAD_CODE, c.robotId());
                 return;
             }
-            accept(c.robotId(), c.tag(), c.code(), 0, 0, c.code() == ActionOp.CODE_KICK, now, -1, 0);
+            accept(c.robotId(), c.tag(), c.code(), 0, 0, c.code() == ActionOp.CODE_KICK, now, -1, 0, null);
         } else {
             dropped.get(DropReason.NOT_AN_ACTION).increment();
         }
@@ -162,7 +165,7 @@ public final class ActionIntake implements MessageHandler {
     }
 
     private void accept(int id, long tag, int code, double steer, double speed, boolean kick, long now,
-                        long decisionMicros, int passTo) {
+                        long decisionMicros, int passTo, String label) {
         if (tag > frameTimes.latestTag()) {
             drop(DropReason.UNKNOWN_FRAME, id);
             return;
@@ -171,7 +174,8 @@ public final class ActionIntake implements MessageHandler {
             drop(DropReason.STALE, id);
             return;
         }
-        Pending p = new Pending(seq.incrementAndGet(), tag, code, steer, speed, kick, now, passTo);
+        Pending p = new Pending(seq.incrementAndGet(), tag, code, steer, speed, kick, now, passTo,
+                label == null ? null : DisplayString.clean(label));
         Pending before = latest.getAndSet(id, p);
         if (before != null && before.seq() > appliedSeq.get(id)) {
             drop(DropReason.SUPERSEDED, id);
@@ -215,6 +219,9 @@ public final class ActionIntake implements MessageHandler {
         appliedPassTo[id] = p.code() == LONG_FORM ? p.passTo() : 0;
         if (appliedSeq.get(id) != p.seq()) {
             appliedSeq.set(id, p.seq());
+            if (p.displayString() != null) {
+                displayString[id] = p.displayString();
+            }
             applied.increment();
             appliedPerRobot.incrementAndGet(id);
         }
@@ -232,6 +239,15 @@ public final class ActionIntake implements MessageHandler {
      */
     public int passTo(int id) {
         return id >= 0 && id < SLOTS ? appliedPassTo[id] : 0;
+    }
+
+    /**
+     * The label robot {@code id}'s team shows under it (TeamBots' {@code setDisplayString}, {@code RobotAction
+     * .displayString}), cleaned by the {@link DisplayString} rules, as of the last {@link #next}: the latest label an
+     * applied action carried (an action without one changes nothing), {@code null} before any. Match thread only.
+     */
+    public String displayString(int id) {
+        return id >= 0 && id < SLOTS ? displayString[id] : null;
     }
 
     /** Whether the robot has answered the frame with this tag (or a later one). */

@@ -52,6 +52,31 @@ class ActionIntakeTest {
     }
 
     @Test
+    void keepsEachRobotsLatestLabelFromTheActionsItApplies() {
+        RobotAction move = new RobotAction(1, 7, 0.5, 0.8, ActionOp.MOVE, -1);
+        intake.onMessage(move, FROM);
+        intake.next(7, IDLE);
+        assertThat(intake.displayString(7)).isNull();
+        intake.onMessage(move.withDisplayString("marks\t1"), FROM);
+        intake.onMessage(new RobotAction(1, 8, 0.5, 0.8, ActionOp.MOVE, -1).withDisplayString("keeper"), FROM);
+        assertThat(intake.displayString(7)).as("not before the tick that applies it").isNull();
+        intake.next(7, IDLE);
+        intake.next(8, IDLE);
+        assertThat(intake.displayString(7)).as("cleaned as a hosted robot's").isEqualTo("marks?1");
+        assertThat(intake.displayString(8)).isEqualTo("keeper");
+        // an action or a short code without a label changes nothing; an empty one clears it
+        intake.onMessage(move, FROM);
+        intake.next(7, IDLE);
+        intake.onMessage(new CodedAction(1, 7, ActionOp.CODE_KEEP), FROM);
+        intake.next(7, IDLE);
+        assertThat(intake.displayString(7)).isEqualTo("marks?1");
+        intake.onMessage(move.withDisplayString(""), FROM);
+        intake.next(7, IDLE);
+        assertThat(intake.displayString(7)).isEmpty();
+        assertThat(intake.displayString(8)).isEqualTo("keeper");
+    }
+
+    @Test
     void dropsActionsForRobotsThatAreNotRemoteOrNotRobots() {
         send(12, 0.5, 0.5, ActionOp.MOVE);
         send(5, 0.5, 0.5, ActionOp.MOVE);

@@ -8,6 +8,7 @@ import org.smas.protocol.VisionFrame;
 import org.smas.rcs.behaviour.Command;
 import org.smas.rcs.hosted.HostedRobots;
 import org.smas.rcs.hosted.TeamHost;
+import org.smas.sim.play.DisplayString;
 import org.smas.sim.play.Pilot;
 import org.smas.sim.play.RobotCommand;
 import org.smas.teambots.load.TeamPath;
@@ -109,6 +110,12 @@ public final class TeamBotsHost implements TeamHost {
             }
             RobotCommand c = p.decide(frame);
             return c == null ? null : new Command(c.heading(), c.speed(), c.kick());
+        }
+
+        @Override
+        public String displayString(int robotId) {
+            Pilot p = pilots[robotId];
+            return p == null ? null : DisplayString.clean(p.displayString());
         }
 
         @Override
