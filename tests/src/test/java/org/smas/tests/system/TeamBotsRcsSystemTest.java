@@ -93,6 +93,8 @@ class TeamBotsRcsSystemTest {
         String distributed = Files.readString(record, StandardCharsets.US_ASCII);
         long copies = distributed.lines().filter(l -> l.startsWith("CH 2;")).count();
         assertThat(copies).as("the permit-giving coach's instruction copies are on the record").isPositive();
+        assertThat(distributed.lines().filter(l -> l.startsWith("DS "))).as("the labels the RCSs sent (DS pieces)")
+                .isNotEmpty();
         byte[] withoutCopies = (String.join("\n", distributed.lines().filter(l -> !l.startsWith("CH 2;")).toList())
                 + "\n").getBytes(StandardCharsets.US_ASCII);
         byte[] inproc = Files.readAllBytes(hosted);
