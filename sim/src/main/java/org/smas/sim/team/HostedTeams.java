@@ -84,13 +84,28 @@ public final class HostedTeams {
             @Override
             public Pilot apply(int robotId) {
                 HostedRobots team = playing.get(ObjectIds.sideOf(robotId));
-                return team == null ? base.apply(robotId) : frame -> command(team, robotId, frame);
+                return team == null ? base.apply(robotId) : hostedPilot(team, robotId);
             }
 
             @Override
             public RelayedPilot relayed(int robotId) {
                 return ObjectIds.isRobot(robotId) && playing.containsKey(ObjectIds.sideOf(robotId)) ? null
                         : base.relayed(robotId);
+            }
+        };
+    }
+
+    /** A hosted robot's pilot: its team's command for each frame, and the label its team shows under it. */
+    private static Pilot hostedPilot(HostedRobots team, int robotId) {
+        return new Pilot() {
+            @Override
+            public RobotCommand decide(VisionFrame frame) {
+                return command(team, robotId, frame);
+            }
+
+            @Override
+            public String displayString() {
+                return team.displayString(robotId);
             }
         };
     }
