@@ -13,6 +13,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.Side;
+import org.smas.protocol.VisionFrame;
 import org.smas.rcs.hosted.HostedRobots;
 import org.smas.rcs.hosted.TeamHost;
 import org.smas.sim.Simulator;
@@ -122,9 +123,17 @@ class TeamBotsHostTest {
                 }
                 HostedRobots r = one.apply(id);
                 robots.add(r);
-                return frame -> {
-                    var c = r.decide(id, frame);
-                    return c == null ? null : new RobotCommand(c.heading(), c.speed(), c.kick());
+                return new Pilot() {
+                    @Override
+                    public RobotCommand decide(VisionFrame frame) {
+                        var c = r.decide(id, frame);
+                        return c == null ? null : new RobotCommand(c.heading(), c.speed(), c.kick());
+                    }
+
+                    @Override
+                    public String displayString() {
+                        return r.displayString(id); // as an RCS sends it with its action (DS piece)
+                    }
                 };
             }
 
