@@ -214,7 +214,9 @@ class ReplayViewerTest {
         press(f, KeyEvent.VK_END, 0);
         assertThat(onEdt(f::tickText)).isEqualTo("tick " + match.lastTick() + " / " + match.lastTick());
         assertThat(onEdt(f::stateText)).isEqualTo("end of log");
-        assertThat(onEdt(f::scoreText)).isEqualTo("West 1 : 0 East");
+        // the score as of the log's last tick
+        assertThat(onEdt(f::scoreText)).isEqualTo("West " + match.scoreWest(match.lastTick()) + " : "
+                + match.scoreEast(match.lastTick()) + " East");
         shot(f, "5-cut-off");
     }
 
