@@ -106,8 +106,9 @@ class InProcessLeagueTest {
     void aPairingTheEnginesCannotPlayIsRefusedNamingThePair() {
         assertThat(run(List.of("--teams", "dmod", "teambots:NoSuchTeam", "--team-path", TEAMS.toString(), "--out",
                 tmp.resolve("n").toString()))).isEqualTo(2);
-        assertThat(err.toString(StandardCharsets.UTF_8)).contains("dmod (west) v teambots:NoSuchTeam (east): ")
-                .contains("NoSuchTeam");
+        // every TeamBots team is loaded once before any fixture: a missing class is refused by name at once
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("before kick-off: team NoSuchTeam refused: class "
+                + "NoSuchTeam");
         assertThat(run(List.of("--teams", "dmod", "teambots:smasteams.FastBreak", "--out",
                 tmp.resolve("t").toString()))).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("needs --team-path");
