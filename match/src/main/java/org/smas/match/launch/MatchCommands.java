@@ -134,7 +134,7 @@ public final class MatchCommands {
         }
         addFaults(cmd);
         addSecret(cmd, secretFile);
-        if (secretFile == null) {
+        if (secretFile == null && !config.processes().headless()) {
             cmd.add("--no-secret"); // else the simulator with its panel would make a secret of its own
         }
         if (twoTeams()) {

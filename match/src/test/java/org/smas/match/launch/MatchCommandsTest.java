@@ -122,6 +122,9 @@ class MatchCommandsTest {
         Path key = root.resolve("team.key");
         assertThat(new MatchCommands(fakeInstall(root), shown, ports, key).simArgs(Path.of("/s.json")))
                 .containsSequence("--secret-file", key.toString()).doesNotContain("--no-secret");
+        // a headless simulator makes no secret of its own: its command line stays open to one given by hand
+        assertThat(new MatchCommands(fakeInstall(root), shown.with(b -> b.headless(true)), ports)
+                .simArgs(Path.of("/s.json"))).doesNotContain("--no-secret", "--secret-file");
     }
 
     @Test
