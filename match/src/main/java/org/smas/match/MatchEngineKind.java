@@ -2,10 +2,10 @@ package org.smas.match;
 
 import java.util.Locale;
 import org.smas.match.inproc.InProcessMatch;
-import org.smas.match.inproc.TeamBotsSides;
 import org.smas.match.launch.Installation;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchLauncher;
+import org.smas.sim.team.HostedTeams;
 import picocli.CommandLine;
 
 /** The two deployments of one match: seven processes over UDP/TCP, or all of it in this JVM. */
@@ -32,14 +32,20 @@ public enum MatchEngineKind {
      * options are parsed as their processes would parse them, so a bad value fails here, not in a child process.
      */
     public void check(MatchConfig config) {
-        if (this == INPROC) {
-            InProcessMatch.check(config);
-        } else {
-            InProcessMatch.checkOptions(config);
-            if (!config.teamBotsSides().isEmpty()) {
-                TeamBotsSides.check(config); // the simulator process hosts it: refused here, before anything starts
-            }
-        }
+        // either engine's simulator hosts the TeamBots sides: a team that does not load is refused here too
+        checkSetup(config).check();
+    }
+
+    /**
+     * Refuses what {@link #check} refuses but a hosted team that does not load: for a caller that has loaded each
+     * of its teams once for many matches (a league).
+     */
+    public void checkWithoutLoading(MatchConfig config) {
+        checkSetup(config);
+    }
+
+    private HostedTeams checkSetup(MatchConfig config) {
+        return (this == INPROC ? InProcessMatch.checkSetup(config) : InProcessMatch.checkOptions(config)).hosted();
     }
 
     /** A runner for this deployment (the processes one prints nothing). */

@@ -68,6 +68,11 @@ public final class SimMain implements Callable<Integer> {
             description = "folders and jars a teambots:CLASS side loads its classes from")
     String teamPath;
 
+    @Option(names = "--team-console", paramLabel = "FILE",
+            description = "write the console output (System.out and System.err) of the teambots:CLASS sides to FILE, "
+                    + "each line prefixed with the side (default: this simulator's log)")
+    Path teamConsole;
+
     @Option(names = "--bind", defaultValue = "127.0.0.1", description = "address of the UDP ports (default ${DEFAULT-VALUE})")
     String bind;
 
@@ -204,7 +209,7 @@ public final class SimMain implements Callable<Integer> {
             network = new NetworkSettings(FaultSpec.parse(faults), faultsSeed, controlHoldMs);
             eastPorts = eastTeam(config);
             secretChoice = SecretSource.fromOptions(secret, secretFile, noSecret, null);
-            hosted = HostedTeams.of(west, east, teamPath);
+            hosted = hostedTeams();
             hosted.check();
         } catch (IllegalArgumentException e) {
             System.err.println("smas sim: " + e.getMessage());
@@ -290,7 +295,12 @@ public final class SimMain implements Callable<Integer> {
         SimConfig config = m.config();
         m.eastTeam(config); // the ports' checks; the secrets are the processes' own
         return new Parsed(config, new NetworkSettings(FaultSpec.parse(m.faults), m.faultsSeed, m.controlHoldMs),
-                m.series());
+                m.series(), m.hostedTeams());
+    }
+
+    /** The sides played by teams written outside SMAS ({@code teambots:CLASS}), not yet loaded. */
+    private HostedTeams hostedTeams() {
+        return HostedTeams.of(west, east, teamPath, teamConsole);
     }
 
     /** The east team's own ports and secret, or {@code null} when it has none (one set of ports). */
@@ -325,8 +335,9 @@ public final class SimMain implements Callable<Integer> {
      * What {@link #configOf} read.
      *
      * @param series the situations to play instead of a match ({@code --scenarios}), or {@code null}
+     * @param hosted the sides played by teams written outside SMAS, as the simulator hosts them (not yet loaded)
      */
-    public record Parsed(SimConfig config, NetworkSettings network, SituationSeries series) {
+    public record Parsed(SimConfig config, NetworkSettings network, SituationSeries series, HostedTeams hosted) {
     }
 
     /** The series of {@code --scenarios}, read and checked, or {@code null} without one. */

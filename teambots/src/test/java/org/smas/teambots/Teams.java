@@ -12,6 +12,8 @@ public final class Teams {
     public static final String MAN_MARKING = "smasteams.ManMarking";
     public static final String FAST_BREAK = "smasteams.FastBreak";
     public static final String PACKED_DEFENCE = "smasteams.PackedDefence";
+    /** Not a style: a chaser that prints, for where a team's console output goes. */
+    public static final String COMMENTATOR = "smasteams.Commentator";
 
     private Teams() {
     }

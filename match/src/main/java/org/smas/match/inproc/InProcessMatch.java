@@ -1,6 +1,7 @@
 package org.smas.match.inproc;
 
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.time.Duration;
@@ -44,6 +45,7 @@ import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
 import org.smas.sim.stats.SimReports;
 import org.smas.sim.stats.StatusFeed;
+import org.smas.sim.team.HostedTeams;
 import org.smas.sim.team.TeamRoster;
 import org.smas.protocol.ProtocolCodec;
 
@@ -69,16 +71,23 @@ public final class InProcessMatch {
     private InProcessMatch() {
     }
 
-    /** Refuses, with a one-line reason, what this engine cannot play. */
+    /** Refuses, with a one-line reason, what this engine cannot play, a hosted team that does not load too. */
     public static void check(MatchConfig config) {
+        checkSetup(config).hosted().check();
+    }
+
+    /**
+     * Refuses what {@link #check} refuses but a hosted team that does not load (for a caller that has loaded its
+     * teams once for many matches); returns the simulator's options.
+     */
+    public static SimMain.Parsed checkSetup(MatchConfig config) {
         if (config.game().clock() != ClockMode.LOCKSTEP) {
             throw new IllegalArgumentException("the inproc engine plays lockstep matches only (--clock lockstep); "
                     + "use --engine processes for real time");
         }
-        LinkFaults.check(checkOptions(config).network().faults());
-        if (!config.teamBotsSides().isEmpty()) {
-            TeamBotsSides.check(config);
-        }
+        SimMain.Parsed sim = checkOptions(config);
+        LinkFaults.check(sim.network().faults());
+        return sim;
     }
 
     /** Refuses simulator and coach options their processes would refuse (any engine); returns the simulator's. */
@@ -117,18 +126,19 @@ public final class InProcessMatch {
         /** The coached teams, west first (none, one or two). */
         private final List<Team> teams;
         private final LinkFaults faults;
-        private final TeamBotsSides teamBots;
+        /** The sides played by teams written outside SMAS, hosted as the simulator process hosts them. */
+        private final HostedTeams hosted;
         private final long t0 = System.nanoTime();
         private double wall;
         private double cpuSeconds;
 
         private Session(MatchConfig config, MatchEngine engine, List<Team> teams, LinkFaults faults,
-                        TeamBotsSides teamBots) {
+                        HostedTeams hosted) {
             this.config = config;
             this.engine = engine;
             this.teams = teams;
             this.faults = faults;
-            this.teamBots = teamBots;
+            this.hosted = hosted;
         }
 
         /**
@@ -152,13 +162,14 @@ public final class InProcessMatch {
             EngineSettings settings = simConfig.engineSettings().withoutLockstepWait();
             LinkFaults faults = LinkFaults.of(sim.network().faults(), sim.network().faultsSeed());
             Roster ours = TeamRoster.of(settings.setup(), simConfig.game().fclDir());
-            TeamBotsSides teamBots;
+            HostedTeams hosted = sim.hosted();
+            Roster playing;
             try {
-                teamBots = TeamBotsSides.open(config, settings.setup(), ours);
-            } catch (IllegalArgumentException e) {
+                playing = hosted.over(settings.setup(), ours);
+            } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new MatchFailure("inproc", e.getMessage());
             }
-            MatchEngine engine = new MatchEngine(settings, roster.apply(teamBots == null ? ours : teamBots.roster()));
+            MatchEngine engine = new MatchEngine(settings, roster.apply(playing));
             if (sim.series() != null) {
                 engine.playSeries(sim.series());
             }
@@ -182,7 +193,7 @@ public final class InProcessMatch {
                         Simulator.version());
                 engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
-            return new Session(config, engine, List.copyOf(teams), faults, teamBots);
+            return new Session(config, engine, List.copyOf(teams), faults, hosted);
         }
 
         public MatchEngine engine() {
@@ -205,8 +216,10 @@ public final class InProcessMatch {
 
         /** The summary ({@code smas match --summary} format), written where the configuration says. */
         public MatchResult result() throws IOException {
-            if (teamBots != null) {
-                teamBots.finish(config.outputs().logDir());
+            try {
+                hosted.finish(); // the teams' end-of-trial calls; their console lines are then in the log folder
+            } catch (UncheckedIOException e) {
+                throw e.getCause();
             }
             SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
             // with two coached teams the summary has the west coach's report (as the processes engine's)

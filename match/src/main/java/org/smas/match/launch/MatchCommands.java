@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.smas.sim.team.HostedTeams;
 import org.smas.protocol.Side;
 
 /** The command line of each process of a match (same JDK, the module's fat jar). */
@@ -111,6 +112,11 @@ public final class MatchCommands {
         add(cmd, "--east", simTeam(config.east()));
         if (!config.teamBotsSides().isEmpty() && config.game().teamPath() != null) {
             add(cmd, "--team-path", absolutePath(config.game().teamPath()));
+        }
+        if (!config.teamBotsSides().isEmpty()) {
+            // the teams' console output: the same file of the match's log folder on either engine
+            add(cmd, "--team-console",
+                    config.outputs().logDir().resolve(HostedTeams.CONSOLE_LOG).toAbsolutePath().toString());
         }
 
         add(cmd, "--bind", HOST);

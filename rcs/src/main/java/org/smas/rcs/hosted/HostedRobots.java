@@ -20,6 +20,11 @@ public interface HostedRobots {
         return null;
     }
 
+    /** How many of the team's calls threw (each robot keeps its last command when its step does). */
+    default long failures() {
+        return 0;
+    }
+
     /** The final whistle: the team's end-of-trial calls, once; releases what the team was loaded from. */
     void finish();
 }

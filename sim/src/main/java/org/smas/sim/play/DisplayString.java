@@ -2,9 +2,11 @@ package org.smas.sim.play;
 
 /**
  * A robot's display string (TeamBots' {@code setDisplayString}): a short label a team shows under its robot, e.g.
- * its role. It changes nothing in play; views draw it and the match record keeps its changes. Cleaned once here so
- * that the panel, the record and the replay show the same text: printable ASCII (anything else becomes {@code ?}),
- * at most {@link #MAX_LENGTH} characters; the empty string is no label.
+ * its role. It changes nothing in play; views draw it and the match record keeps its changes. Cleaned by these rules
+ * where it comes in, once: by the team's host (TeamBots' {@code TeamBotsHost}, in the simulator or an RCS) and, for a
+ * label another JVM sends in an action, again by the simulator's action intake, which trusts no sender. So the panel,
+ * the record and the replay show the same text: printable ASCII (anything else becomes {@code ?}), at most
+ * {@link #MAX_LENGTH} characters; the empty string is no label.
  */
 public final class DisplayString {
     /** Longest label kept: a role name or a short state, not a log line. */

@@ -23,8 +23,6 @@ public final class Match {
     private final Pilot[] pilots = new Pilot[World.ROBOTS];
     private final RobotCommand[] commands = new RobotCommand[World.ROBOTS];
     /** Each pilot's last display string as given, and cleaned (cleaned again only when the team sets another). */
-    private final String[] labelGiven = new String[World.ROBOTS];
-    private final String[] label = new String[World.ROBOTS];
     private final List<Goal> goals = new ArrayList<>();
     /** Immutable copy of {@link #goals}, rebuilt only when a goal is scored (read every tick by snapshots). */
     private List<Goal> goalsView = List.of();
@@ -51,7 +49,6 @@ public final class Match {
         referee.openMatch(world);
         for (int i = 0; i < World.ROBOTS; i++) {
             commands[i] = RobotCommand.stop(world.robotHeading(i));
-            label[i] = DisplayString.NONE;
         }
         frame = buildFrame();
     }
@@ -146,14 +143,13 @@ public final class Match {
         return commands[index];
     }
 
-    /** The label robot {@code index}'s team shows under it ({@link DisplayString#NONE} for none); match thread. */
+    /**
+     * The label robot {@code index}'s team shows under it ({@link DisplayString#NONE} for none), as its pilot gives
+     * it: cleaned where it came in (the team's host, the action intake); match thread.
+     */
     public String displayString(int index) {
         String given = pilots[index].displayString();
-        if (given != labelGiven[index]) {
-            labelGiven[index] = given;
-            label[index] = DisplayString.clean(given);
-        }
-        return label[index];
+        return given == null ? DisplayString.NONE : given;
     }
 
     /** Every goal so far (immutable). */

@@ -11,8 +11,10 @@ public interface Pilot {
     RobotCommand decide(VisionFrame frame);
 
     /**
-     * The label the robot's team shows under it ({@link DisplayString}), as of its last decision; {@code null} or
-     * empty for none (every pilot but a TeamBots team's). Read on the match thread after {@link #decide}.
+     * The label the robot's team shows under it, as of its last decision, already cleaned
+     * ({@link DisplayString#clean}: where it came in, the team's host or the action intake, so once per label);
+     * {@code null} or empty for none (every pilot but a TeamBots team's). Read on the match thread after
+     * {@link #decide}.
      */
     default String displayString() {
         return null;

@@ -1,9 +1,10 @@
 package org.smas.sim.team;
 
+import java.nio.file.Path;
 import java.util.EnumMap;
 import java.util.Map;
-import org.slf4j.Logger;
-import org.slf4j.LoggerFactory;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.Side;
 import org.smas.protocol.VisionFrame;
@@ -18,32 +19,43 @@ import org.smas.sim.play.RobotCommand;
 
 /**
  * The sides of {@code smas sim} played by teams written outside SMAS ({@code --west teambots:CLASS --team-path
- * P}), hosted in the simulator on the match thread, as the in-process engine hosts them. The match setup names
- * such a side {@code remote}: its commands go into the record, so {@code smas replay} verifies the match without
- * the team. The engine waits for no hosted robot (none has a {@link RelayedPilot}). The teams' console lines go
- * to the simulator's log.
+ * P}), hosted in the simulator on the match thread: the simulator process's and the in-process engine's one way
+ * of hosting them. The match setup names such a side {@code remote}: its commands go into the record, so
+ * {@code smas replay} verifies the match without the team. The engine waits for no hosted robot (none has a
+ * {@link RelayedPilot}). The teams' console lines (their {@code System.out} and {@code System.err}, prefixed with
+ * the side) go to the console file ({@code smas sim --team-console FILE}; a match's is {@link #CONSOLE_LOG} in its
+ * log folder), else to the simulator's log.
  */
 public final class HostedTeams {
-    private static final Logger LOG = LoggerFactory.getLogger(HostedTeams.class);
+    /** The file a match's hosted teams' console lines go to, in the match's log folder (either engine). */
+    public static final String CONSOLE_LOG = "teambots-console.log";
 
     private final Map<Side, TeamHost.Spec> specs;
     private final String teamPath;
+    private final Supplier<TeamConsole> consoles;
     private final Map<Side, HostedRobots> playing = new EnumMap<>(Side.class);
+    private TeamConsole console;
+    private boolean finished;
 
-    private HostedTeams(Map<Side, TeamHost.Spec> specs, String teamPath) {
-        this.specs = specs;
+    private HostedTeams(String west, String east, String teamPath, Supplier<TeamConsole> consoles) {
+        this.specs = new EnumMap<>(Side.class);
+        put(specs, Side.WEST, west);
+        put(specs, Side.EAST, east);
         this.teamPath = teamPath;
+        this.consoles = consoles;
     }
 
     /**
      * The hosted teams among the two sides as written ({@code teambots:CLASS}; every other team is the
-     * simulator's own or remote).
+     * simulator's own or remote), their console lines to {@code consoleFile}, or to the simulator's log when null.
      */
-    public static HostedTeams of(String west, String east, String teamPath) {
-        Map<Side, TeamHost.Spec> specs = new EnumMap<>(Side.class);
-        put(specs, Side.WEST, west);
-        put(specs, Side.EAST, east);
-        return new HostedTeams(specs, teamPath);
+    public static HostedTeams of(String west, String east, String teamPath, Path consoleFile) {
+        return new HostedTeams(west, east, teamPath, () -> TeamConsole.open(consoleFile));
+    }
+
+    /** Likewise, the console lines to {@code console}. */
+    public static HostedTeams of(String west, String east, String teamPath, Consumer<String> console) {
+        return new HostedTeams(west, east, teamPath, () -> TeamConsole.to(console));
     }
 
     private static void put(Map<Side, TeamHost.Spec> specs, Side side, String written) {
@@ -66,19 +78,30 @@ public final class HostedTeams {
         specs.values().forEach(s -> TeamHost.of(s).check(s.className(), teamPath));
     }
 
-    /** The roster of a match: the hosted sides' robots played by their teams, every other one by {@code base}. */
+    /**
+     * The roster of a match: the hosted sides' robots played by their teams, every other one by {@code base}.
+     *
+     * @throws IllegalArgumentException when a team cannot be loaded
+     * @throws java.io.UncheckedIOException when the console file cannot be written
+     */
     public Roster over(MatchSetup setup, Roster base) {
         if (specs.isEmpty()) {
             return base;
         }
-        for (Map.Entry<Side, TeamHost.Spec> e : specs.entrySet()) {
-            int[] ids = new int[ObjectIds.TEAM_SIZE];
-            for (int i = 0; i < ids.length; i++) {
-                ids[i] = ObjectIds.firstId(e.getKey()) + i;
+        console = consoles.get();
+        try {
+            for (Map.Entry<Side, TeamHost.Spec> e : specs.entrySet()) {
+                int[] ids = new int[ObjectIds.TEAM_SIZE];
+                for (int i = 0; i < ids.length; i++) {
+                    ids[i] = ObjectIds.firstId(e.getKey()) + i;
+                }
+                TeamHost.Spec s = e.getValue();
+                playing.put(e.getKey(), TeamHost.of(s).host(s.className(), teamPath, e.getKey(), ids, setup.seed(),
+                        setup.tickMs(), console));
             }
-            TeamHost.Spec s = e.getValue();
-            playing.put(e.getKey(), TeamHost.of(s).host(s.className(), teamPath, e.getKey(), ids, setup.seed(),
-                    setup.tickMs(), line -> LOG.info("team console {}", line)));
+        } catch (RuntimeException e) {
+            finish(); // releases what the sides already hosted were loaded from
+            throw e;
         }
         return new Roster() {
             @Override
@@ -115,9 +138,25 @@ public final class HostedTeams {
         return c == null ? null : new RobotCommand(c.heading(), c.speed(), c.kick());
     }
 
-    /** The final whistle: every hosted team's end-of-trial calls. */
+    /**
+     * The final whistle: every hosted team's end-of-trial calls; the console file is then complete.
+     *
+     * @throws java.io.UncheckedIOException when the console file cannot be written
+     */
     public void finish() {
+        if (finished) {
+            return;
+        }
+        finished = true;
         playing.values().forEach(HostedRobots::finish);
-        playing.clear();
+        if (console != null) {
+            console.close();
+        }
+    }
+
+    /** How many of {@code side}'s team's calls threw (0 for a side not hosted). */
+    public long failures(Side side) {
+        HostedRobots team = playing.get(side);
+        return team == null ? 0 : team.failures();
     }
 }

@@ -224,7 +224,9 @@ class RecordingTest {
 
                 @Override
                 public String displayString() {
-                    return seen[0] < 100 ? "keeper" : seen[0] < 200 ? "marks\n9 \u00fcber" : null;
+                    // cleaned as every pilot gives it (the team's host cleans it)
+                    return seen[0] < 100 ? "keeper"
+                            : seen[0] < 200 ? org.smas.sim.play.DisplayString.clean("marks\n9 \u00fcber") : null;
                 }
             };
         };

@@ -15,9 +15,10 @@ import org.smas.teambots.load.TeamPath;
 import org.smas.teambots.load.TeamRefused;
 
 /**
- * The TeamBots teams ({@code teambots:CLASS}) for the simulator process ({@code smas sim --west teambots:CLASS})
- * and the RCS ({@code smas rcs --brain teambots:CLASS}), found by them with {@code ServiceLoader}: the same
- * loading, checking and hosting as the in-process engine's ({@link TeamBotsTeam}, {@link TeamBotsSide}).
+ * The host of TeamBots teams ({@code teambots:CLASS}), found with {@code ServiceLoader} by the simulator's
+ * {@code HostedTeams} (a side hosted in the simulator: {@code smas sim --west teambots:CLASS}, either match engine,
+ * {@code smas teambots check}) and by the RCS ({@code smas rcs --brain teambots:CLASS}): it loads and checks the
+ * team ({@link TeamBotsTeam}) and plays its robots ({@link TeamBotsSide}).
  */
 public final class TeamBotsHost implements TeamHost {
 
@@ -53,7 +54,7 @@ public final class TeamBotsHost implements TeamHost {
     }
 
     /** Console lines of {@code side}'s team, prefixed with the side. */
-    static Consumer<String> sideConsole(Side side, Consumer<String> console) {
+    private static Consumer<String> sideConsole(Side side, Consumer<String> console) {
         String prefix = side.name().toLowerCase(Locale.ROOT) + ": ";
         return line -> console.accept(prefix + line);
     }
@@ -116,6 +117,11 @@ public final class TeamBotsHost implements TeamHost {
         public String displayString(int robotId) {
             Pilot p = pilots[robotId];
             return p == null ? null : DisplayString.clean(p.displayString());
+        }
+
+        @Override
+        public long failures() {
+            return team.failures();
         }
 
         @Override

@@ -6,8 +6,6 @@ import java.lang.management.ThreadMXBean;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
-import java.util.function.Consumer;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.ProtocolCodec;
 import org.smas.protocol.Side;
@@ -17,13 +15,15 @@ import org.smas.sim.play.MatchSetup;
 import org.smas.sim.play.TeamKind;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
+import org.smas.sim.team.HostedTeams;
 import org.smas.sim.team.TeamRoster;
-import org.smas.teambots.load.TeamRefused;
+import org.smas.sim.world.World;
 
 /**
  * A headless in-process match of a TeamBots team against a built-in team, as fast as it runs (lockstep): what
- * {@code smas teambots check} plays and the tests measure. The record, when asked for, is the simulator's own
- * match log (the TeamBots side written as {@code remote}), so {@code smas replay} verifies it.
+ * {@code smas teambots check} plays and the tests measure. The team is hosted as in every match
+ * ({@link HostedTeams}). The record, when asked for, is the simulator's own match log (the TeamBots side written as
+ * {@code remote}), so {@code smas replay} verifies it.
  *
  * @param team     the TeamBots team
  * @param side     the side it plays
@@ -33,7 +33,12 @@ import org.smas.teambots.load.TeamRefused;
  */
 public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, long seed, double minutes) {
 
-    /** How a match went. */
+    /**
+     * How a match went.
+     *
+     * @param displayStrings the label each robot of the team shows at the end, as the simulator shows it ("" for
+     *                       none)
+     */
     public record Result(int scoreWest, int scoreEast, long ticks, double simulatedSeconds, long wallNanos,
                          long cpuNanos, long failures, List<String> console, List<String> displayStrings) {
 
@@ -55,18 +60,17 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
     }
 
     /** Plays the match, writing its record to {@code record} unless {@code null}. */
-    public Result play(Path record) throws TeamRefused, IOException {
+    public Result play(Path record) throws IOException {
         List<String> console = new ArrayList<>();
-        Consumer<String> sink = console::add;
         TeamKind west = side == Side.WEST ? TeamKind.REMOTE : opponent;
         TeamKind east = side == Side.EAST ? TeamKind.REMOTE : opponent;
         MatchSetup setup = new MatchSetup(seed, minutes, MatchSetup.DEFAULT_TICK_MS, west, east, true);
-        TeamBotsRoster roster = TeamBotsRoster.of(setup, TeamRoster.of(setup, null), Map.of(side, team), sink);
-        TeamBotsSide hosted = roster.team(side);
+        HostedTeams hosted = HostedTeams.of(side == Side.WEST ? team.label() : opponent.label(),
+                side == Side.EAST ? team.label() : opponent.label(), team.path().spec(), console::add);
         ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         long start = System.nanoTime();
         long startCpu = cpu.getCurrentThreadCpuTime();
-        Match match = new Match(setup, roster);
+        Match match = new Match(setup, hosted.over(setup, TeamRoster.of(setup, null)));
         try (MatchRecorder rec = record == null ? null
                 : MatchRecorder.open(record, new ProtocolCodec(), new LogHeader(setup, null, Simulator.version()))) {
             while (!match.finished()) {
@@ -79,15 +83,16 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
             if (rec != null) {
                 rec.finish(match);
             }
+        } finally {
+            hosted.finish();
         }
-        hosted.finish();
         long wall = System.nanoTime() - start;
         long cpuTime = cpu.getCurrentThreadCpuTime() - startCpu;
         List<String> labels = new ArrayList<>();
         for (int n = 0; n < ObjectIds.TEAM_SIZE; n++) {
-            labels.add(hosted.displayString(ObjectIds.firstId(side) + n));
+            labels.add(match.displayString(World.indexOf(ObjectIds.firstId(side) + n)));
         }
         return new Result(match.scoreWest(), match.scoreEast(), match.tick(), match.tick() * setup.dt(), wall,
-                cpuTime, hosted.failures(), List.copyOf(console), List.copyOf(labels));
+                cpuTime, hosted.failures(side), List.copyOf(console), List.copyOf(labels));
     }
 }

@@ -66,6 +66,11 @@ public final class TeamBotsTeam {
         return className;
     }
 
+    /** Where the team's classes are. */
+    public TeamPath path() {
+        return path;
+    }
+
     /** The team's name in match and league tables. */
     public String label() {
         return SPEC_PREFIX + className;

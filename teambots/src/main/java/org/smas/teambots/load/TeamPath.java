@@ -79,9 +79,14 @@ public final class TeamPath implements Closeable {
         return null;
     }
 
+    /** The path as {@code --team-path} takes it: {@code A:B:...}. */
+    public String spec() {
+        return String.join(java.io.File.pathSeparator, entries.stream().map(Path::toString).toList());
+    }
+
     @Override
     public String toString() {
-        return String.join(java.io.File.pathSeparator, entries.stream().map(Path::toString).toList());
+        return spec();
     }
 
     @Override

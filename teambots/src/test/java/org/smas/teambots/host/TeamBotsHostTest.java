@@ -65,17 +65,29 @@ class TeamBotsHostTest {
     }
 
     @Test
-    void theSideHostedInTheSimulatorPlaysTheInProcessMatch() throws Exception {
+    void theHostedTeamsConsoleLinesGoToTheConsoleFile() throws Exception {
         MatchSetup setup = setup(3);
-        Path inproc = dir.resolve("inproc.log");
-        play(setup, TeamBotsRoster.of(setup, TeamRoster.of(setup, null),
-                java.util.Map.of(Side.EAST, Teams.own(Teams.FAST_BREAK)), line -> { }), inproc);
-        HostedTeams hosted = HostedTeams.of("dmod", "teambots:" + Teams.FAST_BREAK, PATH);
+        Path console = dir.resolve(HostedTeams.CONSOLE_LOG);
+        HostedTeams hosted = HostedTeams.of("dmod", "teambots:" + Teams.COMMENTATOR, PATH, console);
         hosted.check();
-        Path sim = dir.resolve("sim.log");
-        play(setup, hosted.over(setup, TeamRoster.of(setup, null)), sim);
+        play(setup, hosted.over(setup, TeamRoster.of(setup, null)), dir.resolve("match.log"));
         hosted.finish();
-        assertThat(Files.readAllBytes(sim)).isEqualTo(Files.readAllBytes(inproc));
+        // System.out at the kick-off, System.err at the final whistle, prefixed with the side
+        assertThat(Files.readAllLines(console)).hasSize(10).startsWith("east: robot 0: kick-off")
+                .contains("east: robot 4: kick-off").last().asString()
+                .matches("east: robot 4: final whistle at \\d+ ms");
+    }
+
+    @Test
+    void aLabelIsCleanedOnceAsTheTeamSetsIt() throws Exception {
+        MatchSetup setup = setup(3);
+        Path record = dir.resolve("labels.log");
+        HostedTeams hosted = HostedTeams.of("dmod", "teambots:" + Teams.COMMENTATOR, PATH, (Path) null);
+        play(setup, hosted.over(setup, TeamRoster.of(setup, null)), record);
+        hosted.finish();
+        // the team's label "chases \u2192 ball" is shown, and recorded, in printable ASCII
+        assertThat(Files.readAllLines(record)).filteredOn(l -> l.startsWith("DS ")).hasSize(5)
+                .allMatch(l -> l.matches("DS \\d+ 1[1-5] chases \\? ball"));
     }
 
     @Test
@@ -95,7 +107,7 @@ class TeamBotsHostTest {
     private byte[][] wholeSideThenRobotByRobotTwice(String className) throws Exception {
         MatchSetup setup = setup(4);
         Path whole = dir.resolve("whole.log");
-        play(setup, HostedTeams.of("dmod", "teambots:" + className, PATH).over(setup, TeamRoster.of(setup, null)),
+        play(setup, HostedTeams.of("dmod", "teambots:" + className, PATH, (Path) null).over(setup, TeamRoster.of(setup, null)),
                 whole);
         Path a = dir.resolve("a.log");
         Path b = dir.resolve("b.log");

@@ -19,7 +19,9 @@ import org.smas.sim.play.TeamKind;
 import org.smas.sim.record.MatchLogReader;
 import org.smas.sim.replay.ReplayReport;
 import org.smas.sim.replay.ReplayVerifier;
+import org.smas.sim.team.HostedTeams;
 import org.smas.sim.team.TeamRoster;
+import org.smas.sim.world.World;
 import org.smas.teambots.Teams;
 
 /** Our TeamBots teams in the simulator: whole matches, side isolation, reproducible randomness. */
@@ -59,16 +61,16 @@ class TeamBotsMatchTest {
     @Test
     void eachSideHasItsOwnStaticState() throws Exception {
         // FastBreak keeps the side it attacks in a static field, written by every robot in Configure
-        TeamBotsTeam team = Teams.own(Teams.FAST_BREAK);
+        String team = "teambots:" + Teams.FAST_BREAK;
         List<String> console = new ArrayList<>();
         MatchSetup setup = new MatchSetup(5, 0.05, MatchSetup.DEFAULT_TICK_MS, TeamKind.REMOTE, TeamKind.REMOTE, true);
-        TeamBotsSide west = team.newSide(Side.WEST, 5, setup.tickMs(), console::add);
-        TeamBotsSide east = team.newSide(Side.EAST, 5, setup.tickMs(), console::add);
-        Match match = new Match(setup, new TeamBotsRoster(TeamRoster.of(setup, null), west, east));
+        HostedTeams hosted = HostedTeams.of(team, team, Teams.FOLDER.toString(), console::add);
+        Match match = new Match(setup, hosted.over(setup, TeamRoster.of(setup, null)));
         match.playToEnd();
+        hosted.finish();
         for (int i = 0; i < ObjectIds.TEAM_SIZE; i++) {
-            assertThat(west.displayString(ObjectIds.WEST_FIRST + i)).startsWith("W-");
-            assertThat(east.displayString(ObjectIds.EAST_FIRST + i)).startsWith("E-");
+            assertThat(match.displayString(World.indexOf(ObjectIds.WEST_FIRST + i))).startsWith("W-");
+            assertThat(match.displayString(World.indexOf(ObjectIds.EAST_FIRST + i))).startsWith("E-");
         }
         assertThat(console).isEmpty();
     }

@@ -7,7 +7,6 @@ import static org.smas.ui.panel.ControlPanelTest.onEdt;
 import java.awt.GraphicsEnvironment;
 import java.nio.file.Path;
 import java.time.Duration;
-import java.util.Map;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
@@ -23,9 +22,9 @@ import org.smas.sim.WorldSnapshot;
 import org.smas.sim.play.TeamKind;
 import org.smas.sim.replay.RecordedMatch;
 import org.smas.sim.replay.ReplaySpeed;
+import org.smas.sim.team.HostedTeams;
 import org.smas.sim.team.TeamRoster;
 import org.smas.teambots.host.TeamBotsMatch;
-import org.smas.teambots.host.TeamBotsRoster;
 import org.smas.teambots.host.TeamBotsTeam;
 import org.smas.teambots.load.TeamPath;
 
@@ -71,8 +70,8 @@ class DisplayStringsViewTest {
                 .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.REMOTE, null))
                 .anyLoopbackPorts().waits(250, 100, -1).build();
         var settings = config.engineSettings();
-        engine = new MatchEngine(settings, TeamBotsRoster.of(settings.setup(), TeamRoster.of(settings.setup(), null),
-                Map.of(Side.WEST, team(MAN_MARKING), Side.EAST, team(PACKED_DEFENCE)), line -> { }));
+        engine = new MatchEngine(settings, HostedTeams.of("teambots:" + MAN_MARKING, "teambots:" + PACKED_DEFENCE,
+                team(MAN_MARKING).path().spec(), line -> { }).over(settings.setup(), TeamRoster.of(settings.setup(), null)));
         assertThat(PanelSetup.of(engine, config, 0).robotsNeeded()).as("hosted sides wait for no robots").isZero();
         assertThat(PanelSetup.of(new MatchEngine(settings, TeamRoster.of(settings.setup(), null)), config, 0)
                 .robotsNeeded()).as("a remote side waits for its five").isEqualTo(ObjectIds.TEAM_SIZE);

@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -14,9 +15,10 @@ import org.smas.match.MatchEngineKind;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.SideSetup;
 import org.smas.protocol.CoordinationMode;
+import org.smas.sim.team.HostedTeams;
 
 /** TeamBots teams ({@code teambots:CLASS}) on either side of an in-process match, against the coached team too. */
-class TeamBotsSidesTest {
+class HostedTeamsInProcessTest {
     private static final double MINUTES = 0.2;
     /** Our own API teams, compiled by the teambots module into its target/teams (an upstream module of match). */
     private static final Path TEAMS = Path.of("..", "teambots", "target", "teams").toAbsolutePath().normalize();
@@ -47,7 +49,16 @@ class TeamBotsSidesTest {
                 .as("the simulator sees a TeamBots side as remote: its commands are in the record")
                 .contains("# west=" + (west.startsWith("baseline") ? "baseline" : "remote"));
         assertThat(Files.readAllBytes(tmp.resolve("a.log"))).isEqualTo(Files.readAllBytes(tmp.resolve("b.log")));
-        assertThat(tmp.resolve("a").resolve(TeamBotsSides.CONSOLE_LOG)).exists();
+        assertThat(tmp.resolve("a").resolve(HostedTeams.CONSOLE_LOG)).exists();
+    }
+
+    @Test
+    void aTeamsConsoleOutputGoesToTheConsoleFileOfTheMatchsLogFolder() throws Exception {
+        InProcessMatch.play(config("teambots:smasteams.Commentator", "teambots:smasteams.FastBreak", "c"));
+        List<String> lines = Files.readAllLines(tmp.resolve("c").resolve(HostedTeams.CONSOLE_LOG));
+        // System.out at the kick-off, System.err at the final whistle, each robot of the side in id order
+        assertThat(lines).hasSize(10).startsWith("west: robot 0: kick-off").contains("west: robot 4: kick-off")
+                .endsWith("west: robot 4: final whistle at " + Math.round(MINUTES * 60 * 1000 - 25) + " ms");
     }
 
     @Test
