@@ -1,6 +1,5 @@
 package org.smas.match.league;
 
-import java.io.File;
 import java.nio.file.Path;
 import java.util.function.UnaryOperator;
 import org.smas.match.MatchEngineKind;
@@ -13,7 +12,8 @@ import org.smas.teambots.load.TeamRefused;
 /**
  * The league's matches on the real engines, every team through the engine's {@link MatchRunner}. TeamBots teams
  * are loaded (and their linkage checked) once, when this is made, so a team we cannot play is refused before any
- * match; each match then loads its TeamBots sides afresh, each in its own class loader.
+ * match, and a fixture's check does not load them again; each match then loads its TeamBots sides afresh, each in
+ * its own class loader.
  */
 final class EngineMatches implements LeagueMatches {
     private final MatchEngineKind engine;
@@ -31,8 +31,7 @@ final class EngineMatches implements LeagueMatches {
         this.engine = engine;
         this.runner = runner;
         this.tuning = tuning;
-        this.teamPath = teamPath == null ? null : String.join(File.pathSeparator,
-                teamPath.entries().stream().map(Path::toString).toList());
+        this.teamPath = teamPath == null ? null : teamPath.spec();
         for (LeagueTeam t : teams) {
             if (t.teamBots()) {
                 if (teamPath == null) {

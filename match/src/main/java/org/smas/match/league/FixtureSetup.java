@@ -16,10 +16,13 @@ final class FixtureSetup {
     private FixtureSetup() {
     }
 
-    /** Why the engine cannot play the fixture, or null when it can. */
+    /**
+     * Why the engine cannot play the fixture, or null when it can. Its TeamBots teams are not loaded here: the
+     * league loads each team once, for all its fixtures.
+     */
     static String refusal(Fixture f, MatchEngineKind engine, String teamPath) {
         try {
-            engine.check(config(f, Path.of("target", "league-check"), teamPath));
+            engine.checkWithoutLoading(config(f, Path.of("target", "league-check"), teamPath));
             return null;
         } catch (IllegalArgumentException e) {
             return f.pair() + ": " + e.getMessage();

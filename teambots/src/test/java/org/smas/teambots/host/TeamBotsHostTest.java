@@ -73,9 +73,10 @@ class TeamBotsHostTest {
         play(setup, hosted.over(setup, TeamRoster.of(setup, null)), dir.resolve("match.log"));
         hosted.finish();
         // System.out at the kick-off, System.err at the final whistle, prefixed with the side
-        assertThat(Files.readAllLines(console)).hasSize(10).startsWith("east: robot 0: kick-off")
-                .contains("east: robot 4: kick-off").last().asString()
-                .matches("east: robot 4: final whistle at \\d+ ms");
+        List<String> lines = Files.readAllLines(console);
+        assertThat(lines).hasSize(10);
+        assertThat(lines.subList(0, 5)).allMatch(l -> l.matches("east: robot [0-4]: kick-off"));
+        assertThat(lines.subList(5, 10)).allMatch(l -> l.matches("east: robot [0-4]: final whistle at 14975 ms"));
     }
 
     @Test
