@@ -53,6 +53,6 @@ final class EngineMatches implements LeagueMatches {
     @Override
     public MatchOutcome play(Fixture f, Path logDir) throws Exception {
         MatchConfig config = tuning.apply(FixtureSetup.config(f, logDir, teamPath));
-        return SummaryOutcome.of(runner.play(config).summary(), config.coachedSide());
+        return SummaryOutcome.of(runner.play(config).summary(), config.coachedSides());
     }
 }

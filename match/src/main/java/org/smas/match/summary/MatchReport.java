@@ -7,8 +7,11 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.smas.match.launch.MatchConfig;
+import org.smas.protocol.ObjectIds;
+import org.smas.protocol.Side;
 import org.smas.report.CoachReport;
 import org.smas.report.Latency;
+import org.smas.report.PassRecord;
 import org.smas.report.ReportJson;
 import org.smas.report.SimReport;
 
@@ -65,6 +68,31 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
     }
 
     /**
+     * The passes of {@code side}'s team (by the passer), counted from the simulator's pass list as
+     * {@link #passes()} counts them all. Without a planned count (the summary's coach report is one coach's) and
+     * without a pass still open at the final whistle (the list holds ended passes): both are 0 here.
+     */
+    public Passes passes(Side side) {
+        long kicked = 0;
+        long shortPasses = 0;
+        Map<String, Long> ended = new java.util.HashMap<>();
+        for (PassRecord p : sim.passList() == null ? List.<PassRecord>of() : sim.passList()) {
+            if (ObjectIds.sideOf(p.passer()) != side) {
+                continue;
+            }
+            if (p.shortPass()) {
+                shortPasses++;
+            } else {
+                kicked++;
+                ended.merge(p.outcome(), 1L, Long::sum);
+            }
+        }
+        return new Passes(0, kicked, ended.getOrDefault("completed", 0L),
+                ended.getOrDefault("completed_by_teammate", 0L), ended.getOrDefault("intercepted", 0L),
+                ended.getOrDefault("out_of_play", 0L) + ended.getOrDefault("expired", 0L), shortPasses, 0);
+    }
+
+    /**
      * The simulator's own run time (it includes its wait for the robots to subscribe, but not the start-up of
      * the simulator's JVM).
      */
@@ -102,6 +130,11 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         out.put("ticks", sim.ticks());
         out.set("goals", simTree.get("goals"));
         out.set("passes", passesJson());
+        // each team's own, as "passes" counts both teams' when two coached teams meet
+        ObjectNode bySide = out.putObject("passes_by_side");
+        for (Side side : Side.values()) {
+            bySide.set(side.name().toLowerCase(java.util.Locale.ROOT), sideJson(passes(side)));
+        }
         // each pass kicked: kick and end tick, passer, receiver, length, travel, short, outcome, who touched it
         out.set("pass_list", simTree.get("pass_list"));
         out.put("frames_sent", sim.framesSent());
@@ -136,20 +169,36 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         Passes p = passes();
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("planned", p.planned());
+        outcomes(n, p);
+        n.put("open_at_end", p.openAtEnd());
+        successPct(n, p);
+        return n;
+    }
+
+    /** A side's figures: no planned count, no pass open at the end (see {@link #passes(Side)}). */
+    private static ObjectNode sideJson(Passes p) {
+        ObjectNode n = JsonNodeFactory.instance.objectNode();
+        outcomes(n, p);
+        successPct(n, p);
+        return n;
+    }
+
+    private static void outcomes(ObjectNode n, Passes p) {
         n.put("kicked", p.kicked());
         n.put("completed", p.completed());
         n.put("completed_teammate", p.completedTeammate());
         n.put("intercepted", p.intercepted());
         n.put("lost", p.lost());
         n.put("short", p.shortPasses());
-        n.put("open_at_end", p.openAtEnd());
+    }
+
+    private static void successPct(ObjectNode n, Passes p) {
         Double pct = p.successPct();
         if (pct != null) {
             n.put("success_pct", pct);
         } else {
             n.putNull("success_pct");
         }
-        return n;
     }
 
     private static JsonNode latency(Latency l) {

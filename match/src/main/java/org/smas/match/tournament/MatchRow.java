@@ -25,14 +25,19 @@ record MatchRow(String team, long seed, String west, String east, int goalsFor, 
         return of(team, Side.WEST, s);
     }
 
-    /** Likewise for a team that played {@code side}: its goals are "for", the other side's "against". */
+    /**
+     * Likewise for a team that played {@code side}: its goals are "for", the other side's "against"; its passes are
+     * its side's ({@code passes_by_side}; a summary written before it had them counts the match's {@code passes}),
+     * the planned count the summary's coach's.
+     */
     public static MatchRow of(String team, Side side, JsonNode s) {
-        JsonNode p = s.path("passes");
         String ours = side == Side.WEST ? "west" : "east";
         String theirs = side == Side.WEST ? "east" : "west";
+        JsonNode own = s.path("passes_by_side").path(ours);
+        JsonNode p = own.isMissingNode() ? s.path("passes") : own;
         return new MatchRow(team, s.path("seed").asLong(), s.path("west").asText(), s.path("east").asText(),
                 s.path("score").path(ours).asInt(), s.path("score").path(theirs).asInt(), s.path("ticks").asLong(),
-                p.path("planned").asLong(), p.path("kicked").asLong(), p.path("completed").asLong(),
+                s.path("passes").path("planned").asLong(), p.path("kicked").asLong(), p.path("completed").asLong(),
                 p.path("completed_teammate").asLong(), p.path("intercepted").asLong(), p.path("lost").asLong(),
                 s.path("coach").path("goalie_swaps").asLong(), p.path("short").asLong());
     }

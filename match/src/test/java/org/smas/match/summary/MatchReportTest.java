@@ -12,6 +12,7 @@ import org.smas.match.launch.MatchConfig;
 import org.smas.report.CoachReport;
 import org.smas.report.Latency;
 import org.smas.report.PassCounts;
+import org.smas.report.PassRecord;
 import org.smas.report.ReportJson;
 import org.smas.report.Score;
 import org.smas.report.SimReport;
@@ -43,6 +44,39 @@ class MatchReportTest {
         assertThat(s.path("coach").path("goalie_swaps").asInt()).isEqualTo(3);
         assertThat(s.path("sim").path("ticks_per_second").asInt()).isEqualTo(800);
         assertThat(s.path("sim").path("tick_ms").asInt()).isEqualTo(25);
+    }
+
+    @Test
+    void eachSideHasItsOwnPassesWhenTwoCoachedTeamsMeet() {
+        // west (6-10): two completed, one intercepted, one short; east (11-15): one completed, one out of play
+        List<PassRecord> passes = List.of(pass(7, 8, false, "completed"), pass(8, 9, false, "completed"),
+                pass(12, 13, false, "completed"), pass(9, 10, false, "intercepted"), pass(13, 14, false, "out_of_play"),
+                pass(6, 7, true, "completed"));
+        SimReport sim = TestReports.sim(new Score(1, 1), 1200, new PassCounts(5, 3, 0, 1, 1, 0, 1, 1), passes,
+                Map.of(), TestReports.NONE, 1.5);
+
+        ObjectNode s = MatchReport.of(CFG, sim, TestReports.coach(0, 9), 1.5).toJson();
+
+        // "passes" keeps counting the match's passes: both teams' here, the coached team's with one coach
+        assertThat(s.path("passes").path("kicked").asLong()).isEqualTo(5);
+        assertThat(s.path("passes").path("open_at_end").asLong()).isEqualTo(1);
+        ObjectNode west = (ObjectNode) s.path("passes_by_side").path("west");
+        assertThat(west.path("kicked").asLong()).isEqualTo(3);
+        assertThat(west.path("completed").asLong()).isEqualTo(2);
+        assertThat(west.path("intercepted").asLong()).isEqualTo(1);
+        assertThat(west.path("short").asLong()).isEqualTo(1);
+        assertThat(west.path("success_pct").asDouble()).isEqualTo(66.67);
+        assertThat(west.has("planned")).as("the summary has one coach's report").isFalse();
+        ObjectNode east = (ObjectNode) s.path("passes_by_side").path("east");
+        assertThat(east.path("kicked").asLong()).isEqualTo(2);
+        assertThat(east.path("completed").asLong()).isEqualTo(1);
+        assertThat(east.path("lost").asLong()).isEqualTo(1);
+        assertThat(east.path("short").asLong()).isZero();
+    }
+
+    private static PassRecord pass(int passer, int receiver, boolean tooShort, String outcome) {
+        return new PassRecord(null, 10, 20, passer, receiver, 0.5, tooShort ? 0.1 : 0.5, tooShort, outcome,
+                outcome.startsWith("completed") ? receiver : 0);
     }
 
     @Test

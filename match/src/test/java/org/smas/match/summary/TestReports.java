@@ -6,6 +6,7 @@ import org.smas.report.CoachReport;
 import org.smas.report.InstructionCopies;
 import org.smas.report.Latency;
 import org.smas.report.PassCounts;
+import org.smas.report.PassRecord;
 import org.smas.report.Score;
 import org.smas.report.SimReport;
 
@@ -19,8 +20,14 @@ public final class TestReports {
     /** 25 ms ticks. */
     public static SimReport sim(Score score, long ticks, PassCounts passes, Map<String, Long> dropped,
                                 Latency response, double wallSeconds) {
+        return sim(score, ticks, passes, List.of(), dropped, response, wallSeconds);
+    }
+
+    /** Likewise with the passes one by one ({@code pass_list}). */
+    public static SimReport sim(Score score, long ticks, PassCounts passes, List<PassRecord> passList,
+                                Map<String, Long> dropped, Latency response, double wallSeconds) {
         return new SimReport(1, 1, 25, "lockstep", "remote", "dmod", score, ticks, true, List.of(), ticks, 0, 0,
-                dropped, new InstructionCopies(0, 0), 0, 0, 0, 0, 0, response, NONE, NONE, passes, List.of(), null,
+                dropped, new InstructionCopies(0, 0), 0, 0, 0, 0, 0, response, NONE, NONE, passes, passList, null,
                 wallSeconds, ticks / wallSeconds, null, null, null);
     }
 
