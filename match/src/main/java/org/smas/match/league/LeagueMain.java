@@ -9,7 +9,6 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import java.util.function.UnaryOperator;
 import org.smas.match.MatchEngineKind;
@@ -18,6 +17,7 @@ import org.smas.match.summary.JsonFiles;
 import org.smas.match.tournament.Progress;
 import org.smas.match.tournament.SeedRange;
 import org.smas.match.tournament.Shard;
+import org.smas.match.tournament.ShardMerge;
 import org.smas.match.tournament.TeamOptions;
 import org.smas.teambots.load.TeamPath;
 import org.smas.teambots.load.TeamRefused;
@@ -25,7 +25,6 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 
 /** {@code smas league}: a round robin of several teams; {@code smas league merge} combines shards. */
 @Command(name = "smas league", mixinStandardHelpOptions = true, version = "smas league 0.1.0", sortOptions = false,
@@ -236,32 +235,35 @@ public final class LeagueMain implements Callable<Integer> {
             exitCodeListHeading = "%nExit codes:%n",
             exitCodeList = {"0:merged; every match had been played", "1:merged; some matches had failed",
                     "2:bad command line or shards that do not make one league"})
-    static final class Merge implements Callable<Integer> {
-        @Option(names = "--out", paramLabel = "DIR", required = true, description = "the merged league's folder")
-        Path out;
-
-        @Parameters(paramLabel = "SHARD_DIR", arity = "1..*", description = "the shards' --out folders")
-        List<Path> dirs;
-
-        /** Prints through the league command's streams. */
-        private final LeagueMain league;
+    static final class Merge extends ShardMerge<LeagueResults> {
 
         Merge(LeagueMain league) {
-            this.league = league;
+            super("smas league merge", "league", league.stdout, league.stderr);
         }
 
         @Override
-        public Integer call() throws IOException {
-            LeagueResults merged;
-            try {
-                if (Files.exists(out.resolve(LeaguePlan.FILE))) {
-                    throw new IllegalArgumentException(out + " already holds a league; give another --out");
-                }
-                merged = merge(dirs);
-            } catch (IllegalArgumentException e) {
-                league.stderr.println("smas league merge: " + e.getMessage());
-                return CommandLine.ExitCode.USAGE;
-            }
+        protected String planFile() {
+            return LeaguePlan.FILE;
+        }
+
+        @Override
+        protected LeagueResults load(Path dir) throws IOException {
+            return LeagueResults.load(dir, LeagueResults.plan(dir));
+        }
+
+        @Override
+        protected Object plan(LeagueResults shard) {
+            return shard.plan().describe();
+        }
+
+        @Override
+        protected Shard shard(LeagueResults shard) {
+            return shard.plan().shard();
+        }
+
+        @Override
+        protected int write(Path out, List<LeagueResults> shards) throws IOException {
+            LeagueResults merged = LeagueResults.merge(shards.get(0).plan().withShard(Shard.WHOLE), shards);
             Files.createDirectories(out.resolve(LeagueResults.MATCHES));
             JsonFiles.write(out.resolve(LeaguePlan.FILE), merged.plan().toJson());
             for (Played p : merged.played()) {
@@ -269,39 +271,9 @@ public final class LeagueMain implements Callable<Integer> {
             }
             LeagueResults.writeFailures(out, merged.failures());
             LeagueReport.Tables tables = LeagueReport.write(out, merged);
-            league.stdout.println("smas league merge: " + dirs.size() + " shards, " + merged.plan().fixtures().size()
+            stdout.println("smas league merge: " + shards.size() + " shards, " + merged.plan().fixtures().size()
                     + " matches");
-            return finish(league.stdout, league.stderr, "smas league merge", out, merged, tables);
-        }
-
-        /** The shards' results as one league's; refuses shards that do not make one league. */
-        static LeagueResults merge(List<Path> dirs) throws IOException {
-            TreeMap<Integer, LeagueResults> byIndex = new TreeMap<>();
-            LeaguePlan first = null;
-            for (Path d : dirs) {
-                LeaguePlan plan = LeagueResults.plan(d);
-                if (first == null) {
-                    first = plan;
-                } else if (!plan.describe().equals(first.describe())) {
-                    throw new IllegalArgumentException(d + " is a different league from " + dirs.get(0));
-                } else if (plan.shard().count() != first.shard().count()) {
-                    throw new IllegalArgumentException(d + " is shard " + plan.shard() + ", the others are of "
-                            + first.shard().count());
-                }
-                if (byIndex.put(plan.shard().index(), LeagueResults.load(d, plan)) != null) {
-                    throw new IllegalArgumentException("shard " + plan.shard() + " given twice");
-                }
-            }
-            List<String> missing = new ArrayList<>();
-            for (int k = 1; k <= first.shard().count(); k++) {
-                if (!byIndex.containsKey(k)) {
-                    missing.add(k + "/" + first.shard().count());
-                }
-            }
-            if (!missing.isEmpty()) {
-                throw new IllegalArgumentException("shards missing: " + String.join(", ", missing));
-            }
-            return LeagueResults.merge(first.withShard(Shard.WHOLE), new ArrayList<>(byIndex.values()));
+            return finish(stdout, stderr, "smas league merge", out, merged, tables);
         }
     }
 }

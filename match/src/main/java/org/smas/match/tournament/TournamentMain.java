@@ -5,12 +5,8 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
-import java.util.TreeMap;
-import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import java.util.function.Function;
 import org.smas.match.MatchEngineKind;
@@ -23,7 +19,6 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import picocli.CommandLine.Parameters;
 import org.smas.protocol.Side;
 import org.smas.match.launch.SideSetup;
 
@@ -335,37 +330,35 @@ public final class TournamentMain implements Callable<Integer> {
             exitCodeListHeading = "%nExit codes:%n",
             exitCodeList = {"0:merged; every match had been played", "1:merged; some matches had failed",
                     "2:bad command line or shards that do not make one tournament"})
-    static final class Merge implements Callable<Integer> {
-        @Option(names = "--out", paramLabel = "DIR", required = true, description = "the merged tournament's folder")
-        Path out;
-
-        @Parameters(paramLabel = "SHARD_DIR", arity = "1..*", description = "the shards' --out folders")
-        List<Path> dirs;
-
-        private final PrintStream stdout;
-        private final PrintStream stderr;
+    static final class Merge extends ShardMerge<ShardResults> {
 
         Merge(PrintStream stdout, PrintStream stderr) {
-            this.stdout = stdout;
-            this.stderr = stderr;
+            super("smas tournament merge", "tournament", stdout, stderr);
         }
 
         @Override
-        public Integer call() throws IOException {
-            List<ShardResults> shards = new ArrayList<>();
-            TournamentPlan plan;
-            try {
-                if (Files.exists(out.resolve(ShardResults.PLAN))) {
-                    throw new IllegalArgumentException(out + " already holds a tournament; give another --out");
-                }
-                for (Path d : dirs) {
-                    shards.add(ShardResults.load(d));
-                }
-                plan = check(shards);
-            } catch (IllegalArgumentException e) {
-                stderr.println("smas tournament merge: " + e.getMessage());
-                return CommandLine.ExitCode.USAGE;
-            }
+        protected String planFile() {
+            return ShardResults.PLAN;
+        }
+
+        @Override
+        protected ShardResults load(Path dir) throws IOException {
+            return ShardResults.load(dir);
+        }
+
+        @Override
+        protected Object plan(ShardResults shard) {
+            return shard.plan().describe().toString();
+        }
+
+        @Override
+        protected Shard shard(ShardResults shard) {
+            return shard.plan().shard();
+        }
+
+        @Override
+        protected int write(Path out, List<ShardResults> shards) throws IOException {
+            TournamentPlan plan = shards.get(0).plan().withShard(Shard.WHOLE);
             List<MatchRow> rows = new ArrayList<>();
             List<FailedMatch> failures = new ArrayList<>();
             Files.createDirectories(out.resolve("matches"));
@@ -382,43 +375,6 @@ public final class TournamentMain implements Callable<Integer> {
             stdout.println("smas tournament merge: " + shards.size() + " shards, " + (rows.size() + failures.size())
                     + " matches");
             return finish(stdout, stderr, "smas tournament merge", out, plan, rows, failures, -1);
-        }
-
-        /** The one plan all shards share, unsharded; refuses anything else. */
-        static TournamentPlan check(List<ShardResults> shards) {
-            String common = null;
-            Set<Integer> seen = new TreeSet<>();
-            int count = -1;
-            Map<Integer, Path> where = new TreeMap<>();
-            for (ShardResults s : shards) {
-                String d = s.plan().describe().toString();
-                if (common == null) {
-                    common = d;
-                    count = s.plan().shard().count();
-                } else if (!common.equals(d)) {
-                    throw new IllegalArgumentException(s.dir() + " is a different tournament from " + shards.get(0).dir()
-                            + " (" + d + " vs " + common + ")");
-                } else if (s.plan().shard().count() != count) {
-                    throw new IllegalArgumentException(s.dir() + " is shard " + s.plan().shard() + ", the others are of "
-                            + count);
-                }
-                int k = s.plan().shard().index();
-                if (!seen.add(k)) {
-                    throw new IllegalArgumentException("shard " + k + "/" + count + " given twice: " + where.get(k)
-                            + " and " + s.dir());
-                }
-                where.put(k, s.dir());
-            }
-            Set<String> missing = new HashSet<>();
-            for (int k = 1; k <= count; k++) {
-                if (!seen.contains(k)) {
-                    missing.add(k + "/" + count);
-                }
-            }
-            if (!missing.isEmpty()) {
-                throw new IllegalArgumentException("shards missing: " + String.join(", ", new TreeSet<>(missing)));
-            }
-            return shards.get(0).plan().withShard(Shard.WHOLE);
         }
     }
 

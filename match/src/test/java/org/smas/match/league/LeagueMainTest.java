@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import picocli.CommandLine;
 import org.junit.jupiter.api.io.TempDir;
 import org.smas.match.summary.JsonFiles;
 import org.smas.match.tournament.Progress;
@@ -142,5 +143,24 @@ class LeagueMainTest {
         assertThat(run("merge", "--out", tmp.resolve("m").toString(), tmp.resolve("s1").toString(),
                 tmp.resolve("s2").toString())).isEqualTo(2);
         assertThat(err.toString(StandardCharsets.UTF_8)).contains("is a different league");
+    }
+
+    @Test
+    void mergeRefusesAShardTwiceAndAFolderHoldingALeagueAsTheTournamentsDoes() {
+        assertThat(run(league(tmp.resolve("s1"), "--shard", "1/2").toArray(String[]::new))).isZero();
+        assertThat(run("merge", "--out", tmp.resolve("m").toString(), tmp.resolve("s1").toString(),
+                tmp.resolve("s1").toString())).isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("smas league merge: shard 1/2 given twice");
+        assertThat(run("merge", "--out", tmp.resolve("s1").toString(), tmp.resolve("s1").toString())).isEqualTo(2);
+        assertThat(err.toString(StandardCharsets.UTF_8)).contains("already holds a league");
+        // one skeleton: the league's merge and the tournament's are the same command over their own results
+        CommandLine league = LeagueMain.commandLine((p, path, t) -> fake, System.out, System.err,
+                new Progress(System.out, false, System::nanoTime));
+        CommandLine tournament = org.smas.match.tournament.TournamentMain.commandLine(e -> null, System.out,
+                System.err, new Progress(System.out, false, System::nanoTime));
+        for (CommandLine c : List.of(league, tournament)) {
+            Object merge = c.getSubcommands().get("merge").getCommand();
+            assertThat(merge).isInstanceOf(org.smas.match.tournament.ShardMerge.class);
+        }
     }
 }
