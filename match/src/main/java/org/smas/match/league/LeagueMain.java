@@ -238,7 +238,7 @@ public final class LeagueMain implements Callable<Integer> {
     static final class Merge extends ShardMerge<LeagueResults> {
 
         Merge(LeagueMain league) {
-            super("smas league merge", "league", league.stdout, league.stderr);
+            super("league", league.stdout, league.stderr);
         }
 
         @Override
@@ -271,9 +271,9 @@ public final class LeagueMain implements Callable<Integer> {
             }
             LeagueResults.writeFailures(out, merged.failures());
             LeagueReport.Tables tables = LeagueReport.write(out, merged);
-            stdout.println("smas league merge: " + shards.size() + " shards, " + merged.plan().fixtures().size()
+            stdout.println(command() + ": " + shards.size() + " shards, " + merged.plan().fixtures().size()
                     + " matches");
-            return finish(stdout, stderr, "smas league merge", out, merged, tables);
+            return finish(stdout, stderr, command(), out, merged, tables);
         }
     }
 }

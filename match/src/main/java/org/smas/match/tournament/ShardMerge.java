@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
@@ -28,20 +29,21 @@ public abstract class ShardMerge<S> implements Callable<Integer> {
     @Parameters(paramLabel = "SHARD_DIR", arity = "1..*", description = "the shards' --out folders")
     List<Path> dirs;
 
-    private final String command;
+    /** What a run is called: {@code league} for {@code smas league merge}. */
     private final String run;
+    /** The parent command's streams, which the merged run's table and the refusals go to. */
     protected final PrintStream stdout;
     protected final PrintStream stderr;
 
-    /**
-     * @param command the subcommand as messages name it ({@code smas league merge})
-     * @param run     what a run is called ({@code league})
-     */
-    protected ShardMerge(String command, String run, PrintStream stdout, PrintStream stderr) {
-        this.command = command;
-        this.run = run;
-        this.stdout = stdout;
-        this.stderr = stderr;
+    protected ShardMerge(String run, PrintStream stdout, PrintStream stderr) {
+        this.run = Objects.requireNonNull(run);
+        this.stdout = Objects.requireNonNull(stdout);
+        this.stderr = Objects.requireNonNull(stderr);
+    }
+
+    /** The subcommand as its messages name it. */
+    protected final String command() {
+        return "smas " + run + " merge";
     }
 
     /** The file that marks a folder holding a run. */
@@ -67,7 +69,7 @@ public abstract class ShardMerge<S> implements Callable<Integer> {
             }
             shards = oneRun();
         } catch (IllegalArgumentException e) {
-            stderr.println(command + ": " + e.getMessage());
+            stderr.println(command() + ": " + e.getMessage());
             return CommandLine.ExitCode.USAGE;
         }
         return write(out, shards);

@@ -333,7 +333,7 @@ public final class TournamentMain implements Callable<Integer> {
     static final class Merge extends ShardMerge<ShardResults> {
 
         Merge(PrintStream stdout, PrintStream stderr) {
-            super("smas tournament merge", "tournament", stdout, stderr);
+            super("tournament", stdout, stderr);
         }
 
         @Override
@@ -372,9 +372,9 @@ public final class TournamentMain implements Callable<Integer> {
             rows = TournamentRunner.sorted(plan, rows);
             JsonFiles.write(out.resolve(ShardResults.PLAN), plan.toJson());
             TournamentReport.write(out, plan, rows, failures);
-            stdout.println("smas tournament merge: " + shards.size() + " shards, " + (rows.size() + failures.size())
+            stdout.println(command() + ": " + shards.size() + " shards, " + (rows.size() + failures.size())
                     + " matches");
-            return finish(stdout, stderr, "smas tournament merge", out, plan, rows, failures, -1);
+            return finish(stdout, stderr, command(), out, plan, rows, failures, -1);
         }
     }
 
