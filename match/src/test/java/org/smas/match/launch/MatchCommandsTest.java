@@ -67,6 +67,10 @@ class MatchCommandsTest {
         assertThat(sim).contains(" -cp " + root + "/teambots/target/smas-teambots.jar org.smas.sim.SimMain ",
                 "--west remote", "--east teambots:smasteams.FastBreak",
                 "--team-path " + here + "/teams:" + here + "/extra.jar").doesNotContain(" -jar ");
+        assertThat(sim).as("the teams' console output, to the file the in-process engine writes too")
+                .contains("--team-console " + root.resolve("logs").resolve("teambots-console.log").toAbsolutePath());
+        assertThat(String.join(" ", new MatchCommands(fakeInstall(root), MatchConfig.lockstep(42, 0.5, root),
+                new MatchPorts(5000, 5001, 5002)).sim(Path.of("/s.json")))).doesNotContain("--team-console");
         MatchConfig shown = cfg.with(b -> b.headless(false));
         assertThat(String.join(" ", new MatchCommands(fakeInstall(root), shown, new MatchPorts(5000, 5001, 5002))
                 .sim(Path.of("/s.json")))).as("the panel's jar hosts it too").contains("/ui/target/smas-ui.jar ");

@@ -61,10 +61,10 @@ class FixtureSetupTest {
         assertThat(FixtureSetup.refusal(f(0, 0), MatchEngineKind.PROCESSES, null)).isNull();
         assertThat(FixtureSetup.refusal(f(3, 1), MatchEngineKind.PROCESSES, TEAMS)).as("hosted by the simulator")
                 .isNull();
-        assertThat(FixtureSetup.refusal(f(6, 1), in, TEAMS)).startsWith(f(6, 1).pair() + ": ")
-                .contains("smasteams.NoSuchTeam");
-        assertThat(FixtureSetup.refusal(f(6, 1), MatchEngineKind.PROCESSES, TEAMS)).contains("smasteams.NoSuchTeam");
-        assertThat(FixtureSetup.refusal(f(3, 1), in, null)).contains("needs --team-path");
         assertThat(FixtureSetup.refusal(f(0, 1), MatchEngineKind.PROCESSES, null)).isNull();
+        // a fixture's TeamBots teams are not loaded again here: the league loads each once, refusing one that does
+        // not load or has no team path before any fixture (EngineMatchesTest)
+        assertThat(FixtureSetup.refusal(f(6, 1), in, TEAMS)).isNull();
+        assertThat(FixtureSetup.refusal(f(6, 1), MatchEngineKind.PROCESSES, TEAMS)).isNull();
     }
 }
