@@ -80,7 +80,7 @@ public final class TeamBotsHost implements TeamHost {
     }
 
     /** The refusal as every command reports it. */
-    public static IllegalArgumentException refused(TeamRefused e) {
+    private static IllegalArgumentException refused(TeamRefused e) {
         return new IllegalArgumentException(e.getMessage() + " (refused before kick-off)");
     }
 

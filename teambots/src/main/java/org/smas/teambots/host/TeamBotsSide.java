@@ -47,10 +47,6 @@ public final class TeamBotsSide {
         }
     }
 
-    public Side side() {
-        return side;
-    }
-
     /** The pilot of robot {@code robotId} of this side; its display string is the team's label for the robot. */
     public Pilot pilot(int robotId) {
         int i = index(robotId);
@@ -66,11 +62,6 @@ public final class TeamBotsSide {
                 return BLANK.equals(s) ? null : s; // TeamBots draws no label for its initial "blank"
             }
         };
-    }
-
-    /** The label the team last set for a robot with {@code setDisplayString} ("blank" until then). */
-    public String displayString(int robotId) {
-        return robots[index(robotId)].displayString();
     }
 
     /** How many steps threw, over the side's robots. */

@@ -17,7 +17,7 @@ import org.smas.teambots.load.TeamRuntime;
 /**
  * A TeamBots team ({@code teambots:CLASS} with a team path), checked before it plays: every class and member
  * it references must exist in the team path, our TeamBots API or the JDK, and the class must be a
- * {@code ControlSystemS} with a public no-argument constructor. {@link #newSide} then gives each side of a
+ * {@code ControlSystemS} with a public no-argument constructor. {@link #newRobots} then gives each side of a
  * match a fresh class loader, so a team's static fields are never shared between the two sides or two matches.
  */
 public final class TeamBotsTeam {
@@ -77,22 +77,12 @@ public final class TeamBotsTeam {
     }
 
     /**
-     * The team for one side of a match: a new class loader, five control systems, the team's unseeded randomness
-     * drawn from a stream of {@code matchSeed}, its console lines to {@code console}.
-     */
-    public TeamBotsSide newSide(Side side, long matchSeed, int tickMs, Consumer<String> console) throws TeamRefused {
-        int[] all = new int[ObjectIds.TEAM_SIZE];
-        for (int i = 0; i < all.length; i++) {
-            all[i] = ObjectIds.firstId(side) + i;
-        }
-        return newRobots(side, all, matchSeed, tickMs, console);
-    }
-
-    /**
-     * Likewise for some of the side's robots only ({@code robotIds}; an RCS plays one): the robots not played get
-     * no control system. Each robot's {@code init} seed is the one it gets in the whole side; the team's
-     * {@code Math.random()} stream is the side's when all five play here, else one of its own for these robots
-     * (salted with the first robot's id), since the five-robot stream interleaves every robot's draws.
+     * The team for one side of a match, or some of the side's robots only ({@code robotIds}; an RCS plays one): a
+     * new class loader, a control system for each robot played (none for the others), the team's unseeded
+     * randomness drawn from a stream of {@code matchSeed}, its console lines to {@code console}. Each robot's
+     * {@code init} seed is the one it gets in the whole side; the team's {@code Math.random()} stream is the side's
+     * when all five play here, else one of its own for these robots (salted with the first robot's id), since the
+     * five-robot stream interleaves every robot's draws.
      */
     public TeamBotsSide newRobots(Side side, int[] robotIds, long matchSeed, int tickMs, Consumer<String> console)
             throws TeamRefused {
