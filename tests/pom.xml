@@ -47,6 +47,12 @@
       <artifactId>sim</artifactId>
     </dependency>
     <dependency>
+      <!-- not used as a library: it makes the reactor package smas-ui.jar (smas sim) before these tests run it -->
+      <groupId>org.smas</groupId>
+      <artifactId>ui</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

@@ -37,22 +37,16 @@
       <artifactId>coach</artifactId>
     </dependency>
     <dependency>
-      <!-- hosts TeamBots teams in the simulator (smas sim with a teambots:CLASS side), found by ServiceLoader -->
+      <!-- hosts TeamBots teams in the simulator (smas sim with a teambots:CLASS side), found by ServiceLoader;
+           compile scope, not runtime: the panel and replay screenshot tests also build TeamBots sides -->
       <groupId>org.smas</groupId>
       <artifactId>teambots</artifactId>
-      <scope>runtime</scope>
     </dependency>
     <dependency>
       <groupId>org.smas</groupId>
       <artifactId>sim</artifactId>
       <version>${project.version}</version>
       <type>test-jar</type>
-      <scope>test</scope>
-    </dependency>
-    <dependency>
-      <!-- TeamBots teams in the panel and replay screenshot tests (their labels) -->
-      <groupId>org.smas</groupId>
-      <artifactId>teambots</artifactId>
       <scope>test</scope>
     </dependency>
     <dependency>
