@@ -19,7 +19,8 @@ import org.smas.protocol.ObjectIds;
  * other way round. Triangles use {@link PointInTriangle} (closed; degenerate ones hold nothing).
  * The policy's {@link PassRater} says which matches are worth it: the first candidate that matches <em>and</em> is
  * worth the risk is taken; under {@link PassPolicy#SMART} and {@link PassPolicy#RATED} their keeper standing in its
- * goal area is not counted in the triangles.
+ * goal area is not counted in the triangles. When no candidate matches, the first teammate the rater takes an
+ * <em>open pass</em> to ({@link PassRater#openPass}, none under the design's rule) is the receiver.
  */
 public final class PassPlanner {
 
@@ -82,6 +83,12 @@ public final class PassPlanner {
             if (cx > bx && goodPosition(world, cx, cy, keeperExempt)
                     && clearPassingArea(world, bx, by, cx, cy, keeperExempt)
                     && rater.worthwhile(world, carrierSlot, s)) {
+                return new PassPlan(carrier, id);
+            }
+        }
+        for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
+            int id = world.ourId(s);
+            if (s != carrierSlot && world.ourKnown(s) && eligible.test(id) && rater.openPass(world, carrierSlot, s)) {
                 return new PassPlan(carrier, id);
             }
         }

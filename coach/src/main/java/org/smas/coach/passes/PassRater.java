@@ -14,4 +14,12 @@ interface PassRater {
 
     /** Whether the pass the §4 pattern allows from the carrier to the receiver (our slots) is made. */
     boolean worthwhile(WorldModel world, int carrierSlot, int receiverSlot);
+
+    /**
+     * Whether a pass the §4 pattern does not allow is made all the same, from the carrier to the receiver (our slots):
+     * none under the design's rule.
+     */
+    default boolean openPass(WorldModel world, int carrierSlot, int receiverSlot) {
+        return false;
+    }
 }

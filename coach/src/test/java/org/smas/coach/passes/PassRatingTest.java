@@ -49,18 +49,53 @@ class PassRatingTest {
 
     @Test
     void theLineUpIsTheCoachsChoice() {
-        // the carrier 8° off the pass line: within the default 9°, not within 6°
+        // the carrier 8° off the pass line: within the default 9°, not within 6°; opponent 12 near enough to the lane
+        // that no open pass (which asks for 0.3 s) is made instead
         double a = Math.atan2(0.3, 0.6) + Math.toRadians(8);
-        WorldModel w = openPass().placeOurs(6, -0.05 * Math.cos(a), -0.05 * Math.sin(a));
+        WorldModel w = openPass().placeOurs(6, -0.05 * Math.cos(a), -0.05 * Math.sin(a)).placeTheirs(12, 0.3, -0.2);
         assertThat(rated.plan(w, ALL)).isEqualTo(new PassPlanner.PassPlan(6, 7));
         assertThat(new PassPlanner(new PassRating(PassRules.DEFAULT_MARGIN_S, 6)).plan(w, ALL)).isNull();
         double x = -0.05 * Math.cos(a), y = -0.05 * Math.sin(a);
         CoachConfig config = CoachConfig.builder().passLineUpDeg(6).build();
         assertThat(new DecisionCycle(config).onFrame(Frames.frame().ball(0, 0).robot(6, x, y).robot(7, 0.6, 0.3)
-                .robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(1), ALL).pass()).isNull();
+                .robot(10, -1.3, 0).robot(11, -1.0, 0.6).robot(12, 0.3, -0.2).tag(1), ALL).pass()).isNull();
         assertThat(new DecisionCycle(CoachConfig.builder().build()).onFrame(Frames.frame().ball(0, 0).robot(6, x, y)
-                .robot(7, 0.6, 0.3).robot(10, -1.3, 0).robot(11, -1.0, 0.6).tag(1), ALL).pass())
+                .robot(7, 0.6, 0.3).robot(10, -1.3, 0).robot(11, -1.0, 0.6).robot(12, 0.3, -0.2).tag(1), ALL).pass())
                 .isEqualTo(new PassPlanner.PassPlan(6, 7));
+    }
+
+    /**
+     * The open pass of {@link #openPass()} with a marker 0.2 goal-side of the receiver, in its §4 triangle (at 0.15 it
+     * would lose only 0.27 s to the ball).
+     */
+    private static WorldModel markedReceiver() {
+        return openPass().placeTheirs(13, 0.79, 0.23);
+    }
+
+    @Test
+    void aMarkedReceiverThatNoOneCanReachFirstGetsAnOpenPass() {
+        WorldModel w = markedReceiver();
+        assertThat(PassPlanner.goodPosition(w, 0.6, 0.3, true)).isFalse();
+        assertThat(rating.worthwhile(w, w.ourSlot(6), w.ourSlot(7))).isTrue();
+        assertThat(rated.plan(w, ALL)).isEqualTo(new PassPlanner.PassPlan(6, 7));
+        // the design's rule knows no open pass
+        assertThat(new PassPlanner(new DesignPass()).plan(w, ALL)).isNull();
+    }
+
+    @Test
+    void anOpenPassAsksForAWideMarginAndALongPass() {
+        // an opponent that loses only 0.06 s to the ball: enough for a §4 pass, not for an open one
+        WorldModel contested = markedReceiver().placeTheirs(12, 0.3, -0.2);
+        double margin = rating.rate(contested, contested.ourSlot(6), contested.ourSlot(7)).marginS();
+        assertThat(margin).isBetween(PassRules.DEFAULT_MARGIN_S, PassRating.OPEN_MARGIN_S);
+        assertThat(rated.plan(contested, ALL)).isNull();
+        // a receiver 0.4 from the ball would meet it before it has travelled 0.25: no pass
+        WorldModel near = markedReceiver().placeOurs(7, 0.358, 0.179).placeTheirs(13, 0.555, 0.144);
+        assertThat(rated.plan(near, ALL)).isNull();
+        // nor a receiver deep in our half
+        WorldModel deep = new WorldModel(Side.WEST).placeBall(-0.5, 0).placeOurs(6, -0.55, 0)
+                .placeOurs(7, -0.65, 0.6).placeOurs(10, -1.3, 0).placeTheirs(11, 1.0, 0.6);
+        assertThat(rated.plan(deep, ALL)).isNull();
     }
 
     @Test
