@@ -155,6 +155,22 @@ class PlayerBrainTest {
     }
 
     @Test
+    void noPassIsKickedToAReceiverBesideTheBall() {
+        // lined up behind the ball at the kicker, the receiver 0.35 ahead: the ball would hit whoever stands there
+        PlayerBrain passer = brain(9, TeamStyle.SMAS);
+        passer.instruct(Instructions.pass(9, 7));
+        Scene near = Scene.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 0.35, 0, Math.PI);
+        passer.decide(near.tick(1).frame());
+        assertThat(passer.passKickTo()).isZero();
+        assertThat(passer.currentRole()).isEqualTo(Strategy.CENTER);
+        // 0.45 ahead it is a pass
+        PlayerBrain far = brain(9, TeamStyle.SMAS);
+        far.instruct(Instructions.pass(9, 7));
+        assertThat(far.decide(near.robot(7, 0.45, 0, Math.PI).tick(1).frame()).kick()).isTrue();
+        assertThat(far.passKickTo()).isEqualTo(7);
+    }
+
+    @Test
     void aPlannedPassIsKickedInShootingRangeToo() {
         // the coach plans outside shooting range; a few frames of dribbling later the ball is inside it: the passer
         // still kicks to the receiver (it used to fall back on driving the ball there, and the pass was never made)
