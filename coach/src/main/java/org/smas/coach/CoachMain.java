@@ -96,16 +96,18 @@ public final class CoachMain implements Callable<Integer> {
 
     @Option(names = "--pass-policy", paramLabel = "design|smart|rated", converter = PassPolicyConverter.class,
             description = "design = every §4 pattern match is a pass; smart = only the worthwhile ones; rated = those "
-                    + "the interception model expects to arrive (default rated)")
+                    + "the interception model expects to arrive, and open passes no opponent can contest "
+                    + "(default rated)")
     PassPolicy passPolicy = PassPolicy.RATED;
 
     @Option(names = "--pass-margin", paramLabel = "SECONDS",
-            description = "rated policy: seconds every opponent must lose to the ball at every point up to the catch, "
-                    + "-1..2 (lower: more passes, more of them at risk; default ${DEFAULT-VALUE})")
+            description = "rated policy, §4 passes: seconds every opponent must lose to the ball at every point up to "
+                    + "the catch, -1..2 (lower: more passes, more of them at risk; default ${DEFAULT-VALUE})")
     double passMargin = PassRules.DEFAULT_MARGIN_S;
 
     @Option(names = "--pass-line-up", paramLabel = "DEGREES",
-            description = "rated policy: largest angle between the carrier's line to the ball and the pass, 0..90 "
+            description = "rated policy, §4 passes: largest angle between the carrier's line to the ball and the pass, "
+                    + "0..90 "
                     + "(higher: more passes, the carrier turns more before kicking; default ${DEFAULT-VALUE})")
     double passLineUp = PassRules.DEFAULT_LINE_UP_DEG;
 

@@ -29,10 +29,10 @@ final class PassRating implements PassRater {
     static final double CARRIER_REACH = 4 * Field.ROBOT_RADIUS;
     /**
      * An open pass: every opponent loses this much (s) to the ball up to the catch. Far above the §4 passes' margin,
-     * because nothing else vouches for it: on tuning seeds 30001–30100 97.6 % of them arrived against PackedDefence
-     * (docs/PASSES.md, "Open passes").
+     * because nothing else vouches for it: at 0.3 s FastBreak's forwards, waiting in our half, took 9 % of them and
+     * scored from there (docs/PASSES.md, "Open passes").
      */
-    static final double OPEN_MARGIN_S = 0.3;
+    static final double OPEN_MARGIN_S = 0.45;
     /**
      * Wider than the §4 passes' line-up: an uncontested pass leaves time for the passer's last turn (the RCS takes a
      * pass within 36° of its line to the ball).

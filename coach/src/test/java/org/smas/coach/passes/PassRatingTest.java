@@ -65,11 +65,11 @@ class PassRatingTest {
     }
 
     /**
-     * The open pass of {@link #openPass()} with a marker 0.2 goal-side of the receiver, in its §4 triangle (at 0.15 it
-     * would lose only 0.27 s to the ball).
+     * The open pass of {@link #openPass()} with a marker 0.25 goal-side of the receiver, in its §4 triangle (at 0.15 it
+     * would lose only 0.27 s to the ball, at 0.2 0.43 s).
      */
     private static WorldModel markedReceiver() {
-        return openPass().placeTheirs(13, 0.79, 0.23);
+        return openPass().placeTheirs(13, 0.83, 0.21);
     }
 
     @Test

@@ -40,9 +40,10 @@ final class Pass {
     /**
      * No pass kick to a receiver nearer the ball than this (centre distances): I drove the ball up to it meanwhile,
      * and a kick from there hits whoever stands at the receiver (their goalie, beside our blocker). Measured against
-     * DMod (seeds 30001–30100): all 65 passes kicked from less than 0.4 failed, all 389 from 0.4 or more arrived.
+     * DMod (seeds 30001–30100): all 61 passes kicked from less than 0.3 failed, 4 of 4 from 0.3–0.4 too, all 389
+     * from 0.4 or more arrived; 0.4 cost more goals and passes than 0.3 (docs/PASSES.md, "Open passes").
      */
-    static final double MIN_KICK_DISTANCE = 0.4;
+    static final double MIN_KICK_DISTANCE = 0.3;
 
     private final BallControl ballControl;
     private final PassAngleControl passAngle;

@@ -156,17 +156,17 @@ class PlayerBrainTest {
 
     @Test
     void noPassIsKickedToAReceiverBesideTheBall() {
-        // lined up behind the ball at the kicker, the receiver 0.35 ahead: the ball would hit whoever stands there
+        // lined up behind the ball at the kicker, the receiver 0.25 ahead: the ball would hit whoever stands there
         PlayerBrain passer = brain(9, TeamStyle.SMAS);
         passer.instruct(Instructions.pass(9, 7));
-        Scene near = Scene.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 0.35, 0, Math.PI);
+        Scene near = Scene.of().ball(0.0, 0.0).robot(9, -0.06, 0, 0).robot(7, 0.25, 0, Math.PI);
         passer.decide(near.tick(1).frame());
         assertThat(passer.passKickTo()).isZero();
         assertThat(passer.currentRole()).isEqualTo(Strategy.CENTER);
-        // 0.45 ahead it is a pass
+        // 0.35 ahead it is a pass
         PlayerBrain far = brain(9, TeamStyle.SMAS);
         far.instruct(Instructions.pass(9, 7));
-        assertThat(far.decide(near.robot(7, 0.45, 0, Math.PI).tick(1).frame()).kick()).isTrue();
+        assertThat(far.decide(near.robot(7, 0.35, 0, Math.PI).tick(1).frame()).kick()).isTrue();
         assertThat(far.passKickTo()).isEqualTo(7);
     }
 
