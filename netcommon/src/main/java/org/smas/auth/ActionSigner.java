@@ -91,12 +91,20 @@ public final class ActionSigner {
 
     /** The truncated MAC of an action without its {@code AU} piece (the caller owns {@code mac}). */
     static String compute(Mac mac, Message plain, long epoch, long counter) {
+        return Hmac.hex(fullMac(mac, plain, epoch, counter), MAC_BYTES);
+    }
+
+    /** Whether {@code hex} is the truncated MAC of an action without its {@code AU} piece (the caller owns {@code mac}). */
+    static boolean macIs(Mac mac, Message plain, long epoch, long counter, String hex) {
+        return Hmac.sameHex(fullMac(mac, plain, epoch, counter), MAC_BYTES, hex);
+    }
+
+    private static byte[] fullMac(Mac mac, Message plain, long epoch, long counter) {
         byte[] text = CODEC.encodeBytes(plain);
-        mac.update(Integer.toString(text.length).getBytes(java.nio.charset.StandardCharsets.US_ASCII));
-        mac.update((byte) ':');
+        Hmac.lengthPrefix(mac, text.length);
         mac.update(text);
-        Hmac.update(mac, Long.toString(epoch));
-        Hmac.update(mac, Long.toString(counter));
-        return Hmac.hex(mac.doFinal(), MAC_BYTES);
+        Hmac.decimalPart(mac, epoch);
+        Hmac.decimalPart(mac, counter);
+        return mac.doFinal();
     }
 }

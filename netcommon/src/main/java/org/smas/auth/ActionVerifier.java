@@ -79,8 +79,7 @@ public final class ActionVerifier {
         // the MAC first, under the key of the epoch the action names: a forgery is a forgery whatever its epoch
         Mac keyed = auth.epoch() == current ? mac[robot]
                 : Hmac.keyed(PermitAuth.actionKey(secret, robot, auth.epoch(), session));
-        String expected = ActionSigner.compute(keyed, plain, auth.epoch(), auth.counter());
-        if (!Hmac.sameHex(expected, auth.mac())) {
+        if (!ActionSigner.macIs(keyed, plain, auth.epoch(), auth.counter(), auth.mac())) {
             return Verdict.BAD_MAC;
         }
         if (auth.epoch() < current) {

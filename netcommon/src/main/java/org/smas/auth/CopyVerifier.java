@@ -35,8 +35,7 @@ public final class CopyVerifier {
             return Verdict.UNSIGNED;
         }
         Mac keyed = auth.epoch() == epoch && mac != null ? mac : Hmac.keyed(CopySigner.coachKey(secret, auth.epoch(), session));
-        String expected = ActionSigner.compute(keyed, copy.withAuth(null), auth.epoch(), auth.counter());
-        if (!Hmac.sameHex(expected, auth.mac())) {
+        if (!ActionSigner.macIs(keyed, copy.withAuth(null), auth.epoch(), auth.counter(), auth.mac())) {
             return Verdict.BAD_MAC;
         }
         if (auth.epoch() < epoch) {

@@ -15,6 +15,8 @@ public final class Hmac {
     static final String ALGORITHM = "HmacSHA256";
     private static final char[] HEX = "0123456789abcdef".toCharArray();
     private static final SecureRandom RANDOM = new SecureRandom();
+    /** Longest decimal text of a long: a sign and 19 digits. */
+    private static final int MAX_DECIMAL = 20;
 
     private Hmac() {
     }
@@ -46,16 +48,52 @@ public final class Hmac {
         mac.update(b);
     }
 
-    /** Feeds a part's length prefix, {@code length} in decimal ASCII and {@code ':'}, without allocating. */
+    /**
+     * Feeds a part's length prefix, {@code length} in decimal ASCII and {@code ':'}, in one update (a
+     * {@code Mac.update} per byte goes through the provider's whole call chain each time).
+     */
     static void lengthPrefix(Mac mac, int length) {
+        byte[] b = new byte[MAX_DECIMAL + 1];
+        int at = writeDecimal(b, 0, length);
+        b[at++] = ':';
+        mac.update(b, 0, at);
+    }
+
+    /**
+     * Feeds {@code value} as a part, as {@link #update} feeds {@code Long.toString(value)} (its length, ':' and its
+     * digits), with no string and one update.
+     */
+    static void decimalPart(Mac mac, long value) {
+        byte[] digits = new byte[MAX_DECIMAL];
+        int n = writeDecimal(digits, 0, value);
+        byte[] b = new byte[2 * MAX_DECIMAL + 1];
+        int at = writeDecimal(b, 0, n);
+        b[at++] = ':';
+        System.arraycopy(digits, 0, b, at, n);
+        mac.update(b, 0, at + n);
+    }
+
+    /** Writes {@code value} as {@code Long.toString} does into {@code b} from {@code at}; returns the end. */
+    private static int writeDecimal(byte[] b, int at, long value) {
+        if (value < 0) {
+            if (value == Long.MIN_VALUE) {
+                byte[] t = Long.toString(value).getBytes(StandardCharsets.US_ASCII);
+                System.arraycopy(t, 0, b, at, t.length);
+                return at + t.length;
+            }
+            b[at++] = '-';
+            value = -value;
+        }
         int digits = 1;
-        for (int p = length; p >= 10; p /= 10) {
-            digits *= 10;
+        for (long p = value; p >= 10; p /= 10) {
+            digits++;
         }
-        for (; digits > 0; digits /= 10) {
-            mac.update((byte) ('0' + length / digits % 10));
+        int end = at + digits;
+        for (int i = end - 1; i >= at; i--) {
+            b[i] = (byte) ('0' + value % 10);
+            value /= 10;
         }
-        mac.update((byte) ':');
+        return end;
     }
 
     /**

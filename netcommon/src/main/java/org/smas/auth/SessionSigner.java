@@ -68,11 +68,9 @@ public final class SessionSigner {
         if (a == null || a.epoch() != session.start() || a.counter() <= after) {
             return false;
         }
-        String expected;
         synchronized (mac) {
-            expected = ActionSigner.compute(mac, s.withAuth(null), a.epoch(), a.counter());
+            return ActionSigner.macIs(mac, s.withAuth(null), a.epoch(), a.counter(), a.mac());
         }
-        return Hmac.sameHex(expected, a.mac());
     }
 
     /** The truncated MAC of a frame text (the caller owns {@code mac}). */

@@ -81,6 +81,9 @@ public final class MatchEngine implements AutoCloseable {
     private final MatchCounters counters = new MatchCounters();
     private final TickPacer pacer;
     private final boolean lockstep;
+    /** Lockstep ticks played by the thread of the last answer, once {@link #tickOnLastAnswer} is called. */
+    private final AnswerDrivenTicks answerTicks;
+    private volatile boolean tickOnLastAnswer;
 
     private volatile FramePublisher vision = FramePublisher.NONE;
     private volatile MatchRecorder recorder;
@@ -119,6 +122,8 @@ public final class MatchEngine implements AutoCloseable {
         this.passes = newPassTracker();
         this.pacer = new TickPacer(settings, remoteIds.length > 0, state::get, this::allAnswered, counters);
         this.lockstep = settings.clock() == ClockMode.LOCKSTEP;
+        this.answerTicks = new AnswerDrivenTicks(this::allAnswered, () -> state.get() == GameState.RUNNING,
+                settings.lockstepTimeoutMs() * 1_000_000L, counters);
         this.snapshot = buildSnapshot(GameState.WAITING);
     }
 
@@ -127,6 +132,16 @@ public final class MatchEngine implements AutoCloseable {
     /** Where frames go (default: nowhere). */
     public void publishTo(FramePublisher publisher) {
         this.vision = publisher;
+    }
+
+    /**
+     * In lockstep, the thread that delivers the last answer to a frame plays the next tick itself (before running).
+     * For answers that come on a transport's event loop, as the action port's do: a tick then follows its last
+     * answer with no hand-over to the match thread. Not for answers delivered inside a tick (in-memory links): the
+     * tick would re-enter itself. A series keeps the match thread.
+     */
+    public void tickOnLastAnswer() {
+        this.tickOnLastAnswer = true;
     }
 
     /** Records the match (optional). */
@@ -212,7 +227,7 @@ public final class MatchEngine implements AutoCloseable {
      * action port's one thread, so the last one sees them all.
      */
     private void answerArrived() {
-        if (lockstep && allAnswered()) {
+        if (lockstep && allAnswered() && !answerTicks.answered()) {
             wake();
         }
     }
@@ -301,6 +316,11 @@ public final class MatchEngine implements AutoCloseable {
                     deadline = pacer.sleepUntil(deadline + pacer.tickNanos(), st);
                     continue;
                 }
+                if (!announced && answersPlay()) {
+                    // the answers play the running ticks from the first frame on; back here when the game stops
+                    answerTicks.run(() -> broadcast(match.frame(), GameState.RUNNING), this::answeredTick);
+                    continue;
+                }
                 if (!announced) {
                     // the running world's first frame: robots answer it before the first tick
                     broadcast(match.frame(), GameState.RUNNING);
@@ -331,6 +351,21 @@ public final class MatchEngine implements AutoCloseable {
             wallNanos = System.nanoTime() - began;
             finish(seen);
         }
+    }
+
+    private boolean answersPlay() {
+        return tickOnLastAnswer && lockstep && series == null && remoteIds.length > 0;
+    }
+
+    /** A tick played for the answers: the match thread's running step; false once the match is over. */
+    private boolean answeredTick() {
+        playTick();
+        if (match.finished()) {
+            state.compareAndSet(GameState.RUNNING, GameState.ENDED);
+            wake();
+            return false;
+        }
+        return state.get() == GameState.RUNNING;
     }
 
     private boolean readyToStart() {

@@ -234,6 +234,10 @@ public final class SimMain implements Callable<Integer> {
             System.err.println("smas sim: a fresh team secret for this match is in " + keyFile + " (mode 600); "
                     + "start the robots with smas rcs --secret-file " + keyFile);
         }
+        if (config.game().clock() == ClockMode.LOCKSTEP) {
+            // one thread for every socket: the last answer's thread plays the tick and sends its frame itself
+            org.smas.transport.EventLoops.shareOneLoop();
+        }
         Simulator sim;
         try {
             sim = Simulator.open(config, network, hosted::over);

@@ -117,6 +117,7 @@ public final class Simulator implements AutoCloseable {
                     + "counter)", session);
         }
         engine.publishTo(east == null ? first.publisher() : FramePublisher.both(first.publisher(), east.publisher()));
+        engine.tickOnLastAnswer(); // answers come on the action ports' event loops, never inside a tick
         if (config.outputs().record() != null) {
             LogHeader header = new LogHeader(settings.setup(),
                     config.game().fclDir() == null ? null : config.game().fclDir().toAbsolutePath().toString(), version());
