@@ -35,8 +35,8 @@ class MatchCommandsTest {
         String coach = String.join(" ", c.coach(Path.of("/c.json")));
         String rcs = String.join(" ", c.rcs(3));
 
-        assertThat(sim).startsWith("/jdk/bin/java -XX:+UnlockDiagnosticVMOptions -XX:CompilerDirectivesFile=")
-                .contains(" -XX:+UseSerialGC -Dsmas.root=" + root + " -jar " + root + "/sim/target/smas-sim.jar")
+        assertThat(sim).startsWith("/jdk/bin/java -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Dsmas.root=" + root
+                        + " -jar " + root + "/sim/target/smas-sim.jar")
                 .contains("--headless", "--seed 42", "--minutes 0.5", "--clock lockstep", "--west remote",
                         "--east dmod", "--vision-port 5001", "--action-port 5002", "--summary /s.json");
         assertThat(coach).contains("--port 5000", "--vision 127.0.0.1:5001", "--sim 127.0.0.1:5002",
@@ -171,13 +171,9 @@ class MatchCommandsTest {
         MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(
                 b -> b.javaOpts(List.of("-XX:+UseG1GC")).rcsJavaOpts(List.of("-XX:TieredStopAtLevel=4")));
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
-        assertThat(c.sim(Path.of("/s.json"))).contains("-XX:+UnlockDiagnosticVMOptions", "-XX:+UseG1GC")
+        assertThat(c.sim(Path.of("/s.json"))).contains("-XX:TieredStopAtLevel=1", "-XX:+UseG1GC")
                 .doesNotContain("-XX:+UseSerialGC");
         assertThat(c.rcs(1)).contains("-XX:TieredStopAtLevel=4", "-XX:+UseG1GC")
-                .doesNotContain("-XX:+UnlockDiagnosticVMOptions", "-XX:+UseSerialGC");
-        // the directives file C2 compiles only the digests by: one the JVM can read
-        String directives = c.sim(Path.of("/s.json")).stream().filter(o -> o.startsWith(JvmDefaults.DIRECTIVES))
-                .findFirst().orElseThrow().substring(JvmDefaults.DIRECTIVES.length());
-        assertThat(java.nio.file.Files.readString(Path.of(directives))).isEqualTo(JvmDefaults.C2_FOR_DIGESTS_ONLY);
+                .doesNotContain("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC");
     }
 }
