@@ -21,10 +21,10 @@ public final class Hmac {
     private Hmac() {
     }
 
-    /** A fresh MAC instance keyed with {@code key}. */
+    /** A fresh MAC instance keyed with {@code key} (its pad blocks hashed once: {@link KeyedSha256}). */
     static Mac keyed(byte[] key) {
         try {
-            Mac mac = Mac.getInstance(ALGORITHM);
+            Mac mac = new Mac(new KeyedSha256(), null, ALGORITHM) { };
             mac.init(new SecretKeySpec(key, ALGORITHM));
             return mac;
         } catch (GeneralSecurityException e) {

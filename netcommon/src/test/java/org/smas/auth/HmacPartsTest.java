@@ -30,4 +30,26 @@ class HmacPartsTest {
             assertThat(fed.doFinal()).as("length %d", n).isEqualTo(text.doFinal());
         }
     }
+
+    @Test
+    void theKeptPadStatesGiveTheJdksHmacForEveryKeyLengthAndOneMacAfterAnother() throws Exception {
+        for (int keyLength : new int[] {1, 32, 63, 64, 65, 200}) {
+            byte[] key = new byte[keyLength];
+            for (int i = 0; i < keyLength; i++) {
+                key[i] = (byte) (i * 31 + keyLength);
+            }
+            Mac ours = Hmac.keyed(key);
+            Mac jdk = Mac.getInstance("HmacSHA256");
+            jdk.init(new javax.crypto.spec.SecretKeySpec(key, "HmacSHA256"));
+            for (int n : new int[] {0, 1, 55, 56, 64, 100, 775, 3000}) {
+                byte[] message = new byte[n];
+                for (int i = 0; i < n; i++) {
+                    message[i] = (byte) (i ^ n);
+                }
+                ours.update(message, 0, n / 2);
+                ours.update(message, n / 2, n - n / 2);
+                assertThat(ours.doFinal()).as("key %d, message %d", keyLength, n).isEqualTo(jdk.doFinal(message));
+            }
+        }
+    }
 }
