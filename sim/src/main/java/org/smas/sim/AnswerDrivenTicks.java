@@ -23,8 +23,8 @@ final class AnswerDrivenTicks {
     private final BooleanSupplier running;
     private final long timeoutNanos;
     private final MatchCounters counters;
-    /** Under the lock: whether answers play ticks now, and the tick to play. */
-    private Tick tick;
+    /** Whether answers play ticks now, and the tick to play (written under the lock). */
+    private volatile Tick tick;
     private volatile long lastTickNanos;
     private volatile RuntimeException failure;
     private volatile Thread waiter;
@@ -75,7 +75,7 @@ final class AnswerDrivenTicks {
             lock.unlock();
         }
         try {
-            while (running.getAsBoolean() && failure == null) {
+            while (tick != null && running.getAsBoolean()) {
                 long left = lastTickNanos + timeoutNanos - System.nanoTime();
                 if (left > 0) {
                     LockSupport.parkNanos(this, left);

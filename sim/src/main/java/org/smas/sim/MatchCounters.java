@@ -2,7 +2,8 @@ package org.smas.sim;
 
 /**
  * What the match thread counts as it plays: frames sent, remote robots' late or missing answers, lockstep
- * waits that timed out and real-time ticks given up. Written on the match thread only; read after the end.
+ * waits that timed out and real-time ticks given up. Written by the thread playing the tick (the match thread, or
+ * in lockstep the last answer's: one at a time, under {@link AnswerDrivenTicks}' lock); read after the end.
  */
 public final class MatchCounters {
     private long framesSent;
