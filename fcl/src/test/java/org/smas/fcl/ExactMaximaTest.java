@@ -160,6 +160,18 @@ class ExactMaximaTest {
         }
     }
 
+    @org.junit.jupiter.api.Test
+    void aProbabilisticOrPlateauThatRoundingMakesCurvedStillCounts() {
+        // found by maximaMatchADirectEvaluation: two terms clipped at 0.2 give 0.36 on [0.7, 8.25] under PROBOR;
+        // on [1.25, 8.25] the first term's computed clip value differs from 0.2 in the last bit, so that piece is
+        // stored as a polynomial, and MM once counted only the plateau [0.7, 1.25] (0.975)
+        List<double[][]> t = List.of(new double[][] {{1.25, 10}, {1, 0}},
+                new double[][] {{0, 0.25, 0.5, 0.75, 8.25}, {0, 0, 0, 0.25, 0.25}});
+        assertThat(run(block(t, "MIN", "PROBOR", "LM"), CogMode.EXACT, 0.2, 0.2)).isCloseTo(0.7, within(1e-9));
+        assertThat(run(block(t, "MIN", "PROBOR", "RM"), CogMode.EXACT, 0.2, 0.2)).isCloseTo(8.25, within(1e-9));
+        assertThat(run(block(t, "MIN", "PROBOR", "MM"), CogMode.EXACT, 0.2, 0.2)).isCloseTo(4.475, within(1e-9));
+    }
+
     // ---- random outputs against a direct evaluation at the breakpoints ----
 
     record Case(List<double[][]> terms, double[] levels, String act, String accu) {

@@ -404,7 +404,7 @@ public final class ExactDefuzzifier {
             double q = pieceQ[i];
             boolean atP = pieceFp[i] >= threshold;
             boolean atQ = pieceFq[i] >= threshold;
-            if (atP && atQ && pieceCoef[i] < 0 && q > p) {
+            if (atP && atQ && q > p && (pieceCoef[i] < 0 || polyValue(pieceCoef[i], 0.5) >= threshold)) {
                 length += q - p;
                 weighted += (q - p) * (0.5 * (p + q));
                 continue;
@@ -482,6 +482,20 @@ public final class ExactDefuzzifier {
             return w * (pieceFp[i] + pieceFq[i]) * 0.5;
         }
         return w * polyIntegral(c, 1);
+    }
+
+    /**
+     * The polynomial piece at offset c at t ∈ [0, 1]. A PROBOR piece at the top at both ends and in the middle is
+     * a plateau: 1 − g is log-concave, so equal at three points means constant (rounding of a computed clip value
+     * can store a constant piece as a polynomial whose coefficients are not exactly 0).
+     */
+    private double polyValue(int c, double t) {
+        int deg = (int) coef[c];
+        double r = 0;
+        for (int i = deg; i >= 0; i--) {
+            r = r * t + coef[c + 1 + i];
+        }
+        return r;
     }
 
     /** ∫₀ˢ of the polynomial piece at offset c. */
