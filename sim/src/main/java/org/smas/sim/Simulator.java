@@ -75,8 +75,8 @@ public final class Simulator implements AutoCloseable {
     public static Simulator open(SimConfig config, NetworkSettings network,
                                  BiFunction<MatchSetup, Roster, Roster> roster) throws IOException {
         EngineSettings settings = config.engineSettings();
-        MatchEngine engine = new MatchEngine(settings,
-                roster.apply(settings.setup(), TeamRoster.of(settings.setup(), config.game().fclDir())));
+        Roster playing = roster.apply(settings.setup(), TeamRoster.of(settings.setup(), config.game().fclDir()));
+        MatchEngine engine = new MatchEngine(settings, playing);
         VisionOptions vo = VisionOptions.defaults().withBind(config.sockets().bind(), config.sockets().visionPort());
         if (config.extraTarget() != null) {
             vo = vo.withExtraTarget(config.extraTarget(), config.networkInterface());
@@ -119,8 +119,9 @@ public final class Simulator implements AutoCloseable {
         engine.publishTo(east == null ? first.publisher() : FramePublisher.both(first.publisher(), east.publisher()));
         engine.tickOnLastAnswer(); // answers come on the action ports' event loops, never inside a tick
         if (config.outputs().record() != null) {
-            LogHeader header = new LogHeader(settings.setup(),
-                    config.game().fclDir() == null ? null : config.game().fclDir().toAbsolutePath().toString(), version());
+            LogHeader header = LogHeader.of(settings.setup(),
+                    config.game().fclDir() == null ? null : config.game().fclDir().toAbsolutePath().toString(), version(),
+                    playing);
             engine.recordTo(MatchRecorder.open(config.outputs().record(), new ProtocolCodec(), header));
         }
         return new Simulator(config, engine, first, east, network);

@@ -188,9 +188,9 @@ public final class InProcessMatch {
                 engine.publishTo(frames);
             }
             if (simConfig.outputs().record() != null) {
-                LogHeader header = new LogHeader(settings.setup(),
+                LogHeader header = LogHeader.of(settings.setup(),
                         simConfig.game().fclDir() == null ? null : simConfig.game().fclDir().toAbsolutePath().toString(),
-                        Simulator.version());
+                        Simulator.version(), playing);
                 engine.recordTo(MatchRecorder.open(simConfig.outputs().record(), new ProtocolCodec(), header));
             }
             return new Session(config, engine, List.copyOf(teams), faults, hosted);

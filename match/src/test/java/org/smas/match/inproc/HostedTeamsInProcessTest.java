@@ -45,9 +45,17 @@ class HostedTeamsInProcessTest {
         assertThat(s.path("west").asText()).isEqualTo(west.equals("coached") ? "remote" : west);
         assertThat(s.path("east").asText()).isEqualTo(east.equals("coached") ? "remote" : east);
         assertThat(s.path("late_or_missing_actions").asLong()).as("nobody waits for the TeamBots robots").isZero();
-        assertThat(Files.readAllLines(tmp.resolve("a.log")).subList(0, 8))
-                .as("the simulator sees a TeamBots side as remote: its commands are in the record")
+        List<String> header = Files.readAllLines(tmp.resolve("a.log")).stream().takeWhile(l -> l.startsWith("#")).toList();
+        assertThat(header).as("the simulator sees a TeamBots side as remote: its commands are in the record")
                 .contains("# west=" + (west.startsWith("baseline") ? "baseline" : "remote"));
+        // and the record names the team that played it, and only for a hosted side
+        for (String[] side : new String[][] {{"west", west}, {"east", east}}) {
+            if (side[1].startsWith("teambots:")) {
+                assertThat(header).contains("# " + side[0] + "_team=" + side[1]);
+            } else {
+                assertThat(header).noneMatch(l -> l.startsWith("# " + side[0] + "_team="));
+            }
+        }
         assertThat(Files.readAllBytes(tmp.resolve("a.log"))).isEqualTo(Files.readAllBytes(tmp.resolve("b.log")));
         assertThat(tmp.resolve("a").resolve(HostedTeams.CONSOLE_LOG)).exists();
     }

@@ -8,6 +8,14 @@ public interface Roster extends IntFunction<Pilot> {
     /** The relayed pilot of a remote robot once the match is built, or {@code null} for a built-in one. */
     RelayedPilot relayed(int robotId);
 
+    /**
+     * The team that plays {@code side} inside the simulator when the match's setup calls it remote (a TeamBots team:
+     * {@code teambots:CLASS}), so that records and logs name it; {@code null} when the setup's name is the whole story.
+     */
+    default String hostedTeam(org.smas.protocol.Side side) {
+        return null;
+    }
+
     /** Builds the roster of a match. */
     @FunctionalInterface
     interface Factory {

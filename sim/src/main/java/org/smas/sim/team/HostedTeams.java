@@ -115,6 +115,12 @@ public final class HostedTeams {
                 return ObjectIds.isRobot(robotId) && playing.containsKey(ObjectIds.sideOf(robotId)) ? null
                         : base.relayed(robotId);
             }
+
+            @Override
+            public String hostedTeam(Side side) {
+                TeamHost.Spec s = specs.get(side);
+                return s != null ? s.toString() : base.hostedTeam(side);
+            }
         };
     }
 

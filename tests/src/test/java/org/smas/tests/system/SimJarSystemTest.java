@@ -37,6 +37,7 @@ class SimJarSystemTest {
         assertThat(p.exitValue()).as(text).isZero();
         assertThat(text).contains("final score");
         // the hosted team played: its robots' labels (FastBreak shows E-def, E-fwd, E-gk) are in the record
-        assertThat(Files.readAllLines(record)).contains("DS 0 11 E-def", "DS 0 15 E-gk");
+        assertThat(Files.readAllLines(record)).contains("DS 0 11 E-def", "DS 0 15 E-gk")
+                .as("the record names the hosted team").contains("# east_team=teambots:smasteams.FastBreak");
     }
 }
