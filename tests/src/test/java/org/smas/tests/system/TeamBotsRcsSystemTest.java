@@ -97,7 +97,13 @@ class TeamBotsRcsSystemTest {
                 .isNotEmpty();
         byte[] withoutCopies = (String.join("\n", distributed.lines().filter(l -> !l.startsWith("CH 2;")).toList())
                 + "\n").getBytes(StandardCharsets.US_ASCII);
-        byte[] inproc = Files.readAllBytes(hosted);
+        // the simulator that hosts the team names it in the header; to one that relays it the side is only remote
+        String hostedText = Files.readString(hosted, StandardCharsets.US_ASCII);
+        String teamLine = "# east_team=" + TEAM;
+        assertThat(hostedText.lines()).contains(teamLine);
+        assertThat(distributed.lines()).doesNotContain(teamLine);
+        byte[] inproc = (String.join("\n", hostedText.lines().filter(l -> !l.equals(teamLine)).toList()) + "\n")
+                .getBytes(StandardCharsets.US_ASCII);
         assertThat(inproc.length).as("the log has every tick").isGreaterThan(1000);
         assertThat(EnginesAgreeSystemTest.mismatchLine(withoutCopies, inproc))
                 .as("first differing line of %s (without CH 2 lines) and %s", record, hosted).isEqualTo(-1);
