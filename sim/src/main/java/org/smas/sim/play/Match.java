@@ -22,7 +22,6 @@ public final class Match {
     private final Referee referee;
     private final Pilot[] pilots = new Pilot[World.ROBOTS];
     private final RobotCommand[] commands = new RobotCommand[World.ROBOTS];
-    /** Each pilot's last display string as given, and cleaned (cleaned again only when the team sets another). */
     private final List<Goal> goals = new ArrayList<>();
     /** Immutable copy of {@link #goals}, rebuilt only when a goal is scored (read every tick by snapshots). */
     private List<Goal> goalsView = List.of();

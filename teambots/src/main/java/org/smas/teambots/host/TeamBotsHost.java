@@ -97,6 +97,9 @@ public final class TeamBotsHost implements TeamHost {
         private final TeamBotsSide team;
         private final TeamPath path;
         private final Pilot[] pilots = new Pilot[org.smas.protocol.ObjectIds.EAST_LAST + 1];
+        /** Each robot's label as its team last gave it, and cleaned: read twice a tick, cleaned only when it changes. */
+        private final String[] givenLabel = new String[pilots.length];
+        private final String[] cleanLabel = new String[pilots.length];
 
         Robots(TeamBotsSide team, TeamPath path) {
             this.team = team;
@@ -116,7 +119,15 @@ public final class TeamBotsHost implements TeamHost {
         @Override
         public String displayString(int robotId) {
             Pilot p = pilots[robotId];
-            return p == null ? null : DisplayString.clean(p.displayString());
+            if (p == null) {
+                return null;
+            }
+            String given = p.displayString();
+            if (given != givenLabel[robotId] || cleanLabel[robotId] == null) {
+                givenLabel[robotId] = given;
+                cleanLabel[robotId] = DisplayString.clean(given);
+            }
+            return cleanLabel[robotId];
         }
 
         @Override
