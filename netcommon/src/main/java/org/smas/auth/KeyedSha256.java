@@ -2,29 +2,34 @@ package org.smas.auth;
 
 import java.security.InvalidKeyException;
 import java.security.Key;
-import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
 import java.security.spec.AlgorithmParameterSpec;
+import java.util.Arrays;
 import javax.crypto.MacSpi;
 
 /**
  * HMAC-SHA256 (RFC 2104) that hashes the key's two pad blocks once per key, not once per MAC: it keeps the SHA-256
  * states after {@code key ^ ipad} and {@code key ^ opad} and starts every MAC from copies of them. The JDK's HMAC
- * hashes both blocks again for every MAC; for a short message (an action) that is half of the work, and where the
- * JVM runs C1 code alone (the processes of a local match), SHA-256 has no CPU instructions to help. The MACs are
- * the same bytes: only the work differs.
+ * hashes both blocks again for every MAC; for a short message (an action) that is half of the work. The states are
+ * {@link Sha256}'s eight words, so a MAC allocates only its result: a match's processes make tens of MACs a tick, and
+ * where they run C1 code alone a JDK digest would cost a native copy and about 1 KB of garbage for each
+ * (docs/ARCHITECTURE.md, "Where the secret's cost goes"). The MACs are the same bytes: only the work differs.
  */
 final class KeyedSha256 extends MacSpi {
-    private static final int BLOCK = 64;
-    private static final int LENGTH = 32;
+    private static final int LENGTH_AT = Sha256.BLOCK - Long.BYTES;
 
-    private MessageDigest innerStart;
-    private MessageDigest outerStart;
-    private MessageDigest inner;
+    private final Sha256 sha = new Sha256();
+    private final int[] innerStart = new int[Sha256.WORDS];
+    private final int[] outerStart = new int[Sha256.WORDS];
+    private final int[] state = new int[Sha256.WORDS];
+    /** The message bytes not yet hashed (fewer than a block), then the padding. */
+    private final byte[] block = new byte[Sha256.BLOCK];
+    private int buffered;
+    /** Bytes of the inner hash's input so far, the pad block included. */
+    private long length;
 
     @Override
     protected int engineGetMacLength() {
-        return LENGTH;
+        return Sha256.LENGTH;
     }
 
     @Override
@@ -33,61 +38,103 @@ final class KeyedSha256 extends MacSpi {
         if (k == null) {
             throw new InvalidKeyException("no key bytes");
         }
-        if (k.length > BLOCK) {
-            k = sha256().digest(k);
+        if (k.length > Sha256.BLOCK) {
+            k = digest(k);
         }
-        byte[] ipad = new byte[BLOCK];
-        byte[] opad = new byte[BLOCK];
-        for (int i = 0; i < BLOCK; i++) {
-            byte b = i < k.length ? k[i] : 0;
-            ipad[i] = (byte) (b ^ 0x36);
-            opad[i] = (byte) (b ^ 0x5c);
-        }
-        innerStart = sha256();
-        innerStart.update(ipad);
-        outerStart = sha256();
-        outerStart.update(opad);
+        padState(k, (byte) 0x36, innerStart);
+        padState(k, (byte) 0x5c, outerStart);
         engineReset();
     }
 
     @Override
     protected void engineUpdate(byte input) {
-        inner.update(input);
+        block[buffered++] = input;
+        length++;
+        if (buffered == Sha256.BLOCK) {
+            sha.compress(state, block, 0);
+            buffered = 0;
+        }
     }
 
     @Override
     protected void engineUpdate(byte[] input, int offset, int len) {
-        inner.update(input, offset, len);
+        length += len;
+        if (buffered > 0) {
+            int n = Math.min(Sha256.BLOCK - buffered, len);
+            System.arraycopy(input, offset, block, buffered, n);
+            buffered += n;
+            offset += n;
+            len -= n;
+            if (buffered < Sha256.BLOCK) {
+                return;
+            }
+            sha.compress(state, block, 0);
+            buffered = 0;
+        }
+        for (; len >= Sha256.BLOCK; offset += Sha256.BLOCK, len -= Sha256.BLOCK) {
+            sha.compress(state, input, offset);
+        }
+        System.arraycopy(input, offset, block, 0, len);
+        buffered = len;
     }
 
     @Override
     protected byte[] engineDoFinal() {
-        byte[] innerHash = inner.digest();
-        MessageDigest outer = copy(outerStart);
-        outer.update(innerHash);
-        byte[] mac = outer.digest();
+        finish(length);
+        // The outer hash: the opad state, then the inner digest in one final block.
+        Sha256.write(state, block, 0);
+        buffered = Sha256.LENGTH;
+        System.arraycopy(outerStart, 0, state, 0, Sha256.WORDS);
+        finish(Sha256.BLOCK + Sha256.LENGTH);
+        byte[] mac = new byte[Sha256.LENGTH];
+        Sha256.write(state, mac, 0);
         engineReset();
         return mac;
     }
 
     @Override
     protected void engineReset() {
-        inner = copy(innerStart);
+        System.arraycopy(innerStart, 0, state, 0, Sha256.WORDS);
+        buffered = 0;
+        length = Sha256.BLOCK;
     }
 
-    private static MessageDigest sha256() {
-        try {
-            return MessageDigest.getInstance("SHA-256");
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException("SHA-256 is not available", e);
+    /** Pads the buffered bytes of a message of {@code total} bytes and hashes the last block or two into the state. */
+    private void finish(long total) {
+        block[buffered++] = (byte) 0x80;
+        if (buffered > LENGTH_AT) {
+            Arrays.fill(block, buffered, Sha256.BLOCK, (byte) 0);
+            sha.compress(state, block, 0);
+            buffered = 0;
         }
+        Arrays.fill(block, buffered, LENGTH_AT, (byte) 0);
+        long bits = total * Byte.SIZE;
+        for (int i = 0; i < Long.BYTES; i++) {
+            block[LENGTH_AT + i] = (byte) (bits >>> (Byte.SIZE * (Long.BYTES - 1 - i)));
+        }
+        sha.compress(state, block, 0);
+        buffered = 0;
     }
 
-    private static MessageDigest copy(MessageDigest d) {
-        try {
-            return (MessageDigest) d.clone();
-        } catch (CloneNotSupportedException e) {
-            throw new IllegalStateException("SHA-256 digests cannot be copied", e);
+    /** The state after one block of {@code key ^ pad} (the key zero-filled to a block). */
+    private void padState(byte[] key, byte pad, int[] out) {
+        byte[] b = new byte[Sha256.BLOCK];
+        for (int i = 0; i < Sha256.BLOCK; i++) {
+            b[i] = (byte) ((i < key.length ? key[i] : 0) ^ pad);
         }
+        Sha256.initialize(out);
+        sha.compress(out, b, 0);
+    }
+
+    /** SHA-256 of {@code bytes} (a key longer than a block is replaced by its digest). */
+    private byte[] digest(byte[] bytes) {
+        Sha256.initialize(state);
+        buffered = 0;
+        length = 0;
+        engineUpdate(bytes, 0, bytes.length);
+        finish(length);
+        byte[] out = new byte[Sha256.LENGTH];
+        Sha256.write(state, out, 0);
+        return out;
     }
 }
