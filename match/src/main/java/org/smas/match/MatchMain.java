@@ -107,7 +107,7 @@ public final class MatchMain implements Callable<Integer> {
     boolean echo;
 
     @Option(names = "--java-opts", paramLabel = "OPTS", description = "JVM options for every process, e.g. \"-Xmx256m\"; they come after "
-            + "the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC, which an option on the same subject replaces")
+            + "the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m, which an option on the same subject replaces")
     String javaOpts = "";
 
     @Option(names = "--rcs-java-opts", paramLabel = "OPTS", description = "extra JVM options for the RCS processes")

@@ -125,7 +125,7 @@ public final class TournamentMain implements Callable<Integer> {
     Long timeoutSeconds;
 
     @Option(names = "--java-opts", paramLabel = "OPTS", description = "processes engine: JVM options for every "
-            + "process, e.g. \"-Xmx256m\" (after the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC, which an "
+            + "process, e.g. \"-Xmx256m\" (after the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m, which an "
             + "option on the same subject replaces)")
     String javaOpts = "";
 
