@@ -21,10 +21,29 @@ public final class Hmac {
     private Hmac() {
     }
 
-    /** A fresh MAC instance keyed with {@code key} (its pad blocks hashed once: {@link KeyedSha256}). */
+    /**
+     * A fresh MAC instance keyed with {@code key}: the JDK's where C2 compiles it (with the CPU's SHA instructions,
+     * about five times faster than any Java code), else {@link KeyedSha256} (C1 code alone, the processes of a local
+     * match: no garbage, the pad blocks hashed once). Both give the same bytes.
+     */
     static Mac keyed(byte[] key) {
+        return CompilerCheck.C2_COMPILES ? jdkMac(key) : withOwnSha256(key);
+    }
+
+    /** A MAC over {@link KeyedSha256}, whatever the JVM. */
+    static Mac withOwnSha256(byte[] key) {
         try {
             Mac mac = new Mac(new KeyedSha256(), null, ALGORITHM) { };
+            mac.init(new SecretKeySpec(key, ALGORITHM));
+            return mac;
+        } catch (GeneralSecurityException e) {
+            throw new IllegalStateException("HMAC-SHA256 is not available", e);
+        }
+    }
+
+    private static Mac jdkMac(byte[] key) {
+        try {
+            Mac mac = Mac.getInstance(ALGORITHM);
             mac.init(new SecretKeySpec(key, ALGORITHM));
             return mac;
         } catch (GeneralSecurityException e) {

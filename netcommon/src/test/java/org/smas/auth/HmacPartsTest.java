@@ -38,7 +38,7 @@ class HmacPartsTest {
             for (int i = 0; i < keyLength; i++) {
                 key[i] = (byte) (i * 31 + keyLength);
             }
-            Mac ours = Hmac.keyed(key);
+            Mac ours = Hmac.withOwnSha256(key);
             Mac jdk = Mac.getInstance("HmacSHA256");
             jdk.init(new javax.crypto.spec.SecretKeySpec(key, "HmacSHA256"));
             for (int n : new int[] {0, 1, 55, 56, 64, 100, 775, 3000}) {

@@ -30,7 +30,7 @@ class KeyedSha256Test {
     void givesTheJdksMacForAnyKeyMessageAndCuts(@ForAll @Size(min = 1, max = 150) byte[] key,
             @ForAll @Size(max = 400) byte[] message, @ForAll @IntRange(min = 1, max = 130) int piece,
             @ForAll boolean byteByByteAtTheStart) throws Exception {
-        Mac ours = Hmac.keyed(key);
+        Mac ours = Hmac.withOwnSha256(key);
         Mac jdk = Mac.getInstance("HmacSHA256");
         jdk.init(new SecretKeySpec(key, "HmacSHA256"));
         byte[] expected = jdk.doFinal(message);
@@ -51,7 +51,7 @@ class KeyedSha256Test {
     @Test
     void aResetForgetsWhatWasFed() throws Exception {
         byte[] key = ascii("a key");
-        Mac ours = Hmac.keyed(key);
+        Mac ours = Hmac.withOwnSha256(key);
         ours.update(ascii("bytes that a reset throws away, more than a block of them: ......................"));
         ours.reset();
         Mac jdk = Mac.getInstance("HmacSHA256");
@@ -59,8 +59,18 @@ class KeyedSha256Test {
         assertThat(ours.doFinal(ascii("kept"))).isEqualTo(jdk.doFinal(ascii("kept")));
     }
 
+    @Test
+    void onlyAJvmWithC2GetsTheJdksHmac() {
+        assertThat(CompilerCheck.compilesWithC2("4")).isTrue();
+        assertThat(CompilerCheck.compilesWithC2("1")).isFalse();
+        assertThat(CompilerCheck.compilesWithC2("3")).isFalse();
+        // the JDK's MAC comes from a provider; ours is made without one
+        assertThat(Hmac.keyed(ascii("k")).getProvider() != null).isEqualTo(CompilerCheck.C2_COMPILES);
+        assertThat(Hmac.withOwnSha256(ascii("k")).getProvider()).isNull();
+    }
+
     private static String mac(byte[] key, byte[] message) {
-        return HexFormat.of().formatHex(Hmac.keyed(key).doFinal(message));
+        return HexFormat.of().formatHex(Hmac.withOwnSha256(key).doFinal(message));
     }
 
     private static byte[] repeat(byte b, int n) {
