@@ -7,6 +7,7 @@ import java.util.function.IntPredicate;
 import org.smas.coach.CoachConfig;
 import org.smas.coach.formation.Formation;
 import org.smas.coach.formation.MarkingWatch;
+import org.smas.coach.formation.ShotClockSpot;
 import org.smas.coach.passes.ActivePass;
 import org.smas.coach.passes.PassPlanner;
 import org.smas.coach.passes.PassRules;
@@ -44,6 +45,7 @@ public final class DecisionCycle {
     private final ActivePass pass;
     private final SupportPlay support;
     private final MarkingWatch marking = new MarkingWatch();
+    private final ShotClockSpot centreSpot = new ShotClockSpot();
     private final CoordinationMode mode;
     private final AtomicInteger newcomers = new AtomicInteger();
     private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
@@ -146,6 +148,10 @@ public final class DecisionCycle {
             support.reset();
             team = teamStrategy();
         }
+        if (running && roles.formation().adapts()) {
+            // against man-marking the adapting formation also keeps the centre for the shot clock's restart
+            centreSpot.update(world, n, marking.marking(), s -> mayHoldCentre(world.ourId(s), permitted), chosen);
+        }
         // newcomers are told on the first running frame: how many waiting frames a coach sees before the start
         // depends on process timing, and what it says on a frame must not (the instructions are on the record)
         int welcomed = running ? newcomers.getAndSet(0) : 0;
@@ -187,6 +193,12 @@ public final class DecisionCycle {
         }
     }
 
+    /** Who may go to the centre spot: a field player who drives the ball when nearest, free and permitted. */
+    private boolean mayHoldCentre(int id, IntPredicate permitted) {
+        int r = roles.role(id);
+        return r != Strategy.GOALIE && r != Strategy.OFFSIDE && !pass.involves(id) && permitted.test(id);
+    }
+
     private void markSupporters() {
         for (int s = 0; s < ObjectIds.TEAM_SIZE; s++) {
             chosen[s] |= support.hasSpot(s);
@@ -206,11 +218,12 @@ public final class DecisionCycle {
                 }
                 players.add(new PlayerInstruction(id, currentStrategy(id), currentObject(id)));
                 // a player's instruction carries its spot: an ID without one ends its support
-                if (support.hasSpot(s) && !pass.involves(id)) {
+                if (!pass.involves(id) && (centreSpot.holds(s) || support.hasSpot(s))) {
                     if (spots == null) {
                         spots = new ArrayList<>(2);
                     }
-                    spots.add(fieldSpot(id, s));
+                    spots.add(centreSpot.holds(s) ? new SupportSpot(id, world.toField(ShotClockSpot.SPOT_X),
+                            world.toField(ShotClockSpot.SPOT_Y)) : fieldSpot(id, s));
                 }
                 refresh.noteInstructed(id, n);
             }
@@ -264,6 +277,7 @@ public final class DecisionCycle {
         support.reset();
         roles.reset();
         marking.reset();
+        centreSpot.reset();
         refresh.reset();
         newcomers.set((1 << ObjectIds.TEAM_SIZE) - 1);
     }
