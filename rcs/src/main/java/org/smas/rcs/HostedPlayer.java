@@ -1,6 +1,10 @@
 package org.smas.rcs;
 
 import java.util.function.IntFunction;
+import java.util.function.LongSupplier;
+import org.smas.protocol.CoachInstruction;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.GameState;
 import org.smas.protocol.ObjectIds;
 import org.smas.protocol.VisionFrame;
 import org.smas.rcs.behaviour.Command;
@@ -12,8 +16,11 @@ import org.smas.rcs.hosted.HostedRobots;
  * hosted side once per tick. It follows no coach: a frame is decided at once, instructions are not read.
  * Frames of a waiting or paused game are not stepped (the simulator does not step its hosted teams then either).
  */
-final class HostedPlayer {
+final class HostedPlayer implements RobotPlayer {
     private final IntFunction<HostedRobots> host;
+    private final ActionSender out;
+    private final DecisionStats stats;
+    private final LongSupplier nanoClock;
     private HostedRobots robots;
     private int robotId;
     private Command last;
@@ -21,13 +28,20 @@ final class HostedPlayer {
     private boolean labelled;
     private boolean finished;
 
-    /** @param host hosts the team's robot with the given id (its side follows from the id) */
-    HostedPlayer(IntFunction<HostedRobots> host) {
+    /**
+     * @param host      hosts the team's robot with the given id (its side follows from the id)
+     * @param nanoClock monotonic clock for the decision time
+     */
+    HostedPlayer(IntFunction<HostedRobots> host, ActionSender out, DecisionStats stats, LongSupplier nanoClock) {
         this.host = host;
+        this.out = out;
+        this.stats = stats;
+        this.nanoClock = nanoClock;
     }
 
-    /** The permit's robot: hosted afresh unless it is the one already played. */
-    void onPermit(int id) {
+    /** The permit's robot: hosted afresh unless it is the one already played (the mode is the coach's business). */
+    @Override
+    public void onPermit(int id, CoordinationMode mode) {
         if (id == robotId) {
             return;
         }
@@ -40,13 +54,40 @@ final class HostedPlayer {
         last = Command.stop(ObjectIds.sideOf(id).attackSign() > 0 ? 0 : Math.PI);
     }
 
-    /** The robot played, or 0 before the first permit. */
-    int robotId() {
+    /** Steps on the running game's frames; at the end it sends its last command and finishes. */
+    @Override
+    public void onFrame(VisionFrame frame, boolean newerQueued) {
+        if (robotId == 0 || (frame.state() != GameState.RUNNING && frame.state() != GameState.ENDED)) {
+            stats.frameSkipped();
+            return;
+        }
+        if (frame.state() == GameState.ENDED) {
+            out.send(frame, robotId, last, 0, 0, displayString());
+            finish();
+            out.gameEnded(robotId);
+            return;
+        }
+        if (newerQueued) {
+            stats.frameSkipped();
+            return;
+        }
+        long t0 = nanoClock.getAsLong();
+        Command c = step(frame);
+        out.send(frame, robotId, c, (nanoClock.getAsLong() - t0) / 1000, 0, displayString());
+    }
+
+    /** A hosted team follows no coach. */
+    @Override
+    public void onInstruction(CoachInstruction instruction) {
+    }
+
+    @Override
+    public int robotId() {
         return robotId;
     }
 
     /** One step on a frame of the running game; a step that threw keeps the previous command. */
-    Command step(VisionFrame frame) {
+    private Command step(VisionFrame frame) {
         Command c = robots.decide(robotId, frame);
         if (c != null) {
             last = c;
@@ -59,20 +100,15 @@ final class HostedPlayer {
      * {@code null} while it never showed one (its actions then carry no label, as those of our own brains). Sent
      * with every action rather than on changes, so a lost datagram delays a label by one frame at most.
      */
-    String displayString() {
+    private String displayString() {
         String s = robots.displayString(robotId);
         s = s == null ? "" : s;
         labelled |= !s.isEmpty();
         return labelled ? s : null;
     }
 
-    /** The command last sent. */
-    Command last() {
-        return last;
-    }
-
     /** The final whistle: the team's end-of-trial calls, once. */
-    void finish() {
+    private void finish() {
         if (robots != null && !finished) {
             finished = true;
             robots.finish();

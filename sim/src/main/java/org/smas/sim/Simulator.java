@@ -44,15 +44,19 @@ public final class Simulator implements AutoCloseable {
     private final TeamPorts first;
     private final TeamPorts east;
     private final NetworkSettings network;
+    /** Who plays each side, for the start-up line to name a team the simulator hosts. */
+    private final Roster playing;
     private final AtomicBoolean closed = new AtomicBoolean();
     private boolean summaryWritten;
 
-    private Simulator(SimConfig config, MatchEngine engine, TeamPorts first, TeamPorts east, NetworkSettings network) {
+    private Simulator(SimConfig config, MatchEngine engine, TeamPorts first, TeamPorts east, NetworkSettings network,
+                      Roster playing) {
         this.config = config;
         this.engine = engine;
         this.first = first;
         this.east = east;
         this.network = network;
+        this.playing = playing;
     }
 
     /** Opens sockets and the log; the match does not run yet. No faults, permit holders guarded. */
@@ -124,7 +128,7 @@ public final class Simulator implements AutoCloseable {
                     playing);
             engine.recordTo(MatchRecorder.open(config.outputs().record(), new ProtocolCodec(), header));
         }
-        return new Simulator(config, engine, first, east, network);
+        return new Simulator(config, engine, first, east, network, playing);
     }
 
     private static boolean west(int robotId) {
@@ -187,11 +191,24 @@ public final class Simulator implements AutoCloseable {
 
     /** Runs the match on the calling thread until it ends, then writes the summary. */
     public void runToEnd() {
-        LOG.info("match: {} vs {}, {} min, seed {}, {} clock; vision UDP {}, actions UDP {}",
-                config.game().west().label(), config.game().east().label(), config.game().minutes(), config.game().seed(), config.game().clock().label(),
-                first.vision().localAddress(), first.actions().localAddress());
+        LOG.info(startLine(config.game(), playing, first.vision().localAddress(), first.actions().localAddress()));
         engine.run();
         writeSummary();
+    }
+
+    /**
+     * The line the simulator logs as the match starts: the teams (a side it hosts by the team's name, e.g.
+     * {@code teambots:smasteams.FastBreak}, as the record's header names it, not as {@code remote}), length, seed,
+     * clock and the first team's ports.
+     */
+    static String startLine(SimConfig.Game game, Roster roster, Object visionAt, Object actionsAt) {
+        return "match: " + team(game.west(), roster.hostedTeam(Side.WEST)) + " vs "
+                + team(game.east(), roster.hostedTeam(Side.EAST)) + ", " + game.minutes() + " min, seed " + game.seed()
+                + ", " + game.clock().label() + " clock; vision UDP " + visionAt + ", actions UDP " + actionsAt;
+    }
+
+    private static String team(TeamKind kind, String hostedOrNull) {
+        return hostedOrNull != null ? hostedOrNull : kind.label();
     }
 
     private synchronized void writeSummary() {
