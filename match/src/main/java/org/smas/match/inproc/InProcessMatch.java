@@ -5,6 +5,7 @@ import java.io.UncheckedIOException;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.time.Duration;
+import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicLong;
@@ -223,9 +224,12 @@ public final class InProcessMatch {
             }
             SimReport sim = SimReports.of(engine).withProcessExtras(null, null, faultsSummary());
             // with two coached teams the summary has the west coach's report (as the processes engine's)
-            CoachReport coach = teams.isEmpty() ? null : teams.get(0).stats().report();
+            Map<Side, CoachReport> coaches = new EnumMap<>(Side.class);
+            for (Team t : teams) {
+                coaches.put(t.side, t.stats().report());
+            }
             // CPU time of the one thread that played: the speed on one core, whatever else the machine is doing
-            MatchReport report = MatchReport.of(config, sim, coach, wall).playedInProcess(cpuSeconds);
+            MatchReport report = MatchReport.ofCoaches(config, sim, coaches, wall).playedInProcess(cpuSeconds);
             if (config.outputs().summary() != null) {
                 JsonFiles.write(config.outputs().summary(), report.toJson());
             }
@@ -246,10 +250,11 @@ public final class InProcessMatch {
         final FrameDecider decider;
         final Histogram decisionNanos = new Histogram(3_600_000_000_000L, 2);
         final DecisionStats[] robotStats = new DecisionStats[MatchConfig.ROBOTS];
+        final Side side;
 
         private Team(CoachConfig coachConfig) {
             cycle = new DecisionCycle(coachConfig);
-            Side side = coachConfig.side();
+            side = coachConfig.side();
             IntPredicate ours = id -> ObjectIds.isRobot(id) && ObjectIds.sideOf(id) == side;
             AtomicLong tags = new AtomicLong();
             decider = new FrameDecider(cycle, coachConfig.mode(), tags::incrementAndGet, ours);

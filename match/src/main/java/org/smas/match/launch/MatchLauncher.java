@@ -104,14 +104,18 @@ public final class MatchLauncher {
             }
             SimReport simReport = read("sim", simSummary, SimReport.class);
             // a coach that was killed, or crashed, wrote no report; with two coached teams the summary has the west's
-            Path coachFile = coached.isEmpty() ? null : coachFiles.get(coached.get(0));
-            CoachReport coachReport = coachFile == null || !Files.isRegularFile(coachFile) ? null
-                    : read("coach", coachFile, CoachReport.class);
+            Map<Side, CoachReport> coachReports = new EnumMap<>(Side.class);
+            for (Side side : coached) {
+                Path coachFile = coachFiles.get(side);
+                if (Files.isRegularFile(coachFile)) {
+                    coachReports.put(side, read(commands.processName(side, "coach"), coachFile, CoachReport.class));
+                }
+            }
             Map<String, Integer> exits = new LinkedHashMap<>();
             for (MatchResult.ProcessRecord p : records) {
                 exits.put(p.name(), p.exitCode());
             }
-            MatchReport report = MatchReport.of(config, simReport, coachReport, wall).withExitCodes(exits);
+            MatchReport report = MatchReport.ofCoaches(config, simReport, coachReports, wall).withExitCodes(exits);
             if (config.outputs().summary() != null) {
                 JsonFiles.write(config.outputs().summary(), report.toJson());
             }

@@ -3,6 +3,7 @@ package org.smas.match.summary;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -22,30 +23,52 @@ import org.smas.report.SimReport;
  * the wall time, and how it ran: the processes' exit codes, or the in-process engine's CPU time.
  * {@link #toJson()} is the {@code smas match --summary} file.
  *
- * @param exitCodes  each process's exit code, in start order (empty in-process)
- * @param cpuSeconds in-process: CPU time of the one thread that played; null for processes
+ * @param coach         the coach's report the summary shows: the first coached side's (west when two play)
+ * @param plannedBySide each coached side's passes planned, from its own coach's report (a side without a coach,
+ *                      or whose coach left no report, is absent)
+ * @param exitCodes     each process's exit code, in start order (empty in-process)
+ * @param cpuSeconds    in-process: CPU time of the one thread that played; null for processes
  */
 public record MatchReport(long seed, double minutes, String clock, String mode, String west, String east,
-                          SimReport sim, CoachReport coach, double wallSeconds, Map<String, Integer> exitCodes,
-                          Double cpuSeconds) {
+                          SimReport sim, CoachReport coach, Map<Side, Long> plannedBySide, double wallSeconds,
+                          Map<String, Integer> exitCodes, Double cpuSeconds) {
 
     public MatchReport {
+        plannedBySide = Map.copyOf(plannedBySide);
         exitCodes = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(exitCodes));
     }
 
-    /** The report of a match played from {@code cfg}; {@code coach} null when no coach played. */
+    /** The report of a match played from {@code cfg} by at most one coached team; {@code coach} null when none. */
     public static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, double wallSeconds) {
+        Side side = cfg.coachedSide();
+        return of(cfg, sim, coach, side == null || coach == null ? Map.of() : Map.of(side, coach.passesPlanned()),
+                wallSeconds);
+    }
+
+    /** Likewise with each coached side's coach report (none for a coach that left none). */
+    public static MatchReport ofCoaches(MatchConfig cfg, SimReport sim, Map<Side, CoachReport> coaches,
+                                        double wallSeconds) {
+        Side first = cfg.coachedSide();
+        Map<Side, Long> planned = new EnumMap<>(Side.class);
+        coaches.forEach((side, report) -> planned.put(side, report.passesPlanned()));
+        return of(cfg, sim, first == null ? null : coaches.get(first), planned, wallSeconds);
+    }
+
+    private static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, Map<Side, Long> plannedBySide,
+                                  double wallSeconds) {
         return new MatchReport(cfg.game().seed(), cfg.game().minutes(), cfg.game().clock().label(),
                 cfg.coached() != null ? cfg.coached().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
-                coach, wallSeconds, Map.of(), null);
+                coach, plannedBySide, wallSeconds, Map.of(), null);
     }
 
     public MatchReport withExitCodes(Map<String, Integer> codes) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, wallSeconds, codes, cpuSeconds);
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, plannedBySide, wallSeconds, codes,
+                cpuSeconds);
     }
 
     public MatchReport playedInProcess(double cpu) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, wallSeconds, exitCodes, cpu);
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, plannedBySide, wallSeconds,
+                exitCodes, cpu);
     }
 
     /**
@@ -69,8 +92,8 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
 
     /**
      * The passes of {@code side}'s team (by the passer), counted from the simulator's pass list as
-     * {@link #passes()} counts them all. Without a planned count (the summary's coach report is one coach's) and
-     * without a pass still open at the final whistle (the list holds ended passes): both are 0 here.
+     * {@link #passes()} counts them all; planned from the side's own coach's report (0 without one), open at the
+     * end when the simulator's open pass is the side's.
      */
     public Passes passes(Side side) {
         long kicked = 0;
@@ -87,9 +110,11 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
                 ended.merge(p.outcome(), 1L, Long::sum);
             }
         }
-        return new Passes(0, kicked, ended.getOrDefault("completed", 0L),
+        int openPasser = sim.passes().openPasser();
+        long openAtEnd = openPasser != 0 && ObjectIds.sideOf(openPasser) == side ? 1 : 0;
+        return new Passes(plannedBySide.getOrDefault(side, 0L), kicked, ended.getOrDefault("completed", 0L),
                 ended.getOrDefault("completed_by_teammate", 0L), ended.getOrDefault("intercepted", 0L),
-                ended.getOrDefault("out_of_play", 0L) + ended.getOrDefault("expired", 0L), shortPasses, 0);
+                ended.getOrDefault("out_of_play", 0L) + ended.getOrDefault("expired", 0L), shortPasses, openAtEnd);
     }
 
     /**
@@ -129,11 +154,11 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         out.set("score", simTree.get("score"));
         out.put("ticks", sim.ticks());
         out.set("goals", simTree.get("goals"));
-        out.set("passes", passesJson());
+        out.set("passes", passesJson(passes()));
         // each team's own, as "passes" counts both teams' when two coached teams meet
         ObjectNode bySide = out.putObject("passes_by_side");
         for (Side side : Side.values()) {
-            bySide.set(side.name().toLowerCase(java.util.Locale.ROOT), sideJson(passes(side)));
+            bySide.set(side.name().toLowerCase(java.util.Locale.ROOT), passesJson(passes(side)));
         }
         // each pass kicked: kick and end tick, passer, receiver, length, travel, short, outcome, who touched it
         out.set("pass_list", simTree.get("pass_list"));
@@ -165,40 +190,24 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         return out;
     }
 
-    private ObjectNode passesJson() {
-        Passes p = passes();
+    /** The match's passes ({@code passes}) or a side's ({@code passes_by_side}): the same keys. */
+    private static ObjectNode passesJson(Passes p) {
         ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("planned", p.planned());
-        outcomes(n, p);
-        n.put("open_at_end", p.openAtEnd());
-        successPct(n, p);
-        return n;
-    }
-
-    /** A side's figures: no planned count, no pass open at the end (see {@link #passes(Side)}). */
-    private static ObjectNode sideJson(Passes p) {
-        ObjectNode n = JsonNodeFactory.instance.objectNode();
-        outcomes(n, p);
-        successPct(n, p);
-        return n;
-    }
-
-    private static void outcomes(ObjectNode n, Passes p) {
         n.put("kicked", p.kicked());
         n.put("completed", p.completed());
         n.put("completed_teammate", p.completedTeammate());
         n.put("intercepted", p.intercepted());
         n.put("lost", p.lost());
         n.put("short", p.shortPasses());
-    }
-
-    private static void successPct(ObjectNode n, Passes p) {
+        n.put("open_at_end", p.openAtEnd());
         Double pct = p.successPct();
         if (pct != null) {
             n.put("success_pct", pct);
         } else {
             n.putNull("success_pct");
         }
+        return n;
     }
 
     private static JsonNode latency(Latency l) {

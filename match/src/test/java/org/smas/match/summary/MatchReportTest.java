@@ -2,13 +2,18 @@ package org.smas.match.summary;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.smas.match.launch.MatchConfig;
+import org.smas.match.launch.SideSetup;
+import org.smas.protocol.CoordinationMode;
+import org.smas.protocol.Side;
 import org.smas.report.CoachReport;
 import org.smas.report.Latency;
 import org.smas.report.PassCounts;
@@ -46,32 +51,65 @@ class MatchReportTest {
         assertThat(s.path("sim").path("tick_ms").asInt()).isEqualTo(25);
     }
 
+    /** West (6-10): two completed, one intercepted, one short; east (11-15): one completed, one out of play. */
+    private static final List<PassRecord> BOTH_SIDES_PASSES = List.of(pass(7, 8, false, "completed"),
+            pass(8, 9, false, "completed"), pass(12, 13, false, "completed"), pass(9, 10, false, "intercepted"),
+            pass(13, 14, false, "out_of_play"), pass(6, 7, true, "completed"));
+
     @Test
     void eachSideHasItsOwnPassesWhenTwoCoachedTeamsMeet() {
-        // west (6-10): two completed, one intercepted, one short; east (11-15): one completed, one out of play
-        List<PassRecord> passes = List.of(pass(7, 8, false, "completed"), pass(8, 9, false, "completed"),
-                pass(12, 13, false, "completed"), pass(9, 10, false, "intercepted"), pass(13, 14, false, "out_of_play"),
-                pass(6, 7, true, "completed"));
-        SimReport sim = TestReports.sim(new Score(1, 1), 1200, new PassCounts(5, 3, 0, 1, 1, 0, 1, 1), passes,
-                Map.of(), TestReports.NONE, 1.5);
+        // robot 14 of the east kicked the pass still open at the final whistle
+        SimReport sim = TestReports.sim(new Score(1, 1), 1200, new PassCounts(5, 3, 0, 1, 1, 0, 1, 1, 14),
+                BOTH_SIDES_PASSES, Map.of(), TestReports.NONE, 1.5);
+        MatchConfig twoCoached = CFG.with(b -> b.east(SideSetup.parse("coached", CoordinationMode.SYNCHRONIZED)));
 
-        ObjectNode s = MatchReport.of(CFG, sim, TestReports.coach(0, 9), 1.5).toJson();
+        ObjectNode s = MatchReport.ofCoaches(twoCoached, sim,
+                Map.of(Side.WEST, TestReports.coach(0, 9), Side.EAST, TestReports.coach(2, 4)), 1.5).toJson();
 
-        // "passes" keeps counting the match's passes: both teams' here, the coached team's with one coach
+        // "passes" keeps counting the match's passes: both teams' here, the coached team's with one coach; its
+        // planned count and the summary's coach are the west coach's
         assertThat(s.path("passes").path("kicked").asLong()).isEqualTo(5);
+        assertThat(s.path("passes").path("planned").asLong()).isEqualTo(9);
         assertThat(s.path("passes").path("open_at_end").asLong()).isEqualTo(1);
+        assertThat(s.path("coach").path("goalie_swaps").asLong()).isZero();
         ObjectNode west = (ObjectNode) s.path("passes_by_side").path("west");
+        assertThat(west.path("planned").asLong()).isEqualTo(9);
         assertThat(west.path("kicked").asLong()).isEqualTo(3);
         assertThat(west.path("completed").asLong()).isEqualTo(2);
         assertThat(west.path("intercepted").asLong()).isEqualTo(1);
         assertThat(west.path("short").asLong()).isEqualTo(1);
+        assertThat(west.path("open_at_end").asLong()).isZero();
         assertThat(west.path("success_pct").asDouble()).isEqualTo(66.67);
-        assertThat(west.has("planned")).as("the summary has one coach's report").isFalse();
         ObjectNode east = (ObjectNode) s.path("passes_by_side").path("east");
+        assertThat(east.path("planned").asLong()).as("the east coach's own report").isEqualTo(4);
         assertThat(east.path("kicked").asLong()).isEqualTo(2);
         assertThat(east.path("completed").asLong()).isEqualTo(1);
         assertThat(east.path("lost").asLong()).isEqualTo(1);
         assertThat(east.path("short").asLong()).isZero();
+        assertThat(east.path("open_at_end").asLong()).isEqualTo(1);
+        // both sides have the match's keys, in its order
+        assertThat(keys(west)).isEqualTo(keys(s.path("passes"))).isEqualTo(keys(east));
+    }
+
+    @Test
+    void aSideWithoutACoachPlannedNothingAndOnlyTheSimulatorsOpenPassCounts() {
+        // a report written before the open pass's passer was known (0): no side has it
+        SimReport sim = TestReports.sim(new Score(0, 0), 1200, new PassCounts(5, 3, 0, 1, 1, 0, 1, 1, 0),
+                BOTH_SIDES_PASSES, Map.of(), TestReports.NONE, 1.5);
+
+        ObjectNode s = MatchReport.of(CFG, sim, TestReports.coach(0, 9), 1.5).toJson();
+
+        assertThat(s.path("passes_by_side").path("west").path("planned").asLong()).isEqualTo(9);
+        assertThat(s.path("passes_by_side").path("east").path("planned").asLong()).as("dmod has no coach").isZero();
+        assertThat(s.path("passes").path("open_at_end").asLong()).isEqualTo(1);
+        assertThat(s.path("passes_by_side").path("west").path("open_at_end").asLong()).isZero();
+        assertThat(s.path("passes_by_side").path("east").path("open_at_end").asLong()).isZero();
+    }
+
+    private static List<String> keys(JsonNode n) {
+        List<String> keys = new ArrayList<>();
+        n.fieldNames().forEachRemaining(keys::add);
+        return keys;
     }
 
     private static PassRecord pass(int passer, int receiver, boolean tooShort, String outcome) {

@@ -203,7 +203,7 @@ public final class PassTracker {
         }
         return new PassCounts(counted, n[Outcome.COMPLETED.ordinal()], n[Outcome.COMPLETED_BY_TEAMMATE.ordinal()],
                 n[Outcome.INTERCEPTED.ordinal()], n[Outcome.OUT_OF_PLAY.ordinal()], n[Outcome.EXPIRED.ordinal()],
-                tooShort, open ? 1 : 0);
+                tooShort, open ? 1 : 0, open ? passer : 0);
     }
 
     /** Every pass that has ended, as reported. */

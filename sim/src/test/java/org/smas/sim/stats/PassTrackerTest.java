@@ -86,7 +86,8 @@ class PassTrackerTest {
         pass(t, 7, 9, 35, 40, 0.50, 50, 9, 0.75);
         // a pass still rolling at the final whistle (only the passer has touched it since)
         pass(t, 9, 8, 80, 90, 0.75, 91, 9, 0.76);
-        assertThat(t.counts()).isEqualTo(new PassCounts(1, 1, 0, 0, 0, 0, 1, 1));
+        // the open one is robot 9's, so its side's figures can count it
+        assertThat(t.counts()).isEqualTo(new PassCounts(1, 1, 0, 0, 0, 0, 1, 1, 9));
         assertThat(t.records()).extracting(PassRecord::travel, PassRecord::shortPass)
                 .containsExactly(org.assertj.core.groups.Tuple.tuple(0.1, true),
                         org.assertj.core.groups.Tuple.tuple(0.25, false));
