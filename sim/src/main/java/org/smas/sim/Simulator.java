@@ -7,6 +7,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.function.BiFunction;
+import java.util.function.Function;
 import java.util.concurrent.atomic.AtomicBoolean;
 import org.slf4j.Logger;
 import org.slf4j.LoggerFactory;
@@ -191,7 +192,8 @@ public final class Simulator implements AutoCloseable {
 
     /** Runs the match on the calling thread until it ends, then writes the summary. */
     public void runToEnd() {
-        LOG.info(startLine(config.game(), playing, first.vision().localAddress(), first.actions().localAddress()));
+        LOG.info(startLine(config.game(), playing::hostedTeam, first.vision().localAddress(),
+                first.actions().localAddress()));
         engine.run();
         writeSummary();
     }
@@ -200,10 +202,12 @@ public final class Simulator implements AutoCloseable {
      * The line the simulator logs as the match starts: the teams (a side it hosts by the team's name, e.g.
      * {@code teambots:smasteams.FastBreak}, as the record's header names it, not as {@code remote}), length, seed,
      * clock and the first team's ports.
+     *
+     * @param hostedTeam the team the simulator hosts on a side, or {@code null} ({@link Roster#hostedTeam})
      */
-    static String startLine(SimConfig.Game game, Roster roster, Object visionAt, Object actionsAt) {
-        return "match: " + team(game.west(), roster.hostedTeam(Side.WEST)) + " vs "
-                + team(game.east(), roster.hostedTeam(Side.EAST)) + ", " + game.minutes() + " min, seed " + game.seed()
+    static String startLine(SimConfig.Game game, Function<Side, String> hostedTeam, Object visionAt, Object actionsAt) {
+        return "match: " + team(game.west(), hostedTeam.apply(Side.WEST)) + " vs "
+                + team(game.east(), hostedTeam.apply(Side.EAST)) + ", " + game.minutes() + " min, seed " + game.seed()
                 + ", " + game.clock().label() + " clock; vision UDP " + visionAt + ", actions UDP " + actionsAt;
     }
 
