@@ -35,7 +35,8 @@ class SimJarSystemTest {
         assertThat(p.waitFor(90, TimeUnit.SECONDS)).as("finished").isTrue();
         String text = Files.readString(out);
         assertThat(p.exitValue()).as(text).isZero();
-        assertThat(text).contains("final score");
+        assertThat(text).contains("final score")
+                .as("the start-up line names the hosted team").contains("match: dmod vs teambots:smasteams.FastBreak, ");
         // the hosted team played: its robots' labels (FastBreak shows E-def, E-fwd, E-gk) are in the record
         assertThat(Files.readAllLines(record)).contains("DS 0 11 E-def", "DS 0 15 E-gk")
                 .as("the record names the hosted team").contains("# east_team=teambots:smasteams.FastBreak");
