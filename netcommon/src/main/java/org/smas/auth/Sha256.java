@@ -59,32 +59,17 @@ final class Sha256 {
         int f = state[5];
         int g = state[6];
         int h = state[7];
-        // Eight rounds a pass: the working variables' roles turn in the text instead of moving in every round.
-        for (int t = 0; t < 64; t += 8) {
-            h += sigma1(e) + choose(e, f, g) + K[t] + w[t];
-            d += h;
-            h += sigma0(a) + majority(a, b, c);
-            g += sigma1(d) + choose(d, e, f) + K[t + 1] + w[t + 1];
-            c += g;
-            g += sigma0(h) + majority(h, a, b);
-            f += sigma1(c) + choose(c, d, e) + K[t + 2] + w[t + 2];
-            b += f;
-            f += sigma0(g) + majority(g, h, a);
-            e += sigma1(b) + choose(b, c, d) + K[t + 3] + w[t + 3];
-            a += e;
-            e += sigma0(f) + majority(f, g, h);
-            d += sigma1(a) + choose(a, b, c) + K[t + 4] + w[t + 4];
-            h += d;
-            d += sigma0(e) + majority(e, f, g);
-            c += sigma1(h) + choose(h, a, b) + K[t + 5] + w[t + 5];
-            g += c;
-            c += sigma0(d) + majority(d, e, f);
-            b += sigma1(g) + choose(g, h, a) + K[t + 6] + w[t + 6];
-            f += b;
-            b += sigma0(c) + majority(c, d, e);
-            a += sigma1(f) + choose(f, g, h) + K[t + 7] + w[t + 7];
-            e += a;
-            a += sigma0(b) + majority(b, c, d);
+        for (int t = 0; t < 64; t++) {
+            int t1 = h + sigma1(e) + choose(e, f, g) + K[t] + w[t];
+            int t2 = sigma0(a) + majority(a, b, c);
+            h = g;
+            g = f;
+            f = e;
+            e = d + t1;
+            d = c;
+            c = b;
+            b = a;
+            a = t1 + t2;
         }
         state[0] += a;
         state[1] += b;
