@@ -28,7 +28,7 @@ record MatchRow(String team, long seed, String west, String east, int goalsFor, 
     /**
      * Likewise for a team that played {@code side}: its goals are "for", the other side's "against"; its passes are
      * its side's ({@code passes_by_side}; a summary written before it had them counts the match's {@code passes}),
-     * the planned count the summary's coach's.
+     * and so are its planned passes (its own coach's; a summary without them per side has the first coach's).
      */
     public static MatchRow of(String team, Side side, JsonNode s) {
         String ours = side == Side.WEST ? "west" : "east";
@@ -37,7 +37,8 @@ record MatchRow(String team, long seed, String west, String east, int goalsFor, 
         JsonNode p = own.isMissingNode() ? s.path("passes") : own;
         return new MatchRow(team, s.path("seed").asLong(), s.path("west").asText(), s.path("east").asText(),
                 s.path("score").path(ours).asInt(), s.path("score").path(theirs).asInt(), s.path("ticks").asLong(),
-                s.path("passes").path("planned").asLong(), p.path("kicked").asLong(), p.path("completed").asLong(),
+                (p.has("planned") ? p : s.path("passes")).path("planned").asLong(), p.path("kicked").asLong(),
+                p.path("completed").asLong(),
                 p.path("completed_teammate").asLong(), p.path("intercepted").asLong(), p.path("lost").asLong(),
                 s.path("coach").path("goalie_swaps").asLong(), p.path("short").asLong());
     }

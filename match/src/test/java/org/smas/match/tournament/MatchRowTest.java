@@ -24,8 +24,20 @@ class MatchRowTest {
         assertThat(east.passesCompleted()).isEqualTo(3);
         assertThat(east.passesIntercepted()).isEqualTo(1);
         assertThat(east.passesShort()).isEqualTo(1);
-        assertThat(east.passesPlanned()).as("the summary's coach's").isEqualTo(12);
+        assertThat(east.passesPlanned()).as("no planned count per side: the summary's coach's").isEqualTo(12);
         assertThat(MatchRow.of("coached", Side.WEST, s).passesKicked()).isEqualTo(5);
+    }
+
+    /** Two coached teams: the east team's planned passes are its own coach's, not the west coach's. */
+    @Test
+    void eachCoachedSideCountsItsOwnPlannedPasses() throws Exception {
+        JsonNode s = JSON.readTree("""
+                {"seed": 3, "west": "remote", "east": "remote", "score": {"west": 1, "east": 1}, "ticks": 1200,
+                 "passes": {"planned": 12, "kicked": 9, "completed": 7},
+                 "passes_by_side": {"west": {"planned": 12, "kicked": 5, "completed": 4},
+                                    "east": {"planned": 6, "kicked": 4, "completed": 3}}}""");
+        assertThat(MatchRow.of("coached", Side.EAST, s).passesPlanned()).isEqualTo(6);
+        assertThat(MatchRow.of("coached", Side.WEST, s).passesPlanned()).isEqualTo(12);
     }
 
     @Test
