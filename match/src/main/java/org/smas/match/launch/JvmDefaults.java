@@ -11,8 +11,8 @@ import java.util.List;
  * generation of 4 MB: with the JVM's own (about an eighth of the machine's memory) a process never collects in a
  * match and every 4 KB it allocates is a page the kernel must fault in and zero, each time, which cost a quarter of
  * the lockstep speed; a small young generation is collected again and again in the same pages (docs/ARCHITECTURE.md,
- * "The young generation"). A process on a machine of its own (smas sim, coach, rcs) keeps the JVM's defaults. An
- * option of the user's on the same subject replaces the default.
+ * "The young generation, and where the secret's cost went"). A process on a machine of its own (smas sim, coach,
+ * rcs) keeps the JVM's defaults. An option of the user's on the same subject replaces the default.
  */
 final class JvmDefaults {
     static final String C1_ONLY = "-XX:TieredStopAtLevel=1";
