@@ -265,7 +265,7 @@ public final class Coach implements AutoCloseable {
                 framesDropped.sum(), cycle.swaps(), cycle.passesPlanned(), broadcaster.totalSent(),
                 broadcaster.totalDropped(), any ? h.getMean() / 1000 : 0,
                 any ? h.getValueAtPercentile(50) / 1000.0 : 0, any ? h.getValueAtPercentile(99) / 1000.0 : 0,
-                any ? h.getMaxValue() / 1000.0 : 0);
+                any ? h.getMaxValue() / 1000.0 : 0, cycle.passEnds());
     }
 
     /** Counters of the permit server's connections (refused lines by cause, idle connections closed). */

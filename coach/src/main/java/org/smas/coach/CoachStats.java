@@ -1,6 +1,7 @@
 package org.smas.coach;
 
 import java.util.Locale;
+import java.util.Map;
 import org.smas.report.CoachReport;
 
 /**
@@ -19,17 +20,18 @@ import org.smas.report.CoachReport;
  * @param decisionP50Micros   median per-frame decision time
  * @param decisionP99Micros   99th percentile
  * @param decisionMaxMicros   maximum
+ * @param passEnds            how many planned passes ended for each reason ({@code PassEnd}, lower case)
  */
 public record CoachStats(int permitsHeld, long permitsGranted, long permitsDeclined, long frames,
                          long framesDropped, long goalieSwaps, long passesPlanned, long instructionsSent,
                          long instructionsDropped, double decisionMeanMicros, double decisionP50Micros,
-                         double decisionP99Micros, double decisionMaxMicros) {
+                         double decisionP99Micros, double decisionMaxMicros, Map<String, Long> passEnds) {
 
     /** The report the match launcher reads (decision times rounded to 0.1 µs, as the console prints them). */
     public CoachReport report() {
         return new CoachReport(permitsGranted, permitsDeclined, permitsHeld, goalieSwaps, passesPlanned,
                 instructionsSent, instructionsDropped, frames, framesDropped, CoachReport.DecisionTimes.rounded(
-                        decisionMeanMicros, decisionP50Micros, decisionP99Micros, decisionMaxMicros));
+                        decisionMeanMicros, decisionP50Micros, decisionP99Micros, decisionMaxMicros), passEnds);
     }
 
     /** A few lines for the console. */

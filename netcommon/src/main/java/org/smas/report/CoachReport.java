@@ -1,5 +1,7 @@
 package org.smas.report;
 
+import java.util.Map;
+
 /**
  * What the coach did in a match; its process writes it with {@code --report FILE} when it stops.
  *
@@ -7,10 +9,12 @@ package org.smas.report;
  * @param frames        vision frames decided
  * @param framesDropped frames skipped because the decision thread was behind
  * @param decisionUs    per-frame decision time, µs
+ * @param passEnds      how many planned passes ended for each reason (the coach's {@code PassEnd}, lower case);
+ *                      {@code null} in a report written before it had them
  */
 public record CoachReport(long permitsGranted, long permitsDeclined, long permitsHeld, long goalieSwaps,
                           long passesPlanned, long instructionsSent, long instructionsDropped, long frames,
-                          long framesDropped, DecisionTimes decisionUs) {
+                          long framesDropped, DecisionTimes decisionUs, Map<String, Long> passEnds) {
 
     /** Decision-time figures in µs, rounded to 0.1. */
     public record DecisionTimes(double mean, double p50, double p99, double max) {

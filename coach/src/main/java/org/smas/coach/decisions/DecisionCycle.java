@@ -2,6 +2,7 @@ package org.smas.coach.decisions;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.IntPredicate;
 import org.smas.coach.CoachConfig;
@@ -9,6 +10,8 @@ import org.smas.coach.formation.Formation;
 import org.smas.coach.formation.MarkingWatch;
 import org.smas.coach.formation.ShotClockSpot;
 import org.smas.coach.passes.ActivePass;
+import org.smas.coach.passes.PassEnd;
+import org.smas.coach.passes.PassEndCounts;
 import org.smas.coach.passes.PassPlanner;
 import org.smas.coach.passes.PassRules;
 import org.smas.coach.passes.SupportPlay;
@@ -57,6 +60,7 @@ public final class DecisionCycle {
     private volatile long swaps;
     private volatile long passesPlanned;
     private volatile long passesEnded;
+    private final PassEndCounts passEnds = new PassEndCounts();
 
     public DecisionCycle(CoachConfig config) {
         this.world = new WorldModel(config.side());
@@ -115,7 +119,7 @@ public final class DecisionCycle {
             if (swap != null) {
                 swaps++;
                 if (pass.involves(swap.newGoalie()) || pass.involves(swap.oldGoalie())) {
-                    team = endPass(n);
+                    team = endPass(n, PassEnd.INTERRUPTED);
                 }
                 choose(swap.newGoalie());
                 choose(swap.oldGoalie());
@@ -124,8 +128,11 @@ public final class DecisionCycle {
         if (running && roles.formation().adapts()) {
             adaptFormation();
         }
-        if (pass.isActive() && (!running || pass.isOver(world, n, permitted))) {
-            team = endPass(n);
+        if (pass.isActive()) {
+            PassEnd ending = running ? pass.ending(world, n, permitted) : PassEnd.INTERRUPTED;
+            if (ending != null) {
+                team = endPass(n, ending);
+            }
         }
         PassPlanner.PassPlan planned = null;
         if (running && pass.mayPlan(n)) {
@@ -240,7 +247,8 @@ public final class DecisionCycle {
         return new SupportSpot(id, world.toField(support.spotX(slot)), world.toField(support.spotY(slot)));
     }
 
-    private TeamStrategy endPass(long n) {
+    private TeamStrategy endPass(long n, PassEnd why) {
+        passEnds.increment(why);
         choose(pass.passer());
         choose(pass.receiver());
         // the team strategy goes back to none, which voids every spot on the robots: support starts afresh
@@ -318,6 +326,11 @@ public final class DecisionCycle {
 
     public long passesPlanned() {
         return passesPlanned;
+    }
+
+    /** How many planned passes ended for each reason, so far (any thread: a copy). */
+    public Map<String, Long> passEnds() {
+        return passEnds.snapshot();
     }
 
     long passesEnded() {

@@ -63,24 +63,27 @@ public final class ActivePass {
         kicked = false;
     }
 
-    /** Whether the pass should end on frame {@code n}. */
-    public boolean isOver(WorldModel world, long n, IntPredicate permitted) {
-        if (!permitted.test(passer) || !permitted.test(receiver) || n - startFrame >= timeoutFrames) {
-            return true;
+    /** Why the pass ends on frame {@code n}, or {@code null} while it goes on. */
+    public PassEnd ending(WorldModel world, long n, IntPredicate permitted) {
+        if (!permitted.test(passer) || !permitted.test(receiver)) {
+            return PassEnd.PERMIT_LOST;
+        }
+        if (n - startFrame >= timeoutFrames) {
+            return PassEnd.TIMED_OUT;
         }
         int rs = world.ourSlot(receiver);
         if (world.ballKnown() && world.ourKnown(rs)
                 && world.ourDistance2(rs, world.ballX(), world.ballY()) <= RECEIVED_DISTANCE * RECEIVED_DISTANCE) {
-            return true;
+            return kicked ? PassEnd.RECEIVED : PassEnd.MET_UNKICKED;
         }
         double speed = Math.hypot(world.ballVx(), world.ballVy());
         if (!kicked && speed > BallTrack.KICKED_SPEED) {
             kicked = true;
         }
         if (kicked && speed > ROLLING_SPEED && world.ballKnown() && world.ourKnown(rs)) {
-            return !canArrive(world, rs, speed);
+            return canArrive(world, rs, speed) ? null : PassEnd.CALLED_OFF;
         }
-        return !world.weControlBall();
+        return world.weControlBall() ? null : PassEnd.CONTROL_LOST;
     }
 
     /**

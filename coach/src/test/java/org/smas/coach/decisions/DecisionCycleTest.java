@@ -56,6 +56,8 @@ class DecisionCycleTest {
         assertThat(done.forRobot(7)).isEqualTo(new PlayerInstruction(7, Strategy.OFFSIDE, 0));
         assertThat(done.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
         assertThat(cycle.passesEnded()).isEqualTo(1);
+        // the ball jumped to the receiver between two frames: no frame showed it rolling, so no kick was seen
+        assertThat(cycle.passEnds()).containsEntry("met_unkicked", 1L).containsEntry("received", 0L);
     }
 
     @Test
@@ -78,6 +80,7 @@ class DecisionCycleTest {
         }
         // planned on 0, ended on 10, quiet until 15, planned again on 15, ended 25, planned 30, ended ...
         assertThat(planned).containsExactly(0, 15, 30);
+        assertThat(cycle.passEnds()).containsEntry("timed_out", (long) ended.size());
         assertThat(ended).containsExactly(10, 25);
     }
 
@@ -175,11 +178,22 @@ class DecisionCycleTest {
     }
 
     @Test
+    void aPassNotYetKickedEndsWhenAnOpponentGetsNearerTheBall() {
+        DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
+        cycle.onFrame(passSituation().tag(1), ALL);
+        cycle.onFrame(passSituation().robot(12, 0.03, 0.0).tag(2), ALL);
+        assertThat(cycle.passesEnded()).isEqualTo(1);
+        assertThat(cycle.passEnds()).containsEntry("control_lost", 1L);
+        assertThat(cycle.passEnds().values().stream().mapToLong(Long::longValue).sum()).isEqualTo(1);
+    }
+
+    @Test
     void passEndsWhenAParticipantLosesItsPermit() {
         DecisionCycle cycle = new DecisionCycle(CoachConfig.builder().build());
         cycle.onFrame(passSituation().tag(1), ALL);
         Decision d = cycle.onFrame(passSituation().tag(2), id -> id != 7);
         assertThat(cycle.passesEnded()).isEqualTo(1);
+        assertThat(cycle.passEnds()).containsEntry("permit_lost", 1L);
         assertThat(d.forRobot(6)).isEqualTo(new PlayerInstruction(6, Strategy.SWEEPER, 0));
         assertThat(d.team()).isEqualTo(new TeamStrategy(Strategy.TEAM_NONE, 0));
     }
@@ -242,6 +256,7 @@ class DecisionCycleTest {
                 cycle.onFrame(f.tag(t), ALL);
             }
             assertThat(cycle.passesEnded()).as("blocked " + blocked).isEqualTo(blocked ? 1 : 0);
+            assertThat(cycle.passEnds()).containsEntry("called_off", blocked ? 1L : 0L);
         }
     }
 }

@@ -294,7 +294,7 @@ public final class InProcessMatch {
                     cycle.swaps(), cycle.passesPlanned(), links.instructionsSent(), 0,
                     any ? decisionNanos.getMean() / 1000 : 0, any ? decisionNanos.getValueAtPercentile(50) / 1000.0 : 0,
                     any ? decisionNanos.getValueAtPercentile(99) / 1000.0 : 0,
-                    any ? decisionNanos.getMaxValue() / 1000.0 : 0);
+                    any ? decisionNanos.getMaxValue() / 1000.0 : 0, cycle.passEnds());
         }
     }
 }

@@ -37,6 +37,6 @@ public final class TestReports {
 
     public static CoachReport coach(long goalieSwaps, long passesPlanned) {
         return new CoachReport(5, 0, 5, goalieSwaps, passesPlanned, 0, 0, 0, 0,
-                new CoachReport.DecisionTimes(0, 0, 0, 0));
+                new CoachReport.DecisionTimes(0, 0, 0, 0), Map.of("received", passesPlanned));
     }
 }
