@@ -83,12 +83,12 @@ public final class Hmac {
      * digits), with no string and one update.
      */
     static void decimalPart(Mac mac, long value) {
-        byte[] digits = new byte[MAX_DECIMAL];
-        int n = writeDecimal(digits, 0, value);
+        // the value goes to the end of one buffer first, so that its length can be written in front of it
         byte[] b = new byte[2 * MAX_DECIMAL + 1];
+        int n = writeDecimal(b, MAX_DECIMAL + 1, value) - (MAX_DECIMAL + 1);
         int at = writeDecimal(b, 0, n);
         b[at++] = ':';
-        System.arraycopy(digits, 0, b, at, n);
+        System.arraycopy(b, MAX_DECIMAL + 1, b, at, n);
         mac.update(b, 0, at + n);
     }
 
