@@ -59,7 +59,6 @@ public final class DecisionCycle {
     private boolean played;
     private volatile long swaps;
     private volatile long passesPlanned;
-    private volatile long passesEnded;
     private final PassEndCounts passEnds = new PassEndCounts();
 
     public DecisionCycle(CoachConfig config) {
@@ -229,8 +228,8 @@ public final class DecisionCycle {
                     if (spots == null) {
                         spots = new ArrayList<>(2);
                     }
-                    spots.add(centreSpot.holds(s) ? new SupportSpot(id, world.toField(ShotClockSpot.SPOT_X),
-                            world.toField(ShotClockSpot.SPOT_Y)) : fieldSpot(id, s));
+                    spots.add(centreSpot.holds(s) ? fieldSpot(id, ShotClockSpot.SPOT_X, ShotClockSpot.SPOT_Y)
+                            : fieldSpot(id, support.spotX(s), support.spotY(s)));
                 }
                 refresh.noteInstructed(id, n);
             }
@@ -242,9 +241,9 @@ public final class DecisionCycle {
                 planned);
     }
 
-    /** A support spot on the wire: field coordinates, as in vision frames. */
-    private SupportSpot fieldSpot(int id, int slot) {
-        return new SupportSpot(id, world.toField(support.spotX(slot)), world.toField(support.spotY(slot)));
+    /** A spot (team-relative) on the wire: field coordinates, as in vision frames. */
+    private SupportSpot fieldSpot(int id, double x, double y) {
+        return new SupportSpot(id, world.toField(x), world.toField(y));
     }
 
     private TeamStrategy endPass(long n, PassEnd why) {
@@ -255,7 +254,6 @@ public final class DecisionCycle {
         markSupporters();
         support.reset();
         pass.end(n);
-        passesEnded++;
         return new TeamStrategy(Strategy.TEAM_NONE, 0);
     }
 
@@ -334,6 +332,6 @@ public final class DecisionCycle {
     }
 
     long passesEnded() {
-        return passesEnded;
+        return passEnds.total();
     }
 }

@@ -15,6 +15,15 @@ public final class PassEndCounts {
         counts.incrementAndGet(why.ordinal());
     }
 
+    /** Passes ended, whatever the reason. */
+    public long total() {
+        long sum = 0;
+        for (int i = 0; i < counts.length(); i++) {
+            sum += counts.get(i);
+        }
+        return sum;
+    }
+
     /** Every reason, in {@link PassEnd}'s order, keyed by {@link PassEnd#key()}. */
     public Map<String, Long> snapshot() {
         Map<String, Long> out = new LinkedHashMap<>();
