@@ -110,10 +110,10 @@ public final class MatchCommands {
         add(cmd, "--clock", config.game().clock().label());
         add(cmd, "--west", simTeam(config.west()));
         add(cmd, "--east", simTeam(config.east()));
-        if (!config.teamBotsSides().isEmpty() && config.game().teamPath() != null) {
-            add(cmd, "--team-path", absolutePath(config.game().teamPath()));
-        }
         if (!config.teamBotsSides().isEmpty()) {
+            if (config.game().teamPath() != null) {
+                add(cmd, "--team-path", absolutePath(config.game().teamPath()));
+            }
             // the teams' console output: the same file of the match's log folder on either engine
             add(cmd, "--team-console",
                     config.outputs().logDir().resolve(HostedTeams.CONSOLE_LOG).toAbsolutePath().toString());

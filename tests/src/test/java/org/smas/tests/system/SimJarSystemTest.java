@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Tag;
@@ -31,10 +32,9 @@ class SimJarSystemTest {
                 "--no-secret", "--west", "dmod", "--east", "teambots:smasteams.FastBreak",
                 "--team-path", TeamBotsRcsSystemTest.TEAMS.toString(),
                 "--vision-port", "0", "--action-port", "0", "--record", record.toString());
-        Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(out.toFile()).start();
-        assertThat(p.waitFor(90, TimeUnit.SECONDS)).as("finished").isTrue();
+        int exit = SystemMatches.run(cmd, out, Duration.ofSeconds(90), "smas-ui.jar --headless");
         String text = Files.readString(out);
-        assertThat(p.exitValue()).as(text).isZero();
+        assertThat(exit).as(text).isZero();
         assertThat(text).contains("final score")
                 .as("the start-up line names the hosted team").contains("match: dmod vs teambots:smasteams.FastBreak, ");
         // the hosted team played: its robots' labels (FastBreak shows E-def, E-fwd, E-gk) are in the record

@@ -50,10 +50,18 @@ final class SystemMatches {
     static int replay(Path log, Path out) throws IOException, InterruptedException {
         List<String> cmd = List.of(INSTALL.java().toString(), "-Dsmas.root=" + INSTALL.root(), "-cp",
                 INSTALL.jar("sim").toString(), "org.smas.sim.replay.ReplayMain", log.toString());
+        return run(cmd, out, Duration.ofMinutes(2), "replay of " + log);
+    }
+
+    /**
+     * Runs {@code cmd} with its output (stdout and stderr) in {@code out}; returns its exit code. A process not done
+     * within {@code limit} is killed and fails the test as {@code what}.
+     */
+    static int run(List<String> cmd, Path out, Duration limit, String what) throws IOException, InterruptedException {
         Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(out.toFile()).start();
-        if (!p.waitFor(Duration.ofMinutes(2).toMillis(), TimeUnit.MILLISECONDS)) {
+        if (!p.waitFor(limit.toMillis(), TimeUnit.MILLISECONDS)) {
             p.destroyForcibly();
-            throw new AssertionError("replay of " + log + " did not finish in 2 minutes");
+            throw new AssertionError(what + " did not finish in " + limit.toSeconds() + " s");
         }
         return p.exitValue();
     }
