@@ -5,6 +5,7 @@ import org.smas.match.cli.SecretOptions;
 import org.smas.match.cli.StatusLine;
 import org.smas.match.inproc.InProcessMatch;
 import org.smas.match.launch.Installation;
+import org.smas.match.launch.JvmDefaults;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.launch.MatchFailure;
 import org.smas.match.launch.MatchLauncher;
@@ -107,7 +108,7 @@ public final class MatchMain implements Callable<Integer> {
     boolean echo;
 
     @Option(names = "--java-opts", paramLabel = "OPTS", description = "JVM options for every process, e.g. \"-Xmx256m\"; they come after "
-            + "the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m, which an option on the same subject replaces")
+            + "the defaults " + JvmDefaults.LISTED + ", which an option on the same subject replaces")
     String javaOpts = "";
 
     @Option(names = "--rcs-java-opts", paramLabel = "OPTS", description = "extra JVM options for the RCS processes")

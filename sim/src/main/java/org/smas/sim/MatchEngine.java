@@ -95,6 +95,7 @@ public final class MatchEngine implements AutoCloseable {
     private volatile long frameTag;
     // match thread only
     private Set<Integer> subscribed = Set.of();
+    private final KickOffWarmUp warmUp = new KickOffWarmUp();
     private GameState announcedState;
     private SituationSeries series;
 
@@ -377,12 +378,18 @@ public final class MatchEngine implements AutoCloseable {
         }
         subscribed = vision.subscribedRobots();
         int n = 0;
+        boolean allAnswered = true;
         for (int id : remoteIds) {
             if (subscribed.contains(id)) {
                 n++;
+                allAnswered &= intake.hasAnswered(id, frameTag);
             }
         }
-        return n >= Math.min(settings.startWhen(), remoteIds.length);
+        if (n < Math.min(settings.startWhen(), remoteIds.length)) {
+            warmUp.restart();
+            return false;
+        }
+        return lockstep || warmUp.ready(allAnswered);
     }
 
     private void playTick() {
@@ -491,7 +498,7 @@ public final class MatchEngine implements AutoCloseable {
     private void broadcast(VisionFrame frame, GameState st) {
         long tag = ++frameTag;
         VisionFrame out = FrameBuilder.forSending(frame, tag, -1, st);
-        frameTimes.sent(tag, System.nanoTime());
+        frameTimes.sent(tag, System.nanoTime(), st == GameState.RUNNING);
         westCopies.frameSent(tag, match.tick(), st == GameState.RUNNING);
         eastCopies.frameSent(tag, match.tick(), st == GameState.RUNNING);
         vision.publish(out);

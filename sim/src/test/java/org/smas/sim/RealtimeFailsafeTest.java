@@ -31,7 +31,8 @@ class RealtimeFailsafeTest {
             UdpTransport[] self = new UdpTransport[1];
             // robot 6 drives slowly north-west, away from everyone
             self[0] = UdpTransport.bind("127.0.0.1", 0, (m, from) -> {
-                if (m instanceof VisionFrame f && f.state() == GameState.RUNNING && answering.get() == 1) {
+                // as an RCS does, it answers the waiting frames too (the kick-off waits for a second of them)
+                if (m instanceof VisionFrame f && f.state() != GameState.ENDED && answering.get() == 1) {
                     self[0].send(new RobotAction(f.tag(), 6, 2.2, 0.5, ActionOp.MOVE, -1), actions);
                 }
             });

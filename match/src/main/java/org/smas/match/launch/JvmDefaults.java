@@ -11,20 +11,27 @@ import java.util.List;
  * generation of 4 MB: with the JVM's own (about an eighth of the machine's memory) a process never collects in a
  * match and every 4 KB it allocates is a page the kernel must fault in and zero, each time, which cost a quarter of
  * the lockstep speed; a small young generation is collected again and again in the same pages (docs/ARCHITECTURE.md,
- * "The young generation, and where the secret's cost went"). A process on a machine of its own (smas sim, coach,
- * rcs) keeps the JVM's defaults. An option of the user's on the same subject replaces the default.
+ * "The young generation, and where the secret's cost went"). Compile thresholds a tenth of the JVM's: per-frame code
+ * runs 40 times a second in real time, so at the JVM's thresholds (200 calls) it ran interpreted for the first 5 s of
+ * a match, and its answers then were most of the 1-minute match's p90; at a tenth it is compiled within half a
+ * second, and lockstep gains too (docs/ARCHITECTURE.md, "Real-time response"). A process on a machine of its own
+ * (smas sim, coach, rcs) keeps the JVM's defaults. An option of the user's on the same subject replaces the default.
  */
-final class JvmDefaults {
+public final class JvmDefaults {
     static final String C1_ONLY = "-XX:TieredStopAtLevel=1";
     static final String SERIAL_GC = "-XX:+UseSerialGC";
     static final String SMALL_YOUNG_GENERATION = "-Xmn4m";
+    static final String EARLY_COMPILATION = "-XX:CompileThresholdScaling=0.1";
+    /** The defaults as the commands' help lists them. */
+    public static final String LISTED = C1_ONLY + " " + SERIAL_GC + " " + SMALL_YOUNG_GENERATION + " "
+            + EARLY_COMPILATION;
 
     private JvmDefaults() {
     }
 
     /** The defaults that none of {@code userOpts} overrides. */
     static List<String> notOverriddenBy(List<String> userOpts) {
-        List<String> out = new ArrayList<>(3);
+        List<String> out = new ArrayList<>(4);
         if (userOpts.stream().noneMatch(o -> o.contains("TieredStopAtLevel") || o.contains("TieredCompilation"))) {
             out.add(C1_ONLY);
         }
@@ -34,6 +41,9 @@ final class JvmDefaults {
         if (userOpts.stream().noneMatch(o -> o.startsWith("-Xmn") || o.contains("NewSize")
                 || o.contains("NewRatio"))) {
             out.add(SMALL_YOUNG_GENERATION);
+        }
+        if (userOpts.stream().noneMatch(o -> o.contains("CompileThreshold"))) {
+            out.add(EARLY_COMPILATION);
         }
         return out;
     }

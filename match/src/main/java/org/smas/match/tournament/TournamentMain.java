@@ -13,6 +13,7 @@ import org.smas.match.MatchEngineKind;
 import org.smas.sim.play.TeamKind;
 import org.smas.match.MatchRunner;
 import org.smas.match.cli.SecretOptions;
+import org.smas.match.launch.JvmDefaults;
 import org.smas.match.launch.MatchConfig;
 import org.smas.match.summary.JsonFiles;
 import picocli.CommandLine;
@@ -125,8 +126,8 @@ public final class TournamentMain implements Callable<Integer> {
     Long timeoutSeconds;
 
     @Option(names = "--java-opts", paramLabel = "OPTS", description = "processes engine: JVM options for every "
-            + "process, e.g. \"-Xmx256m\" (after the defaults -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m, which an "
-            + "option on the same subject replaces)")
+            + "process, e.g. \"-Xmx256m\" (after the defaults " + JvmDefaults.LISTED + ", which an option on the same "
+            + "subject replaces)")
     String javaOpts = "";
 
     @Option(names = "--rcs-java-opts", paramLabel = "OPTS", description = "processes engine: extra JVM options for "

@@ -35,7 +35,7 @@ class MatchCommandsTest {
         String coach = String.join(" ", c.coach(Path.of("/c.json")));
         String rcs = String.join(" ", c.rcs(3));
 
-        assertThat(sim).startsWith("/jdk/bin/java -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m -Dsmas.root=" + root
+        assertThat(sim).startsWith("/jdk/bin/java -XX:TieredStopAtLevel=1 -XX:+UseSerialGC -Xmn4m -XX:CompileThresholdScaling=0.1 -Dsmas.root=" + root
                         + " -jar " + root + "/sim/target/smas-sim.jar")
                 .contains("--headless", "--seed 42", "--minutes 0.5", "--clock lockstep", "--west remote",
                         "--east dmod", "--vision-port 5001", "--action-port 5002", "--summary /s.json");
@@ -173,11 +173,15 @@ class MatchCommandsTest {
     @Test
     void theLocalJvmDefaultsGiveWayToTheUsersOptionsOnTheSameSubject(@TempDir Path root) throws Exception {
         MatchConfig cfg = MatchConfig.lockstep(42, 0.5, root.resolve("logs")).with(
-                b -> b.javaOpts(List.of("-XX:+UseG1GC")).rcsJavaOpts(List.of("-XX:TieredStopAtLevel=4", "-Xmn16m")));
+                b -> b.javaOpts(List.of("-XX:+UseG1GC")).rcsJavaOpts(List.of("-XX:TieredStopAtLevel=4", "-Xmn16m",
+                        "-XX:CompileThresholdScaling=1")));
         MatchCommands c = new MatchCommands(fakeInstall(root), cfg, new MatchPorts(5000, 5001, 5002));
-        assertThat(c.sim(Path.of("/s.json"))).contains("-XX:TieredStopAtLevel=1", "-XX:+UseG1GC", "-Xmn4m")
+        assertThat(c.sim(Path.of("/s.json"))).contains("-XX:TieredStopAtLevel=1", "-XX:+UseG1GC", "-Xmn4m",
+                        "-XX:CompileThresholdScaling=0.1")
                 .doesNotContain("-XX:+UseSerialGC");
-        assertThat(c.rcs(1)).contains("-XX:TieredStopAtLevel=4", "-XX:+UseG1GC", "-Xmn16m")
-                .doesNotContain("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-Xmn4m");
+        assertThat(c.rcs(1)).contains("-XX:TieredStopAtLevel=4", "-XX:+UseG1GC", "-Xmn16m",
+                        "-XX:CompileThresholdScaling=1")
+                .doesNotContain("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC", "-Xmn4m",
+                        "-XX:CompileThresholdScaling=0.1");
     }
 }

@@ -184,8 +184,11 @@ public final class ActionIntake implements MessageHandler {
         acceptedPerRobot.incrementAndGet(id);
         long sent = frameTimes.sentAt(tag);
         if (sent >= 0) {
-            latency.record((now - sent) / 1_000, decisionMicros);
-            lastResponseMicros.set(id, (now - sent) / 1_000);
+            long micros = (now - sent) / 1_000;
+            if (frameTimes.inPlay(tag)) {
+                latency.record(micros, decisionMicros);
+            }
+            lastResponseMicros.set(id, micros);
         }
         onAction.run();
     }

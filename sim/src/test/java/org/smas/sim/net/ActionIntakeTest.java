@@ -29,7 +29,7 @@ class ActionIntakeTest {
         latency = new LatencyStats();
         // west (6–10) remote, east built in
         intake = new ActionIntake(id -> id <= 10, 250, clock::get, times, latency);
-        times.sent(100, 0);
+        times.sent(100, 0, true);
     }
 
     private void send(int id, double steer, double speed, int op) {
@@ -166,12 +166,25 @@ class ActionIntakeTest {
 
     @Test
     void responseTimeIsMeasuredFromTheAnsweredFramesSendTime() {
-        times.sent(42, clock.get());
+        times.sent(42, clock.get(), true);
         clock.addAndGet(12_000_000L);
         intake.onMessage(new RobotAction(42, 6, 0.1, 0.5, ActionOp.MOVE, 9_000), FROM);
         assertThat(latency.count()).isEqualTo(1);
         assertThat(latency.responseMs().max()).isBetween(11.9, 12.1);
         assertThat(latency.decisionMs().max()).isBetween(8.9, 9.1);
         assertThat(latency.networkMs().max()).isBetween(2.9, 3.1);
+    }
+
+    @Test
+    void answersToFramesBeforeTheKickOffAreNotResponseTimesOfTheMatch() {
+        times.sent(42, clock.get(), false);
+        clock.addAndGet(150_000_000L);
+        intake.onMessage(new RobotAction(42, 6, 0.1, 0.5, ActionOp.MOVE, 9_000), FROM);
+        times.sent(43, clock.get(), true);
+        clock.addAndGet(1_000_000L);
+        intake.onMessage(new RobotAction(43, 6, 0.1, 0.5, ActionOp.MOVE, 9_000), FROM);
+        assertThat(latency.count()).isEqualTo(1);
+        assertThat(latency.responseMs().max()).isBetween(0.9, 1.1);
+        assertThat(intake.lastResponseMicros(6)).isEqualTo(1_000);
     }
 }

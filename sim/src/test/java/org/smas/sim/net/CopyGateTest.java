@@ -26,7 +26,7 @@ class CopyGateTest {
     private final InstructionIntake intake = new InstructionIntake(frames);
 
     CopyGateTest() {
-        frames.sent(10, 0);
+        frames.sent(10, 0, true);
         for (long t = 0; t <= 10; t++) {
             intake.frameSent(t, t, true);
         }

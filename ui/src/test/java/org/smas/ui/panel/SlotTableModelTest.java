@@ -36,7 +36,7 @@ class SlotTableModelTest {
         assertThat(model.getRowCount()).isEqualTo(5);
         assertThat(model.connected()).isZero();
 
-        frames.sent(41, now.get());
+        frames.sent(41, now.get(), true);
         now.addAndGet(3_500_000); // answered 3.5 ms after the frame went out
         intake.onMessage(new RobotAction(41, 7, 0.5, 1.0, ActionOp.MOVE, 800), FROM);
         List<PermitView> permits = List.of(
@@ -88,8 +88,8 @@ class SlotTableModelTest {
     void harmlessDropsStayOutOfTheRefusedColumn() {
         FrameTimes frames = new FrameTimes();
         ActionIntake intake = new ActionIntake(id -> id <= 10, 250, () -> 0L, frames, new LatencyStats());
-        frames.sent(40, 0);
-        frames.sent(41, 0);
+        frames.sent(40, 0, true);
+        frames.sent(41, 0, true);
         for (int i = 0; i < 372; i++) { // before kick-off no tick applies an answer: each newer one replaces it
             intake.onMessage(new RobotAction(41, 7, 0.5, 1.0, ActionOp.MOVE, 800), FROM);
         }
