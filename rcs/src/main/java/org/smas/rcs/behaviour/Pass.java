@@ -20,14 +20,17 @@ import org.smas.geom.Vec2;
  */
 final class Pass {
     /**
-     * Largest heading error for the pass kick (the ball leaves along my heading). 12°, not the 7.5° a shot needs:
+     * Largest heading error for the pass kick (the ball leaves along my heading). 16°, not the 7.5° a shot needs:
      * the receiver runs onto the ball's actual line ({@link BallInterception}), while each push of a dribble turns
-     * the ball a little, so a tighter aim is met only after many frames of pushing (measured: 7.5° left most
-     * lined-up frames without a kick).
+     * the ball a little, so a tighter aim is met only after many frames of pushing, and meanwhile the ball is
+     * dribbled on, up to the receiver or into an opponent (7.5° left most lined-up frames without a kick; at 12°
+     * 212 of 507 passes planned against DMod were never kicked). With {@link #LINED_UP} 14°, tuned on seeds
+     * 30001–30080 and 40001–40100: 5.5 passes kicked a match instead of 3.8 against DMod, as many completed, and
+     * the same wins against each of our TeamBots teams (docs/PASSES.md, "A looser pass kick").
      */
-    static final double KICK_TOLERANCE = Math.toRadians(12);
-    /** A pass lines up tighter than a dribble before it touches the ball. */
-    static final double LINED_UP = Math.PI / 16;
+    static final double KICK_TOLERANCE = Math.toRadians(16);
+    /** A pass lines up a little tighter than the kick's tolerance before it touches the ball. */
+    static final double LINED_UP = Math.toRadians(14);
     /** An opponent this close to the ball, and nearer than any of us, has taken it: the pass is off. */
     static final double LOST_REACH = 2 * org.smas.geom.Field.ROBOT_RADIUS;
 
