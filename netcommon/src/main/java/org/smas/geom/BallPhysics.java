@@ -9,6 +9,11 @@ public final class BallPhysics {
     public static final double KICK_SPEED = 0.5;
     public static final double DECELERATION = 0.1;
     public static final double ROBOT_SPEED = 0.3;
+    /**
+     * Without a goal or another restart for this long the ball is put back at the centre (DESIGN.md §3.4: the shot
+     * clock): the simulator's referee calls it, the coach plans for it.
+     */
+    public static final double SHOT_CLOCK_SECONDS = 60;
     /** A robot touches the ball when their centres are this close. */
     public static final double TOUCH = Field.ROBOT_RADIUS + Field.BALL_RADIUS;
 

@@ -37,7 +37,8 @@ import java.time.Duration;
 public final class SimMain implements Callable<Integer> {
 
     @Option(names = "--headless", description = "no control panel; the match starts by itself once the remote "
-            + "robots have subscribed to vision")
+            + "robots have subscribed to vision (in real time once they have also answered a second of waiting "
+            + "frames, at most 5 s)")
     boolean headless;
 
     @Option(names = "--seed", defaultValue = "1", description = "seed of the ball noise (default ${DEFAULT-VALUE})")

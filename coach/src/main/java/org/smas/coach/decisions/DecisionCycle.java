@@ -49,6 +49,9 @@ public final class DecisionCycle {
     private final SupportPlay support;
     private final MarkingWatch marking = new MarkingWatch();
     private final ShotClockSpot centreSpot = new ShotClockSpot();
+    /** The frame's permits, for {@link #mayHoldCentre}: one predicate for every frame, not one allocated per frame. */
+    private IntPredicate permittedNow = id -> false;
+    private final IntPredicate mayHoldCentre;
     private final CoordinationMode mode;
     private final AtomicInteger newcomers = new AtomicInteger();
     private final boolean[] chosen = new boolean[ObjectIds.TEAM_SIZE];
@@ -63,6 +66,7 @@ public final class DecisionCycle {
 
     public DecisionCycle(CoachConfig config) {
         this.world = new WorldModel(config.side());
+        this.mayHoldCentre = s -> mayHoldCentre(world.ourId(s), permittedNow);
         CoachConfig.Roles standing = config.roles();
         this.roles = new RoleBook(config.side(), standing.formation());
         this.goalieSwap = new GoalieSwap(standing.hysteresisRadii(), standing.swapRule());
@@ -156,7 +160,8 @@ public final class DecisionCycle {
         }
         if (running && roles.formation().adapts()) {
             // against man-marking the adapting formation also keeps the centre for the shot clock's restart
-            centreSpot.update(world, n, marking.marking(), s -> mayHoldCentre(world.ourId(s), permitted), chosen);
+            permittedNow = permitted;
+            centreSpot.update(world, n, marking.marking(), mayHoldCentre, chosen);
         }
         // newcomers are told on the first running frame: how many waiting frames a coach sees before the start
         // depends on process timing, and what it says on a frame must not (the instructions are on the record)

@@ -2,6 +2,7 @@ package org.smas.coach.formation;
 
 import java.util.function.IntPredicate;
 import org.smas.coach.world.WorldModel;
+import org.smas.geom.BallPhysics;
 import org.smas.protocol.ObjectIds;
 
 /**
@@ -17,8 +18,8 @@ import org.smas.protocol.ObjectIds;
  * kick-off after a goal, the shot clock, a stopped ball). Spots are team-relative. Decision thread only.
  */
 public final class ShotClockSpot {
-    /** The shot clock in frames: 60 s at 40 frames a second. */
-    static final long CLOCK_FRAMES = 60 * 40;
+    /** The shot clock in frames, at 40 frames a second. */
+    static final long CLOCK_FRAMES = Math.round(BallPhysics.SHOT_CLOCK_SECONDS * 40);
     /** Frames before the clock runs out when a player is sent: time to cross half the field at 0.3 units/s. */
     static final long LEAD_FRAMES = 8 * 40;
     /** The spot, team-relative: just on our side of the centre, so the ball is in front of the player. */

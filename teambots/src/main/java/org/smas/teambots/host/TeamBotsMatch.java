@@ -12,6 +12,7 @@ import org.smas.protocol.Side;
 import org.smas.sim.Simulator;
 import org.smas.sim.play.Match;
 import org.smas.sim.play.MatchSetup;
+import org.smas.sim.play.Roster;
 import org.smas.sim.play.TeamKind;
 import org.smas.sim.record.LogHeader;
 import org.smas.sim.record.MatchRecorder;
@@ -70,9 +71,11 @@ public record TeamBotsMatch(TeamBotsTeam team, Side side, TeamKind opponent, lon
         ThreadMXBean cpu = ManagementFactory.getThreadMXBean();
         long start = System.nanoTime();
         long startCpu = cpu.getCurrentThreadCpuTime();
-        Match match = new Match(setup, hosted.over(setup, TeamRoster.of(setup, null)));
+        Roster roster = hosted.over(setup, TeamRoster.of(setup, null));
+        Match match = new Match(setup, roster);
+        // the header names the hosted team (west_team / east_team), as the simulator's own records do
         try (MatchRecorder rec = record == null ? null
-                : MatchRecorder.open(record, new ProtocolCodec(), new LogHeader(setup, null, Simulator.version()))) {
+                : MatchRecorder.open(record, new ProtocolCodec(), LogHeader.of(setup, null, Simulator.version(), roster))) {
             while (!match.finished()) {
                 match.decide();
                 if (rec != null) {

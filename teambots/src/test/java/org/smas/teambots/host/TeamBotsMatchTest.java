@@ -49,6 +49,8 @@ class TeamBotsMatchTest {
         Math.random(); // the JVM-wide generator moves on; the team's stream must not care
         new TeamBotsMatch(Teams.own(Teams.FAST_BREAK), Side.WEST, TeamKind.DMOD, 7, 1).play(b);
         assertThat(Files.readAllBytes(a)).isEqualTo(Files.readAllBytes(b));
+        assertThat(Files.readAllLines(a)).as("the record names the hosted team")
+                .contains("# west_team=teambots:" + Teams.FAST_BREAK);
         Path c = dir.resolve("c.log");
         new TeamBotsMatch(Teams.own(Teams.FAST_BREAK), Side.WEST, TeamKind.DMOD, 8, 1).play(c);
         assertThat(Files.readAllBytes(c)).isNotEqualTo(Files.readAllBytes(a));

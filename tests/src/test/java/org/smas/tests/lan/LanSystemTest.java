@@ -296,7 +296,7 @@ class LanSystemTest {
                 Files.createDirectories(d);
                 MatchConfig config = realtime(1, 0.5, d, null, List.of());
                 try (LanMatch m = new LanMatch(lan, d, config, secret)) {
-                    // headless: the match starts once the five robots have subscribed to vision
+                    // headless: the match starts once the five robots have subscribed and answered a second of frames
                     ChildProcess sim = m.sim(List.of());
                     ChildProcess coach = m.coach("127.0.0.1:" + PORTS.action());
                     List<ChildProcess> rcs = new ArrayList<>();
