@@ -389,7 +389,8 @@ public final class MatchEngine implements AutoCloseable {
             warmUp.restart();
             return false;
         }
-        return lockstep || warmUp.ready(allAnswered);
+        // nobody subscribed (--start-when 0) has nothing to warm up
+        return lockstep || n == 0 || warmUp.ready(allAnswered);
     }
 
     private void playTick() {

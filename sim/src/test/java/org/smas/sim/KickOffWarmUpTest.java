@@ -78,4 +78,18 @@ class KickOffWarmUpTest {
             }
         }
     }
+
+    @Test
+    void aRealTimeMatchWaitingForNoRobotKicksOffAtOnce() throws Exception {
+        SimConfig config = SimConfig.builder().headless(true)
+                .game(new SimConfig.Game(3, 1, 25, ClockMode.REALTIME, TeamKind.REMOTE, TeamKind.DMOD, null))
+                .anyLoopbackPorts().outputs(null, null).waits(250, 100, 0).build();
+        try (Simulator sim = Simulator.open(config)) {
+            MatchEngine engine = sim.engine();
+            engine.launch();
+            await().atMost(Duration.ofSeconds(10)).until(() -> engine.state() != GameState.WAITING);
+            assertThat(engine.counters().framesSent()).as("no second of waiting frames first")
+                    .isLessThan(KickOffWarmUp.FRAMES / 2);
+        }
+    }
 }
