@@ -12,7 +12,8 @@ import javax.crypto.MacSpi;
  * hashes both blocks again for every MAC; for a short message (an action) that is half of the work. The states are
  * {@link Sha256}'s eight words, so a MAC allocates only its result: a match's processes make tens of MACs a tick, and
  * where they run C1 code alone a JDK digest would cost a native copy and about 1 KB of garbage for each
- * (docs/ARCHITECTURE.md, "Where the secret's cost goes"). The MACs are the same bytes: only the work differs.
+ * (docs/ARCHITECTURE.md, "The young generation, and where the secret's cost went"). The MACs are the same bytes:
+ * only the work differs.
  */
 final class KeyedSha256 extends MacSpi {
     private static final int LENGTH_AT = Sha256.BLOCK - Long.BYTES;

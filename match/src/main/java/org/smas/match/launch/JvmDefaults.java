@@ -2,6 +2,7 @@ package org.smas.match.launch;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Predicate;
 
 /**
  * JVM options every process of a local match gets before the user's ({@code --java-opts}, {@code --rcs-java-opts}).
@@ -26,24 +27,27 @@ public final class JvmDefaults {
     public static final String LISTED = C1_ONLY + " " + SERIAL_GC + " " + SMALL_YOUNG_GENERATION + " "
             + EARLY_COMPILATION;
 
+    /** A default, and which of the user's options are on its subject (and so replace it). */
+    private record Default(String option, Predicate<String> sameSubject) {
+    }
+
+    private static final List<Default> DEFAULTS = List.of(
+            new Default(C1_ONLY, o -> o.contains("TieredStopAtLevel") || o.contains("TieredCompilation")),
+            new Default(SERIAL_GC, o -> o.matches("-XX:[+-]Use\\w*GC")),
+            new Default(SMALL_YOUNG_GENERATION, o -> o.startsWith("-Xmn") || o.contains("NewSize")
+                    || o.contains("NewRatio")),
+            new Default(EARLY_COMPILATION, o -> o.contains("CompileThreshold")));
+
     private JvmDefaults() {
     }
 
-    /** The defaults that none of {@code userOpts} overrides. */
+    /** The defaults that none of {@code userOpts} overrides, in the order above. */
     static List<String> notOverriddenBy(List<String> userOpts) {
-        List<String> out = new ArrayList<>(4);
-        if (userOpts.stream().noneMatch(o -> o.contains("TieredStopAtLevel") || o.contains("TieredCompilation"))) {
-            out.add(C1_ONLY);
-        }
-        if (userOpts.stream().noneMatch(o -> o.matches("-XX:[+-]Use\\w*GC"))) {
-            out.add(SERIAL_GC);
-        }
-        if (userOpts.stream().noneMatch(o -> o.startsWith("-Xmn") || o.contains("NewSize")
-                || o.contains("NewRatio"))) {
-            out.add(SMALL_YOUNG_GENERATION);
-        }
-        if (userOpts.stream().noneMatch(o -> o.contains("CompileThreshold"))) {
-            out.add(EARLY_COMPILATION);
+        List<String> out = new ArrayList<>(DEFAULTS.size());
+        for (Default d : DEFAULTS) {
+            if (userOpts.stream().noneMatch(d.sameSubject())) {
+                out.add(d.option());
+            }
         }
         return out;
     }
