@@ -14,7 +14,9 @@ import org.smas.rcs.hosted.HostedRobots;
  * The robot of an RCS played by a team written outside SMAS ({@code smas rcs --brain teambots:CLASS}): the permit's
  * robot is hosted here, alone in its JVM, and steps once per frame of the running game, as the simulator steps a
  * hosted side once per tick. It follows no coach: a frame is decided at once, instructions are not read.
- * Frames of a waiting or paused game are not stepped (the simulator does not step its hosted teams then either).
+ * Frames of a waiting or paused game are not stepped (the simulator does not step its hosted teams then either), but
+ * they are answered, standing: a real-time simulator kicks off once every robot has answered a second of waiting
+ * frames, and waits five seconds for one that does not.
  */
 final class HostedPlayer implements RobotPlayer {
     private final IntFunction<HostedRobots> host;
@@ -54,11 +56,18 @@ final class HostedPlayer implements RobotPlayer {
         last = Command.stop(ObjectIds.sideOf(id).attackSign() > 0 ? 0 : Math.PI);
     }
 
-    /** Steps on the running game's frames; at the end it sends its last command and finishes. */
+    /**
+     * Steps on the running game's frames; at the end it sends its last command and finishes. A frame of a game that is
+     * not running is answered with the robot standing where it faces, unstepped.
+     */
     @Override
     public void onFrame(VisionFrame frame, boolean newerQueued) {
-        if (robotId == 0 || (frame.state() != GameState.RUNNING && frame.state() != GameState.ENDED)) {
+        if (robotId == 0) {
             stats.frameSkipped();
+            return;
+        }
+        if (frame.state() != GameState.RUNNING && frame.state() != GameState.ENDED) {
+            out.send(frame, robotId, Command.stop(last.heading()), 0, 0, displayString());
             return;
         }
         if (frame.state() == GameState.ENDED) {

@@ -62,8 +62,6 @@ class HostedBrainTest {
         RobotDecider d = decider();
         d.onPermit(12, CoordinationMode.SYNCHRONIZED);
         d.onCoachConnected(true);
-        d.onFrame(frame(1, GameState.WAITING), false);
-        assertThat(sent).as("a waiting game is not stepped").isEmpty();
         d.onFrame(frame(2, GameState.RUNNING), false);
         d.onInstruction(new CoachInstruction(0, 2, null, List.of(), List.of()));
         d.onFrame(frame(3, GameState.RUNNING), false);
@@ -74,6 +72,28 @@ class HostedBrainTest {
         assertThat(sent.get(1).speed()).isEqualTo(0.2);
         assertThat(sent.get(2).speed()).as("the step that failed keeps the previous command").isEqualTo(0.2);
         assertThat(hostedFor).containsExactly(12);
+    }
+
+    /** A real-time simulator kicks off once every robot has answered a second of waiting frames (KickOffWarmUp). */
+    @Test
+    void framesOfAGameThatIsNotRunningAreAnsweredStandingWithoutAStep() {
+        RobotDecider d = decider();
+        d.onFrame(frame(1, GameState.WAITING), false);
+        assertThat(sent).as("no permit, no robot to answer for").isEmpty();
+        d.onPermit(12, CoordinationMode.SYNCHRONIZED);
+        d.onFrame(frame(2, GameState.WAITING), false);
+        d.onFrame(frame(3, GameState.WAITING), false);
+        assertThat(steps).as("a waiting game is not stepped").hasValue(0);
+        assertThat(sent).extracting(RobotAction::tag).containsExactly(2L, 3L);
+        assertThat(sent).extracting(RobotAction::speed).containsOnly(0.0);
+        assertThat(sent).extracting(RobotAction::kick).containsOnly(false);
+        d.onFrame(frame(4, GameState.RUNNING), false);
+        d.onFrame(frame(5, GameState.PAUSED), false);
+        assertThat(steps).as("only the running frame is stepped").hasValue(1);
+        assertThat(sent).extracting(RobotAction::tag).containsExactly(2L, 3L, 4L, 5L);
+        assertThat(sent.get(2).speed()).isEqualTo(0.1);
+        assertThat(sent.get(3).speed()).as("paused: standing").isEqualTo(0.0);
+        assertThat(sent.get(3).steer()).as("where it faced").isEqualTo(sent.get(2).steer());
     }
 
     @Test
