@@ -33,6 +33,11 @@ public record VisionFrame(long tag, int scoreWest, int scoreEast, List<SeenObjec
         return new VisionFrame(tag, scoreWest, scoreEast, objects, tick, sentMicros, state, lockstep, a);
     }
 
+    /** This frame with game state {@code s}. */
+    public VisionFrame withState(GameState s) {
+        return new VisionFrame(tag, scoreWest, scoreEast, objects, tick, sentMicros, s, lockstep, auth);
+    }
+
     @Override
     public int channel() {
         return Channel.VISION;

@@ -31,6 +31,7 @@ final class CoachedPlayer implements RobotPlayer {
     private final LongSupplier nanoClock;
 
     private PlayerBrain brain;
+    private final KickOffRehearsal rehearsal;
     private CoordinationMode mode = CoordinationMode.SYNCHRONIZED;
     private boolean coachUp;
     private VisionFrame pending;
@@ -44,6 +45,7 @@ final class CoachedPlayer implements RobotPlayer {
     CoachedPlayer(FuzzyRules rules, ActionSender out, DecisionStats stats, long answerTimeoutNanos,
                   LongSupplier nanoClock) {
         this.rules = rules;
+        this.rehearsal = new KickOffRehearsal(rules);
         this.out = out;
         this.stats = stats;
         this.answerTimeoutNanos = answerTimeoutNanos;
@@ -150,6 +152,11 @@ final class CoachedPlayer implements RobotPlayer {
         return brain == null ? 0 : brain.robotId();
     }
 
+    /** Waiting real-time frames played as running ones, before the kick-off ({@link KickOffRehearsal}). */
+    long rehearsed() {
+        return rehearsal.frames();
+    }
+
     private void decidePending() {
         VisionFrame f = pending;
         pending = null;
@@ -162,6 +169,8 @@ final class CoachedPlayer implements RobotPlayer {
         long micros = (nanoClock.getAsLong() - t0) / 1000;
         out.send(frame, brain.robotId(), c, micros, c.kick() ? brain.passKickTo() : 0, null);
         stats.playCounters(brain.passOrders(), brain.passesKicked(), brain.catches());
+        // after the answer is out: the rehearsal delays no action
+        rehearsal.rehearse(frame, brain.robotId());
         if (frame.state() == GameState.ENDED) {
             out.gameEnded(brain.robotId());
         }

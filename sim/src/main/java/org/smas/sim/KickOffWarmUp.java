@@ -6,8 +6,8 @@ package org.smas.sim;
  * answers. The seven JVMs of a local match have only just started when the last robot subscribes: they load
  * classes and compile their per-frame code in the next second, on the same cores, and a match kicked off at once
  * answered that second's frames 10–230 ms late, which alone was the p99 of a 1-minute match
- * (docs/ARCHITECTURE.md, "Real-time response"). Waiting frames are decided like running ones, so a second of them
- * warms every process up before anything counts. Lockstep waits for each answer anyway and kicks off at once, and
+ * (docs/ARCHITECTURE.md, "Real-time response"). A second of waiting frames warms every process up before anything
+ * counts: the RCSs also play the running game on them, on brains of their own ({@code KickOffRehearsal} in rcs). Lockstep waits for each answer anyway and kicks off at once, and
  * so does a match that starts with no robot subscribed ({@code --start-when 0}). Match thread only.
  */
 final class KickOffWarmUp {
