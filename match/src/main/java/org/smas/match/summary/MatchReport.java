@@ -3,6 +3,7 @@ package org.smas.match.summary;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.Collections;
 import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -24,50 +25,48 @@ import org.smas.report.SimReport;
  * {@link #toJson()} is the {@code smas match --summary} file.
  *
  * @param coach         the coach's report the summary shows: the first coached side's (west when two play)
- * @param plannedBySide each coached side's passes planned, from its own coach's report (a side without a coach,
- *                      or whose coach left no report, is absent)
+ * @param coachBySide   each coached side's own coach's report (a side without a coach, or whose coach left no
+ *                      report, is absent): its planned passes and goalie swaps
  * @param exitCodes     each process's exit code, in start order (empty in-process)
  * @param cpuSeconds    in-process: CPU time of the one thread that played; null for processes
  */
 public record MatchReport(long seed, double minutes, String clock, String mode, String west, String east,
-                          SimReport sim, CoachReport coach, Map<Side, Long> plannedBySide, double wallSeconds,
+                          SimReport sim, CoachReport coach, Map<Side, CoachReport> coachBySide, double wallSeconds,
                           Map<String, Integer> exitCodes, Double cpuSeconds) {
 
     public MatchReport {
-        plannedBySide = Map.copyOf(plannedBySide);
+        coachBySide = Collections.unmodifiableMap(coachBySide.isEmpty() ? new EnumMap<>(Side.class)
+                : new EnumMap<>(coachBySide));
         exitCodes = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(exitCodes));
     }
 
     /** The report of a match played from {@code cfg} by at most one coached team; {@code coach} null when none. */
     public static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, double wallSeconds) {
         Side side = cfg.coachedSide();
-        return of(cfg, sim, coach, side == null || coach == null ? Map.of() : Map.of(side, coach.passesPlanned()),
-                wallSeconds);
+        return of(cfg, sim, coach, side == null || coach == null ? Map.of() : Map.of(side, coach), wallSeconds);
     }
 
     /** Likewise with each coached side's coach report (none for a coach that left none). */
     public static MatchReport ofCoaches(MatchConfig cfg, SimReport sim, Map<Side, CoachReport> coaches,
                                         double wallSeconds) {
         Side first = cfg.coachedSide();
-        Map<Side, Long> planned = new EnumMap<>(Side.class);
-        coaches.forEach((side, report) -> planned.put(side, report.passesPlanned()));
-        return of(cfg, sim, first == null ? null : coaches.get(first), planned, wallSeconds);
+        return of(cfg, sim, first == null ? null : coaches.get(first), coaches, wallSeconds);
     }
 
-    private static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, Map<Side, Long> plannedBySide,
+    private static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, Map<Side, CoachReport> coachBySide,
                                   double wallSeconds) {
         return new MatchReport(cfg.game().seed(), cfg.game().minutes(), cfg.game().clock().label(),
                 cfg.coached() != null ? cfg.coached().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
-                coach, plannedBySide, wallSeconds, Map.of(), null);
+                coach, coachBySide, wallSeconds, Map.of(), null);
     }
 
     public MatchReport withExitCodes(Map<String, Integer> codes) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, plannedBySide, wallSeconds, codes,
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, coachBySide, wallSeconds, codes,
                 cpuSeconds);
     }
 
     public MatchReport playedInProcess(double cpu) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, plannedBySide, wallSeconds,
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, coachBySide, wallSeconds,
                 exitCodes, cpu);
     }
 
@@ -112,7 +111,8 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         }
         int openPasser = sim.passes().openPasser();
         long openAtEnd = openPasser != 0 && ObjectIds.sideOf(openPasser) == side ? 1 : 0;
-        return new Passes(plannedBySide.getOrDefault(side, 0L), kicked, ended.getOrDefault("completed", 0L),
+        CoachReport own = coachBySide.get(side);
+        return new Passes(own == null ? 0 : own.passesPlanned(), kicked, ended.getOrDefault("completed", 0L),
                 ended.getOrDefault("completed_by_teammate", 0L), ended.getOrDefault("intercepted", 0L),
                 ended.getOrDefault("out_of_play", 0L) + ended.getOrDefault("expired", 0L), shortPasses, openAtEnd);
     }
@@ -172,6 +172,12 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         out.set("decision_ms", latency(sim.decisionMs()));
         if (coach != null) {
             out.set("coach", ReportJson.asTree(coach));
+        }
+        if (!coachBySide.isEmpty()) {
+            // each coached team's own coach (two when two coached teams meet): planned passes, goalie swaps, …
+            ObjectNode coaches = out.putObject("coach_by_side");
+            coachBySide.forEach((side, report) -> coaches.set(side.name().toLowerCase(java.util.Locale.ROOT),
+                    ReportJson.asTree(report)));
         }
         out.put("wall_s", round(wallSeconds, 3));
         out.put("match_wall_s", round(matchWallSeconds(), 3));

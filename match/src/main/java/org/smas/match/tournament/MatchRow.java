@@ -28,19 +28,22 @@ record MatchRow(String team, long seed, String west, String east, int goalsFor, 
     /**
      * Likewise for a team that played {@code side}: its goals are "for", the other side's "against"; its passes are
      * its side's ({@code passes_by_side}; a summary written before it had them counts the match's {@code passes}),
-     * and so are its planned passes (its own coach's; a summary without them per side has the first coach's).
+     * and so are its planned passes and goalie swaps (its own coach's, {@code coach_by_side}; a summary without them
+     * per side has the first coach's).
      */
     public static MatchRow of(String team, Side side, JsonNode s) {
         String ours = side == Side.WEST ? "west" : "east";
         String theirs = side == Side.WEST ? "east" : "west";
         JsonNode own = s.path("passes_by_side").path(ours);
         JsonNode p = own.isMissingNode() ? s.path("passes") : own;
+        JsonNode ownCoach = s.path("coach_by_side").path(ours);
+        JsonNode coach = ownCoach.isMissingNode() ? s.path("coach") : ownCoach;
         return new MatchRow(team, s.path("seed").asLong(), s.path("west").asText(), s.path("east").asText(),
                 s.path("score").path(ours).asInt(), s.path("score").path(theirs).asInt(), s.path("ticks").asLong(),
                 (p.has("planned") ? p : s.path("passes")).path("planned").asLong(), p.path("kicked").asLong(),
                 p.path("completed").asLong(),
                 p.path("completed_teammate").asLong(), p.path("intercepted").asLong(), p.path("lost").asLong(),
-                s.path("coach").path("goalie_swaps").asLong(), p.path("short").asLong());
+                coach.path("goalie_swaps").asLong(), p.path("short").asLong());
     }
 
     /** W, D or L for the west team. */

@@ -89,6 +89,11 @@ class MatchReportTest {
         assertThat(east.path("open_at_end").asLong()).isEqualTo(1);
         // both sides have the match's keys, in its order
         assertThat(keys(west)).isEqualTo(keys(s.path("passes"))).isEqualTo(keys(east));
+        // and each its own coach's report: the east coach swapped its goalie twice
+        assertThat(keys(s.path("coach_by_side"))).containsExactly("west", "east");
+        assertThat(s.path("coach_by_side").path("west")).isEqualTo(s.path("coach"));
+        assertThat(s.path("coach_by_side").path("east").path("goalie_swaps").asLong()).isEqualTo(2);
+        assertThat(s.path("coach_by_side").path("east").path("passes_planned").asLong()).isEqualTo(4);
     }
 
     @Test
@@ -104,6 +109,7 @@ class MatchReportTest {
         assertThat(s.path("passes").path("open_at_end").asLong()).isEqualTo(1);
         assertThat(s.path("passes_by_side").path("west").path("open_at_end").asLong()).isZero();
         assertThat(s.path("passes_by_side").path("east").path("open_at_end").asLong()).isZero();
+        assertThat(keys(s.path("coach_by_side"))).as("one coach, west's").containsExactly("west");
     }
 
     private static List<String> keys(JsonNode n) {

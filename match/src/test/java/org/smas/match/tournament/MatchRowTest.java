@@ -40,6 +40,19 @@ class MatchRowTest {
         assertThat(MatchRow.of("coached", Side.WEST, s).passesPlanned()).isEqualTo(12);
     }
 
+    /** Two coached teams: each side's goalie swaps are its own coach's; a summary without them has the first one's. */
+    @Test
+    void eachCoachedSideCountsItsOwnGoalieSwaps() throws Exception {
+        JsonNode s = JSON.readTree("""
+                {"seed": 3, "score": {"west": 1, "east": 1}, "coach": {"goalie_swaps": 4},
+                 "coach_by_side": {"west": {"goalie_swaps": 4}, "east": {"goalie_swaps": 9}}}""");
+        assertThat(MatchRow.of("coached", Side.EAST, s).goalieSwaps()).isEqualTo(9);
+        assertThat(MatchRow.of("coached", Side.WEST, s).goalieSwaps()).isEqualTo(4);
+        JsonNode older = JSON.readTree("""
+                {"seed": 3, "score": {"west": 1, "east": 1}, "coach": {"goalie_swaps": 4}}""");
+        assertThat(MatchRow.of("coached", Side.EAST, older).goalieSwaps()).isEqualTo(4);
+    }
+
     @Test
     void aSummaryWithoutSidesCountsTheMatchsPasses() throws Exception {
         JsonNode s = JSON.readTree("""
