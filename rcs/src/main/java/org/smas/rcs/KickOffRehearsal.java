@@ -16,9 +16,16 @@ import org.smas.rcs.behaviour.TeamStyle;
  * thread only.
  */
 final class KickOffRehearsal {
+    /**
+     * Waiting frames in a row it rehearses at most: the five seconds the simulator's kick-off warm-up waits at most.
+     * A panel's match waits for its Start as long as the user likes, and needs no more.
+     */
+    static final int LIMIT = 200;
+
     private final FuzzyRules rules;
     private PlayerBrain brain;
     private long frames;
+    private int inRow;
 
     KickOffRehearsal(FuzzyRules rules) {
         this.rules = rules;
@@ -27,8 +34,13 @@ final class KickOffRehearsal {
     /** Decides {@code frame}, when it is a waiting real-time frame, as a running one for {@code robotId}. */
     void rehearse(VisionFrame frame, int robotId) {
         if (frame.state() != GameState.WAITING || frame.lockstep()) {
+            inRow = 0;
             return;
         }
+        if (inRow >= LIMIT) {
+            return;
+        }
+        inRow++;
         if (brain == null || brain.robotId() != robotId) {
             brain = new PlayerBrain(robotId, TeamStyle.SMAS, rules);
         }

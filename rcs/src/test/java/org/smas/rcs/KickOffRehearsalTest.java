@@ -65,6 +65,21 @@ class KickOffRehearsalTest {
     }
 
     @Test
+    void aLongWaitIsRehearsedOnlyForTheKickOffWarmUpsLongestWait() {
+        CoachedPlayer p = player(sent);
+        long tag = 0;
+        for (int i = 0; i < KickOffRehearsal.LIMIT + 50; i++) {
+            p.onFrame(frame(++tag, GameState.WAITING, false), false);
+        }
+        assertThat(p.rehearsed()).isEqualTo(KickOffRehearsal.LIMIT);
+        assertThat(sent).as("every waiting frame is answered all the same").hasSize(KickOffRehearsal.LIMIT + 50);
+        p.onFrame(frame(++tag, GameState.RUNNING, false), false);
+        p.onFrame(frame(++tag, GameState.WAITING, false), false);
+        assertThat(p.rehearsed()).as("a new wait (the next situation of a series) is rehearsed again")
+                .isEqualTo(KickOffRehearsal.LIMIT + 1);
+    }
+
+    @Test
     void theRobotsOwnBrainNeverSeesTheRehearsal() {
         List<RobotAction> rehearsed = new ArrayList<>();
         CoachedPlayer withRehearsal = player(rehearsed);
