@@ -7,8 +7,9 @@ package org.smas.sim;
  * classes and compile their per-frame code in the next second, on the same cores, and a match kicked off at once
  * answered that second's frames 10–230 ms late, which alone was the p99 of a 1-minute match
  * (docs/ARCHITECTURE.md, "Real-time response"). A second of waiting frames warms every process up before anything
- * counts: the RCSs also play the running game on them, on brains of their own ({@code KickOffRehearsal} in rcs). Lockstep waits for each answer anyway and kicks off at once, and
- * so does a match that starts with no robot subscribed ({@code --start-when 0}). Match thread only.
+ * counts: the RCSs also play the running game on them, on brains of their own ({@code KickOffRehearsal} in rcs).
+ * Lockstep waits for each answer anyway and kicks off at once, and so does a match that starts with no robot
+ * subscribed ({@code --start-when 0}). Match thread only.
  */
 final class KickOffWarmUp {
     /** A second of waiting frames answered by everyone. */

@@ -24,14 +24,14 @@ import org.smas.report.SimReport;
  * the wall time, and how it ran: the processes' exit codes, or the in-process engine's CPU time.
  * {@link #toJson()} is the {@code smas match --summary} file.
  *
- * @param coach         the coach's report the summary shows: the first coached side's (west when two play)
  * @param coachBySide   each coached side's own coach's report (a side without a coach, or whose coach left no
- *                      report, is absent): its planned passes and goalie swaps
+ *                      report, is absent): its planned passes and goalie swaps; the summary's {@code coach} is the
+ *                      first of them ({@link #coach()})
  * @param exitCodes     each process's exit code, in start order (empty in-process)
  * @param cpuSeconds    in-process: CPU time of the one thread that played; null for processes
  */
 public record MatchReport(long seed, double minutes, String clock, String mode, String west, String east,
-                          SimReport sim, CoachReport coach, Map<Side, CoachReport> coachBySide, double wallSeconds,
+                          SimReport sim, Map<Side, CoachReport> coachBySide, double wallSeconds,
                           Map<String, Integer> exitCodes, Double cpuSeconds) {
 
     public MatchReport {
@@ -43,30 +43,34 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
     /** The report of a match played from {@code cfg} by at most one coached team; {@code coach} null when none. */
     public static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, double wallSeconds) {
         Side side = cfg.coachedSide();
-        return of(cfg, sim, coach, side == null || coach == null ? Map.of() : Map.of(side, coach), wallSeconds);
+        return of(cfg, sim, side == null || coach == null ? Map.of() : Map.of(side, coach), wallSeconds);
     }
 
     /** Likewise with each coached side's coach report (none for a coach that left none). */
     public static MatchReport ofCoaches(MatchConfig cfg, SimReport sim, Map<Side, CoachReport> coaches,
                                         double wallSeconds) {
-        Side first = cfg.coachedSide();
-        return of(cfg, sim, first == null ? null : coaches.get(first), coaches, wallSeconds);
+        return of(cfg, sim, coaches, wallSeconds);
     }
 
-    private static MatchReport of(MatchConfig cfg, SimReport sim, CoachReport coach, Map<Side, CoachReport> coachBySide,
+    private static MatchReport of(MatchConfig cfg, SimReport sim, Map<Side, CoachReport> coachBySide,
                                   double wallSeconds) {
         return new MatchReport(cfg.game().seed(), cfg.game().minutes(), cfg.game().clock().label(),
                 cfg.coached() != null ? cfg.coached().mode().label() : "none", cfg.west().label(), cfg.east().label(), sim,
-                coach, coachBySide, wallSeconds, Map.of(), null);
+                coachBySide, wallSeconds, Map.of(), null);
+    }
+
+    /** The coach's report the summary shows: the first coached side's (west when two play), null without one. */
+    public CoachReport coach() {
+        return coachBySide.isEmpty() ? null : coachBySide.values().iterator().next();
     }
 
     public MatchReport withExitCodes(Map<String, Integer> codes) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, coachBySide, wallSeconds, codes,
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coachBySide, wallSeconds, codes,
                 cpuSeconds);
     }
 
     public MatchReport playedInProcess(double cpu) {
-        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coach, coachBySide, wallSeconds,
+        return new MatchReport(seed, minutes, clock, mode, west, east, sim, coachBySide, wallSeconds,
                 exitCodes, cpu);
     }
 
@@ -85,6 +89,7 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
 
     public Passes passes() {
         var p = sim.passes();
+        CoachReport coach = coach();
         return new Passes(coach == null ? 0 : coach.passesPlanned(), p.started(), p.completed(),
                 p.completedByOtherTeammate(), p.intercepted(), p.lost(), p.shortPasses(), p.openAtEnd());
     }
@@ -170,6 +175,7 @@ public record MatchReport(long seed, double minutes, String clock, String mode, 
         out.set("response_ms", latency(sim.responseMs()));
         out.set("network_ms", latency(sim.networkMs()));
         out.set("decision_ms", latency(sim.decisionMs()));
+        CoachReport coach = coach();
         if (coach != null) {
             out.set("coach", ReportJson.asTree(coach));
         }

@@ -1,6 +1,5 @@
 package org.smas.sim.world;
 
-import org.smas.geom.BallPhysics;
 import org.smas.geom.Field;
 
 /** The TeamBots GolfBall: rolls with constant deceleration and bounces (DESIGN.md §3.4). */
@@ -16,8 +15,6 @@ final class GolfBall {
     public static final double ROBOT_CONTACT = SocSmall.RADIUS;
     /** Each push or kick turns the new direction counter-clockwise by uniform [0, this) rad (DESIGN.md §3.4, noise). */
     public static final double NOISE_MAX = 0.1;
-    /** Without a goal for this long the ball returns to the centre (DESIGN.md §3.4: shot clock 60 s). */
-    public static final double SHOT_CLOCK_SECONDS = BallPhysics.SHOT_CLOCK_SECONDS;
     /** Step length the stuck-ball rule was written for (DESIGN.md §3: the original steps every 50 ms). */
     public static final double STUCK_RULE_STEP = 0.05;
     /** Per original step: avg ← this·avg + |displacement| (DESIGN.md §3.4, stuck ball). */

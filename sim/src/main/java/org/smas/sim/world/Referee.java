@@ -1,5 +1,7 @@
 package org.smas.sim.world;
 
+import org.smas.geom.BallPhysics;
+
 import org.smas.geom.Field;
 import org.smas.protocol.Side;
 
@@ -27,7 +29,7 @@ public final class Referee {
             throw new IllegalArgumentException("step must be positive: " + dt);
         }
         this.dt = dt;
-        this.shotClockTicks = Math.round(GolfBall.SHOT_CLOCK_SECONDS / dt);
+        this.shotClockTicks = Math.round(BallPhysics.SHOT_CLOCK_SECONDS / dt);
         // same decay per second and same speed threshold as the 50 ms rule
         double stepsRatio = dt / GolfBall.STUCK_RULE_STEP;
         this.stuckDecay = StrictMath.pow(GolfBall.STUCK_DECAY, stepsRatio);

@@ -7,6 +7,7 @@ import static org.smas.sim.world.WorldFixtures.parked;
 import static org.smas.sim.world.WorldFixtures.speed;
 
 import org.junit.jupiter.api.Test;
+import org.smas.geom.BallPhysics;
 
 class BallPhysicsTest {
 
@@ -181,7 +182,7 @@ class BallPhysicsTest {
     void shotClockReturnsTheBallToTheCentreAfterAMinuteWithoutAGoal() {
         World w = parked(1);
         Referee ref = new Referee(DT);
-        long limit = Math.round(GolfBall.SHOT_CLOCK_SECONDS / DT);
+        long limit = Math.round(BallPhysics.SHOT_CLOCK_SECONDS / DT);
         Referee.Call call = Referee.Call.PLAY_ON;
         long tick = 0;
         while (tick < limit + 5) {
